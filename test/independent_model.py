@@ -176,7 +176,10 @@ def _block_expressions(s, geometry):
     _, _, th1, th2, thb, th2s, _, _ = s.q
     tangent = sp.Matrix([sp.cos(s.gamma), -sp.sin(s.gamma)])
     normal = sp.Matrix([sp.sin(s.gamma), sp.cos(s.gamma)])
-    blocks = {('body', 0): sp.Matrix([thb - (th1 + th2) / 2]), ('knee', 0): sp.Matrix([th2 - th2s])}
+    blocks = {
+        ('body', 0): sp.Matrix([thb - (th1 + th2) / 2]),
+        ('knee', 0): sp.Matrix([th2 - th2s]),
+    }
     for i in (1, 2):
         heel, toe = geometry['heel'][i], geometry['toe'][i]
         blocks[('heel', i)] = sp.Matrix([tangent.dot(heel) - s.s0, normal.dot(heel)])

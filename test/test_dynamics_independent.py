@@ -1,4 +1,4 @@
-"""The simulator's dynamics against an independent Lagrangian derivation, and that oracle's own checks."""
+"""The simulator's dynamics checked against an independent Lagrangian derivation."""
 
 import dataclasses
 
@@ -84,7 +84,8 @@ def _consistent_state(model, state, phase):
         if np.max(np.abs(xi)) < 1e-14:
             break
         q = q - np.linalg.lstsq(jac, xi, rcond=None)[0]
-    _, jac, _ = model.stacked_constraints(values, q, state.qd, blocks)
+    xi, jac, _ = model.stacked_constraints(values, q, state.qd, blocks)
+    assert np.max(np.abs(xi)) < 1e-12, f'no consistent state for {phase}'
     qd = state.qd - np.linalg.pinv(jac) @ (jac @ state.qd)
     return dataclasses.replace(state, q=q, qd=qd), blocks
 
@@ -199,3 +200,64 @@ def test_oracle_rejects_bad_input(model):
         model.constraint(values, np.zeros(8), np.zeros(8), ('heel', 3, 0.0))
     with pytest.raises(ValueError, match='m_foot'):
         ModelValues(m_foot=-1.0)
+
+
+# The simulator against the oracle.
+
+
+@pytest.fixture(scope='module')
+def dynamics():
+    return pytest.importorskip('walker_sim.dynamics', reason='walker_sim.dynamics not present')
+
+
+def _sim_params(slope):
+    from walker_sim.params import WalkerParams
+    return dataclasses.replace(WalkerParams(), slope=slope)
+
+
+def _sim_blocks(dynamics, blocks):
+    """The oracle's block tuples as the simulator's Constraint values."""
+    constraint = dynamics.Constraint
+    made = {'body': lambda: constraint.body(), 'knee': lambda: constraint.knee()}
+    return [made[b[0]]() if len(b) == 1 else getattr(constraint, b[0])(b[1], b[2])
+            for b in blocks]
+
+
+def test_mass_matrix_agrees_with_independent_derivation(model, dynamics):
+    worst = 0.0
+    for state in _states(11):
+        params = _sim_params(state.slope)
+        expected = model.mass_matrix(ModelValues.from_params(params), state.q)
+        actual = np.asarray(dynamics.mass_matrix(params, state.q), dtype=float)
+        assert actual.shape == (8, 8)
+        worst = max(worst, _relative(actual, expected))
+    assert worst < 1e-10
+
+
+def test_generalized_forces_agree_with_independent_derivation(model, dynamics):
+    worst = 0.0
+    for state in _states(12):
+        params = _sim_params(state.slope)
+        args = (state.q, state.qd, state.equilibrium, state.stiffness, state.damping)
+        expected = model.generalized_forces(ModelValues.from_params(params), *args)
+        actual = np.asarray(dynamics.generalized_forces(params, *args), dtype=float)
+        assert actual.shape == (8,)
+        worst = max(worst, _relative(actual, expected))
+    assert worst < 1e-8
+
+
+@pytest.mark.parametrize('phase', PHASE_SETS.values(), ids=PHASE_SETS.keys())
+def test_constrained_accelerations_agree_with_independent_derivation(model, dynamics, phase):
+    worst_qdd = worst_multipliers = 0.0
+    for raw in _states(13):
+        state, blocks = _consistent_state(model, raw, phase)
+        params = _sim_params(state.slope)
+        args = (state.q, state.qd, state.equilibrium, state.stiffness, state.damping)
+        expected = model.constrained_accelerations(
+            ModelValues.from_params(params), *args, blocks)
+        qdd, multipliers = dynamics.constrained_accelerations(
+            params, *args, _sim_blocks(dynamics, blocks))
+        worst_qdd = max(worst_qdd, _relative(qdd, expected[0]))
+        worst_multipliers = max(worst_multipliers, _relative(multipliers, expected[1]))
+    assert worst_qdd < 1e-8
+    assert worst_multipliers < 1e-8
