@@ -1,0 +1,1 @@
+"""Shared tooling for the walker: command line, bag recording and replay, analysis."""

@@ -1,0 +1,265 @@
+"""Crash-safe rosbag2 writing, checks on bag paths, and opening bags for reading."""
+
+from __future__ import annotations
+
+import os
+import struct
+import time
+from collections.abc import Callable, Iterable
+from pathlib import Path
+
+from rosbags.rosbag2 import StoragePlugin, Writer, WriterError
+from rosbags.typesys import Stores, get_typestore
+
+from cpg_walker.errors import (
+    BagExistsError,
+    BagNotFoundError,
+    BagPathError,
+    EmptyBagError,
+    ForeignBagError,
+)
+
+__all__ = [
+    'FLUSH_PERIOD_S',
+    'STORAGES',
+    'TOPIC_TYPES',
+    'BagRecorder',
+    'check_output_path',
+    'find_storage_file',
+    'is_complete',
+    'open_for_reading',
+    'stamp_from_cdr',
+]
+
+#: Topics of docs/topics.md (relative names) and their message types.
+TOPIC_TYPES: dict[str, str] = {
+    'clock': 'rosgraph_msgs/msg/Clock',
+    'joint_states': 'sensor_msgs/msg/JointState',
+    'odom': 'nav_msgs/msg/Odometry',
+    'foot_contacts': 'sensor_msgs/msg/JointState',
+    'left_foot/wrench': 'geometry_msgs/msg/WrenchStamped',
+    'right_foot/wrench': 'geometry_msgs/msg/WrenchStamped',
+    'gait_events': 'diagnostic_msgs/msg/DiagnosticArray',
+    'markers': 'visualization_msgs/msg/MarkerArray',
+    'joint_commands': 'sensor_msgs/msg/JointState',
+    'cpg/state': 'sensor_msgs/msg/JointState',
+    'cpg/drive': 'sensor_msgs/msg/JointState',
+    'gait/desired_speed': 'std_msgs/msg/Float64',
+    'gait/desired_step_frequency': 'std_msgs/msg/Float64',
+    'gait/step_metrics': 'sensor_msgs/msg/JointState',
+    'diagnostics': 'diagnostic_msgs/msg/DiagnosticArray',
+}
+
+#: Types whose first serialized field is a builtin_interfaces/Time (directly or in a Header).
+STAMP_FIRST_TYPES = frozenset({
+    'rosgraph_msgs/msg/Clock',
+    'sensor_msgs/msg/JointState',
+    'nav_msgs/msg/Odometry',
+    'geometry_msgs/msg/WrenchStamped',
+    'diagnostic_msgs/msg/DiagnosticArray',
+    'std_msgs/msg/Header',
+})
+
+STORAGES = {'mcap': StoragePlugin.MCAP, 'sqlite3': StoragePlugin.SQLITE3}
+
+#: Wall-clock period (s) between flushes of the bag to disk; at most this much is lost on a kill.
+FLUSH_PERIOD_S = 0.5
+
+_STAMP = struct.Struct('<iI')
+_MCAP_MAGIC = b'\x89MCAP0\r\n'
+
+
+def stamp_from_cdr(data: bytes | memoryview) -> int | None:
+    """Read the leading time stamp of a little-endian CDR message.
+
+    Args:
+        data: Serialized message of a type in STAMP_FIRST_TYPES, with its 4-byte
+            encapsulation header.
+
+    Returns:
+        The stamp in integer nanoseconds, or None when the bytes are too short or big-endian.
+    """
+    if len(data) < 12 or data[1] != 1:
+        return None
+    sec, nanosec = _STAMP.unpack_from(data, 4)
+    return sec * 1_000_000_000 + nanosec
+
+
+def check_output_path(path: Path | str) -> Path:
+    """Check that a new bag directory can be created at path, without creating it.
+
+    Args:
+        path: Bag directory to be created.
+
+    Returns:
+        The path as an absolute Path.
+
+    Raises:
+        BagExistsError: Something exists at path already.
+        BagPathError: The parent directory is missing, not a directory, or not writable.
+    """
+    path = Path(path).expanduser().absolute()
+    if path.exists() or path.is_symlink():
+        raise BagExistsError(f'output {str(path)!r} exists already; bags are never overwritten')
+    parent = path.parent
+    if not parent.is_dir():
+        raise BagPathError(
+            f'output {str(path)!r}: parent directory {str(parent)!r} does not exist')
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise BagPathError(
+            f'output {str(path)!r}: parent directory {str(parent)!r} is not writable')
+    return path
+
+
+class BagRecorder:
+    """A rosbag2 writer (version 9) that keeps everything older than FLUSH_PERIOD_S on disk.
+
+    rosbags' MCAP writer holds the current chunk (up to 1 MiB) in memory and writes the summary
+    only at close; a killed writer leaves a file with nothing in it. This class closes the chunk,
+    flushes and fsyncs at least every flush_period_s of wall time (sqlite3: commits), so a
+    killed recording loses at most that much; bags.recover rebuilds the rest of the bag.
+    """
+
+    def __init__(
+        self,
+        path: Path | str,
+        storage: str = 'mcap',
+        flush_period_s: float = FLUSH_PERIOD_S,
+        monotonic: Callable[[], float] = time.monotonic,
+    ) -> None:
+        """Create the bag directory and its storage file.
+
+        Args:
+            path: New bag directory.
+            storage: 'mcap' (default) or 'sqlite3'.
+            flush_period_s: Longest wall time (s) between flushes; > 0.
+            monotonic: Wall clock in seconds (injectable for tests).
+
+        Raises:
+            BagExistsError: path exists.
+            BagPathError: path cannot be created, or storage or flush_period_s is invalid.
+        """
+        if storage not in STORAGES:
+            raise BagPathError(f'storage {storage!r} is not one of {sorted(STORAGES)}')
+        if not flush_period_s > 0.0:
+            raise BagPathError(f'flush_period_s must be > 0 s, got {flush_period_s!r}')
+        self.path = check_output_path(path)
+        self.storage = storage
+        self._typestore = get_typestore(Stores.ROS2_JAZZY)
+        self._writer = Writer(self.path, version=9, storage_plugin=STORAGES[storage])
+        try:
+            self._writer.open()
+        except (WriterError, OSError) as err:
+            raise BagPathError(f'output {str(self.path)!r}: {err}') from err
+        self._connections: dict[str, object] = {}
+        self._flush_period_s = flush_period_s
+        self._monotonic = monotonic
+        self._last_flush = monotonic()
+        self.message_count = 0
+        self.flush()
+
+    @property
+    def topics(self) -> dict[str, str]:
+        """Topics added so far and their types."""
+        return {name: conn.msgtype for name, conn in self._connections.items()}
+
+    def add_topic(self, topic: str, msgtype: str, qos_profiles: Iterable = ()) -> None:
+        """Add a topic (fully qualified name) with a standard message type.
+
+        Raises:
+            BagPathError: The type is unknown to the ROS 2 Jazzy type store.
+        """
+        if topic in self._connections:
+            return
+        if msgtype not in self._typestore.types:
+            raise BagPathError(f'topic {topic!r}: message type {msgtype!r} is not a standard type')
+        self._connections[topic] = self._writer.add_connection(
+            topic, msgtype, typestore=self._typestore, offered_qos_profiles=list(qos_profiles))
+
+    def write(self, topic: str, stamp_ns: int, data: bytes | memoryview) -> None:
+        """Write serialized bytes unchanged, stamped stamp_ns (integer nanoseconds)."""
+        self._writer.write(self._connections[topic], int(stamp_ns), data)
+        self.message_count += 1
+        if self._monotonic() - self._last_flush >= self._flush_period_s:
+            self.flush()
+
+    def flush(self) -> None:
+        """Put every message written so far on disk (MCAP: close the chunk, flush, fsync)."""
+        storage = self._writer.storage
+        if storage is None:
+            return
+        if self.storage == 'mcap':
+            # rosbags keeps the pending chunk in memory; closing it early is the only way to
+            # get its messages into the file before close().
+            if storage.chunk.bio.tell():
+                storage.close_chunk()
+            storage.bio.flush()
+            os.fsync(storage.bio.fileno())
+        else:
+            storage.conn.commit()
+        self._last_flush = self._monotonic()
+
+    def close(self) -> None:
+        """Write the summary, footer and metadata.yaml."""
+        if self._writer.storage is not None:
+            self._writer.close()
+
+
+def find_storage_file(path: Path) -> Path | None:
+    """Return the single .mcap or .db3 file of a bag directory, or None."""
+    files = sorted([*path.glob('*.mcap'), *path.glob('*.db3')])
+    return files[0] if files else None
+
+
+def _mcap_has_footer(file: Path) -> bool:
+    size = file.stat().st_size
+    if size < 8 + 37:
+        return False
+    with file.open('rb') as bio:
+        bio.seek(-8, os.SEEK_END)
+        return bio.read(8) == _MCAP_MAGIC
+
+
+def is_complete(path: Path | str) -> bool:
+    """Whether a bag directory was closed properly (metadata.yaml and, for MCAP, a footer).
+
+    Raises:
+        BagNotFoundError: path does not exist.
+        ForeignBagError: path holds no .mcap or .db3 file.
+    """
+    path = Path(path)
+    if not path.exists():
+        raise BagNotFoundError(f'bag {str(path)!r} does not exist')
+    if not path.is_dir():
+        raise ForeignBagError(f'bag {str(path)!r} is not a rosbag2 bag directory')
+    file = find_storage_file(path)
+    if file is None:
+        raise ForeignBagError(
+            f'bag {str(path)!r} is not a rosbag2 bag: it has no .mcap or .db3 file')
+    if not (path / 'metadata.yaml').is_file():
+        return False
+    return file.suffix != '.mcap' or _mcap_has_footer(file)
+
+
+def open_for_reading(path: Path | str, workdir: Path, log: Callable[[str], None]) -> Path:
+    """Return a readable bag directory for path, recovering a truncated bag into workdir.
+
+    The original bag is never modified.
+
+    Raises:
+        BagNotFoundError, ForeignBagError: See is_complete.
+        RecoveryError: A truncated bag could not be rebuilt.
+        EmptyBagError: The bag (or what could be recovered of it) holds no messages.
+    """
+    from cpg_walker.bag_recovery import recover
+
+    path = Path(path)
+    if is_complete(path):
+        return path
+    log(f'bag {str(path)!r} was not closed properly; recovering it into a temporary copy')
+    result = recover(path, workdir / f'{path.name}_recovered')
+    if result.message_count == 0:
+        raise EmptyBagError(f'bag {str(path)!r} holds no messages (nothing could be recovered)')
+    log(f'recovered {result.message_count} messages up to t = {result.end_ns * 1e-9:.3f} s '
+        f'({result.dropped_bytes} trailing bytes dropped)')
+    return result.path
