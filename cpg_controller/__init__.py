@@ -1,0 +1,1 @@
+"""CPG controller: twelve unit oscillators driving joint equilibria and stiffnesses."""

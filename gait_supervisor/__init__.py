@@ -1,0 +1,1 @@
+"""Gait supervisor: step measurement, the neural signal controller and scenario playback."""
