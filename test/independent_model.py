@@ -149,7 +149,8 @@ def _energies(s, geometry):
         kinetic += mass * (velocity.dot(velocity)) / 2 + inertia * rate**2 / 2
         potential += mass * g * centre[1]
     phi = _joint_angles(s)
-    spring = sum(s.k[j] * (phi[j] - s.e[j])**2 / 2 for j in range(6))
+    # The stance knee is rigid: its spring stores nothing, whatever its command.
+    spring = sum(s.k[j] * (phi[j] - s.e[j])**2 / 2 for j in range(6) if JOINTS[j] != 'knee_1')
     return kinetic, potential, spring
 
 

@@ -190,6 +190,19 @@ def test_oracle_constraint_derivatives_match_finite_differences(model):
             assert _relative(bias, fd_bias) < 1e-7
 
 
+def test_oracle_stance_knee_command_changes_nothing(model):
+    values = ModelValues()
+    for state in _states(7)[:20]:
+        other = [arr.copy() for arr in (state.equilibrium, state.stiffness, state.damping)]
+        for arr, value in zip(other, (1.3, 250.0, 2.5)):
+            arr[1] = value
+        base = (state.equilibrium, state.stiffness, state.damping)
+        force = model.generalized_forces(values, state.q, state.qd, *base)
+        assert np.array_equal(model.generalized_forces(values, state.q, state.qd, *other), force)
+        spring = model.energies(values, state.q, state.qd, *base[:2])[2]
+        assert model.energies(values, state.q, state.qd, *other[:2])[2] == spring
+
+
 def test_oracle_rejects_bad_input(model):
     values = ModelValues()
     with pytest.raises(ValueError, match='8 finite'):
@@ -261,3 +274,31 @@ def test_constrained_accelerations_agree_with_independent_derivation(model, dyna
         worst_multipliers = max(worst_multipliers, _relative(multipliers, expected[1]))
     assert worst_qdd < 1e-8
     assert worst_multipliers < 1e-8
+
+
+@pytest.mark.parametrize('phase', PHASE_SETS.values(), ids=PHASE_SETS.keys())
+def test_constrained_accelerations_agree_off_the_manifold_without_stabilisation(
+        model, dynamics, phase):
+    worst = 0.0
+    for state in _states(14)[:25]:
+        params = _sim_params(state.slope)
+        blocks = [b if len(b) == 1 else b + (0.3,) for b in phase]
+        args = (state.q, state.qd, state.equilibrium, state.stiffness, state.damping)
+        expected, _ = model.constrained_accelerations(
+            ModelValues.from_params(params), *args, blocks)
+        qdd, _ = dynamics.constrained_accelerations(params, *args, _sim_blocks(dynamics, blocks))
+        worst = max(worst, _relative(qdd, expected))
+    assert worst < 1e-8
+
+
+def test_energies_agree_with_independent_derivation(model, dynamics):
+    for state in _states(15)[:25]:
+        params = _sim_params(state.slope)
+        sim = dynamics.Model(params)
+        kinetic, potential, spring = model.energies(
+            ModelValues.from_params(params), state.q, state.qd, state.equilibrium,
+            state.stiffness)
+        assert sim.kinetic_energy(state.q, state.qd) == pytest.approx(kinetic, rel=1e-12)
+        assert sim.potential_energy(state.q) == pytest.approx(potential, rel=1e-12)
+        assert sim.spring_energy(state.q, state.equilibrium, state.stiffness) == pytest.approx(
+            spring, rel=1e-12)
