@@ -1,0 +1,82 @@
+"""The gait supervisor without ROS: step measurement feeding the neural signal controller."""
+
+from dataclasses import dataclass
+
+from gait_supervisor.control_law import NeuralSignalController
+from gait_supervisor.steps import StepMeter
+
+
+@dataclass(frozen=True)
+class HeelStrikeUpdate:
+    """What the supervisor produced at one heel strike.
+
+    Attributes:
+        time: Sim time of the heel strike, s.
+        foot: The striking Foot.
+        step: StepMetrics of the step it ended, or None (see note).
+        note: 'step' or the reason there is no step (StrikeOutcome.note).
+        drive_during_step: The Drive in effect over that step, or None.
+        drive: The new Drive to send to the CPG.
+    """
+
+    time: float
+    foot: object
+    step: object
+    note: str
+    drive_during_step: object
+    drive: object
+
+
+class GaitSupervisor:
+    """Per heel strike: measure the step, update (u_e, u_s) towards the desired gait."""
+
+    def __init__(self, params):
+        """Build from validated SupervisorParams."""
+        self.params = params
+        self.meter = StepMeter(params)
+        self.controller = NeuralSignalController(params)
+        self.falls = 0
+        self.last_update = None
+
+    @property
+    def drive(self):
+        """The Drive currently in effect."""
+        return self.controller.drive
+
+    def add_hip_sample(self, time, hip_x):
+        """Hip forward position hip_x (m) at sim time (s); raises MeasurementError."""
+        self.meter.add_hip_sample(time, hip_x)
+
+    def add_contacts(self, time, left, right):
+        """Whether each foot touches the ground at sim time (s)."""
+        self.meter.add_contacts(time, left, right)
+
+    def add_heel_strike(self, time, foot):
+        """Queue a heel strike; True unless ignored as a duplicate or out of order."""
+        return self.meter.add_heel_strike(time, foot)
+
+    def fall(self):
+        """The walker fell: drop the step in progress and hold the drive."""
+        self.falls += 1
+        self.meter.fall()
+
+    def reset(self):
+        """The walker was reset: forget the measurements and return to the nominal drive."""
+        self.meter.reset()
+        return self.controller.reset()
+
+    def poll(self):
+        """Resolve waiting heel strikes and update the drive once for each.
+
+        Returns:
+            A list of HeelStrikeUpdate, oldest first.
+        """
+        updates = []
+        for outcome in self.meter.poll():
+            during = self.controller.drive if outcome.step is not None else None
+            drive = self.controller.update(outcome.step)
+            update = HeelStrikeUpdate(outcome.strike.time, outcome.strike.foot, outcome.step,
+                                      outcome.note, during, drive)
+            updates.append(update)
+            self.last_update = update
+        return updates
