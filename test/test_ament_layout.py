@@ -108,8 +108,8 @@ def shipped_files(directory, pattern):
             if path.is_file() and not path.name.startswith('.')}
 
 
-def package_xml_version():
-    return ElementTree.parse(REPO_ROOT / 'package.xml').getroot().findtext('version')
+def package_xml_version(source):
+    return ElementTree.parse(source / 'package.xml').getroot().findtext('version')
 
 
 def check_index(prefix, monkeypatch):
@@ -122,17 +122,22 @@ def check_index(prefix, monkeypatch):
     assert Path(get_packages_with_prefixes()[PACKAGE]) == prefix
 
 
-def check_share_files(prefix):
-    """package.xml and every config, scenario, launch and reference file are under share/."""
+def check_share_files(prefix, source):
+    """package.xml and every config, scenario, launch and reference file are under share/.
+
+    Args:
+        prefix: install prefix.
+        source: the copy of the source tree that was installed.
+    """
     share = prefix / 'share' / PACKAGE
-    assert (share / 'package.xml').read_bytes() == (REPO_ROOT / 'package.xml').read_bytes()
+    assert (share / 'package.xml').read_bytes() == (source / 'package.xml').read_bytes()
     for pattern in SHARE_GLOBS:
-        expected = shipped_files(REPO_ROOT, pattern)
+        expected = shipped_files(source, pattern)
         installed = shipped_files(share, pattern)
         assert installed == expected, pattern
         for name in expected:
-            source = REPO_ROOT / Path(pattern).parent / name
-            assert (share / Path(pattern).parent / name).read_bytes() == source.read_bytes()
+            relative = Path(pattern).parent / name
+            assert (share / relative).read_bytes() == (source / relative).read_bytes()
 
 
 def check_executables(prefix):
@@ -153,23 +158,27 @@ def check_executables(prefix):
     assert {point.name: point.value for point in entry_points} == CONSOLE_SCRIPTS
 
 
-def check_layout(prefix, monkeypatch):
+def check_layout(prefix, source, monkeypatch):
     check_index(prefix, monkeypatch)
-    check_share_files(prefix)
+    check_share_files(prefix, source)
     check_executables(prefix)
-    assert installed_distribution(prefix).version == package_xml_version()
+    assert installed_distribution(prefix).version == package_xml_version(source)
 
 
 @pytest.fixture(scope='module')
 def pip_prefix(tmp_path_factory):
-    """A real non-editable pip install of a copy of the source into a temporary prefix."""
+    """A real non-editable pip install of a copy of the source into a temporary prefix.
+
+    Returns:
+        (install prefix, the copy of the source that was installed).
+    """
     work = tmp_path_factory.mktemp('pip')
     source = copy_source(work / 'source')
     prefix = work / 'prefix'
     elapsed = run_timed([sys.executable, '-m', 'pip', 'install', '--quiet', '--no-deps',
                          '--prefix', prefix, source], cwd=work, env=build_environment(work))
     print(f'pip install --prefix took {elapsed:.1f} s')
-    return prefix
+    return prefix, source
 
 
 def test_package_xml_declares_an_ament_python_package():
@@ -239,18 +248,20 @@ def test_requirements_pin_the_versions_installed_here():
 
 
 def test_pip_install_gives_the_ament_layout(pip_prefix, monkeypatch):
-    check_layout(pip_prefix, monkeypatch)
+    prefix, source = pip_prefix
+    check_layout(prefix, source, monkeypatch)
 
 
 def test_pip_install_puts_no_console_script_in_the_shim_directory(pip_prefix):
-    assert not (pip_prefix / 'lib' / PACKAGE / 'cpg-walker').exists()
-    assert sorted(os.listdir(pip_prefix / 'bin')) == sorted(CONSOLE_SCRIPTS)
+    prefix, _ = pip_prefix
+    assert not (prefix / 'lib' / PACKAGE / 'cpg-walker').exists()
+    assert sorted(os.listdir(prefix / 'bin')) == sorted(CONSOLE_SCRIPTS)
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize('symlink_install', [False, True], ids=['copy', 'symlink'])
 def test_colcon_build_gives_the_ament_layout(symlink_install, tmp_path, monkeypatch):
-    copy_source(tmp_path / 'src' / PACKAGE)
+    source = copy_source(tmp_path / 'src' / PACKAGE)
     argv = [VENV_BIN / 'colcon', 'build', '--base-paths', 'src',
             '--event-handlers', 'console_direct-', 'summary-']
     if symlink_install:
@@ -258,6 +269,6 @@ def test_colcon_build_gives_the_ament_layout(symlink_install, tmp_path, monkeypa
     elapsed = run_timed(argv, cwd=tmp_path, env=build_environment(tmp_path))
     print(f'colcon build (symlink_install={symlink_install}) took {elapsed:.1f} s')
     prefix = tmp_path / 'install' / PACKAGE
-    check_layout(prefix, monkeypatch)
+    check_layout(prefix, source, monkeypatch)
     if symlink_install:
         assert (prefix / 'share' / PACKAGE / 'package.xml').is_symlink()
