@@ -1,0 +1,1 @@
+"""Pure analysis of walker bags: steps, gait-cycle curves, human comparison, figures."""

@@ -1,0 +1,206 @@
+"""Read the topics a walking analysis needs from a rosbag2 bag into named arrays."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from rosbags.highlevel import AnyReader
+
+from cpg_walker.analysis.cdr import decode_batch, joint_state_layout, odometry_layout
+from cpg_walker.analysis.kinematics import FOOT_POINT_NAMES, JOINT_NAMES
+from cpg_walker.errors import AnalysisError, BagReadError, EmptyBagError, MissingTopicError
+
+__all__ = ['GaitEvent', 'RunData', 'load_run', 'resolve_topic']
+
+REQUIRED = {'joint_states': 'sensor_msgs/msg/JointState', 'odom': 'nav_msgs/msg/Odometry',
+            'gait_events': 'diagnostic_msgs/msg/DiagnosticArray'}
+OPTIONAL = {'foot_contacts': 'sensor_msgs/msg/JointState',
+            'gait/desired_speed': 'std_msgs/msg/Float64',
+            'gait/desired_step_frequency': 'std_msgs/msg/Float64'}
+
+
+@dataclass(frozen=True)
+class GaitEvent:
+    """One status of gait_events: time (s, sim), kind ('heel_strike', ...), foot."""
+
+    time_s: float
+    kind: str
+    foot: str
+
+
+@dataclass
+class RunData:
+    """The signals of one run, each with its own sim-time axis (s).
+
+    Attributes:
+        bag: Bag path as given.
+        joint_t, joints: joint_states stamps and positions (n, 6), rad, JOINT_NAMES order.
+        odom_t, hip_xy, pitch, hip_vx: hip position (n, 2) m, body pitch rad, hip speed m/s.
+        contact_t, contacts: foot_contacts stamps and (n, 4) bool, FOOT_POINT_NAMES order;
+            None when the bag has no foot_contacts.
+        events: gait_events statuses in time order.
+        desired_speed, desired_frequency: (t s, value) arrays of the user's set points
+            (stamped with the bag time); empty arrays when absent.
+    """
+
+    bag: str
+    joint_t: np.ndarray
+    joints: np.ndarray
+    odom_t: np.ndarray
+    hip_xy: np.ndarray
+    pitch: np.ndarray
+    hip_vx: np.ndarray
+    contact_t: np.ndarray | None
+    contacts: np.ndarray | None
+    events: list[GaitEvent]
+    desired_speed: tuple[np.ndarray, np.ndarray]
+    desired_frequency: tuple[np.ndarray, np.ndarray]
+
+
+def resolve_topic(topics: list[str], name: str, namespace: str | None = None) -> str | None:
+    """Find the bag topic for a relative name ('/name' or '<ns>/name').
+
+    Raises:
+        AnalysisError: Several namespaces hold the topic and none was chosen.
+    """
+    if namespace is not None:
+        wanted = f'{namespace.rstrip("/")}/{name}'
+        return wanted if wanted in topics else None
+    found = sorted(t for t in topics if t == f'/{name}' or t.endswith(f'/{name}'))
+    if f'/{name}' in found or len(found) <= 1:
+        return f'/{name}' if f'/{name}' in found else (found[0] if found else None)
+    raise AnalysisError(f'topic {name!r} is in several namespaces {found}; choose one')
+
+
+def _ordered(layout_names: tuple[str, ...], wanted: tuple[str, ...], topic: str) -> list[int]:
+    missing = [n for n in wanted if n not in layout_names]
+    if missing:
+        raise MissingTopicError(f'topic {topic!r} lacks the names {missing}')
+    return [layout_names.index(n) for n in wanted]
+
+
+def _joint_arrays(raws: list[bytes], wanted: tuple[str, ...], topic: str):
+    try:
+        layouts, indices, fields = decode_batch(raws, joint_state_layout)
+    except ValueError as err:
+        raise BagReadError(f'topic {topic!r}: malformed sensor_msgs/JointState: {err}') from err
+    stamps = np.empty(len(raws), dtype=np.int64)
+    values = np.empty((len(raws), len(wanted)))
+    for layout, index, field in zip(layouts, indices, fields, strict=True):
+        stamps[index] = field['stamp']
+        values[index] = field['position'][:, _ordered(layout.names, wanted, topic)]
+    order = np.argsort(stamps, kind='stable')
+    return stamps[order] * 1e-9, values[order]
+
+
+def _odom_arrays(raws: list[bytes], topic: str):
+    try:
+        _, indices, fields = decode_batch(raws, odometry_layout)
+    except ValueError as err:
+        raise BagReadError(f'topic {topic!r}: malformed nav_msgs/Odometry: {err}') from err
+    stamps = np.empty(len(raws), dtype=np.int64)
+    pose, twist = np.empty((len(raws), 7)), np.empty((len(raws), 6))
+    for index, field in zip(indices, fields, strict=True):
+        stamps[index], pose[index], twist[index] = field['stamp'], field['pose'], field['twist']
+    order = np.argsort(stamps, kind='stable')
+    pose, twist = pose[order], twist[order]
+    # planar body pitch about z from the quaternion (x = y = 0)
+    pitch = 2.0 * np.arctan2(pose[:, 5], pose[:, 6])
+    return stamps[order] * 1e-9, pose[:, :2], pitch, twist[:, 0]
+
+
+def _read_raw(reader, conns: dict[str, object], log: Callable[[str], None]) -> dict:
+    raws: dict[str, list] = {name: [] for name in conns}
+    stamps: dict[str, list] = {name: [] for name in conns}
+    by_id = {conn.id: name for name, conn in conns.items()}
+    total = sum(conn.msgcount for conn in conns.values())
+    started = last = time.monotonic()
+    for done, (conn, stamp, raw) in enumerate(reader.messages(connections=conns.values()), 1):
+        name = by_id[conn.id]
+        raws[name].append(raw)
+        stamps[name].append(stamp)
+        if done % 65536 == 0 and time.monotonic() - last > 1.0:
+            last = time.monotonic()
+            log(f'read {done}/{total} messages ({100.0 * done / max(total, 1):.0f} %, '
+                f'{last - started:.1f} s)')
+    return {'raw': raws, 'stamp': stamps}
+
+
+def _check_finite(topic: str, t: np.ndarray, values: np.ndarray) -> None:
+    bad = ~np.isfinite(values.reshape(len(t), -1)).all(axis=1)
+    if bad.any():
+        raise BagReadError(f'topic {topic!r}: {int(bad.sum())} messages hold NaN or infinite '
+                           f'values, the first at t = {t[np.argmax(bad)]:.6f} s')
+
+
+def _events(reader, conn, raws) -> list[GaitEvent]:
+    events = []
+    for raw in raws:
+        msg = reader.deserialize(raw, conn.msgtype)
+        stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+        events.extend(GaitEvent(stamp, s.name, s.hardware_id) for s in msg.status)
+    return sorted(events, key=lambda e: e.time_s)
+
+
+def _scalars(reader, conn, raws, stamps) -> tuple[np.ndarray, np.ndarray]:
+    if conn is None:
+        return np.empty(0), np.empty(0)
+    values = [reader.deserialize(raw, conn.msgtype).data for raw in raws]
+    return np.asarray(stamps, dtype=np.int64) * 1e-9, np.asarray(values, dtype=float)
+
+
+def load_run(
+    bag: Path | str, namespace: str | None = None, log: Callable[[str], None] = lambda _: None,
+) -> RunData:
+    """Read joint_states, odom, gait_events (and foot_contacts, set points when present).
+
+    Args:
+        bag: A complete bag directory (see bags.open_for_reading).
+        namespace: Namespace of the walker's topics when the bag holds several.
+        log: Progress sink (one line per call).
+
+    Raises:
+        EmptyBagError, MissingTopicError, BagReadError: As their names say.
+    """
+    with AnyReader([Path(bag)]) as reader:
+        if reader.message_count == 0:
+            raise EmptyBagError(f'bag {str(bag)!r} holds no messages')
+        by_topic = {c.topic: c for c in reader.connections}
+        conns, missing = {}, []
+        for name, msgtype in {**REQUIRED, **OPTIONAL}.items():
+            topic = resolve_topic(list(by_topic), name, namespace)
+            if topic is not None and by_topic[topic].msgtype != msgtype:
+                raise BagReadError(f'topic {topic!r} has type {by_topic[topic].msgtype!r}, '
+                                   f'expected {msgtype!r}')
+            if topic is not None and by_topic[topic].msgcount > 0:
+                conns[name] = by_topic[topic]
+            elif name in REQUIRED:
+                missing.append(name)
+        if missing:
+            raise MissingTopicError(
+                f'bag {str(bag)!r} lacks the topics {missing} (or they hold no messages)')
+        data = _read_raw(reader, conns, log)
+        raw = data['raw']
+        joint_t, joints = _joint_arrays(raw['joint_states'], JOINT_NAMES, 'joint_states')
+        odom_t, hip_xy, pitch, hip_vx = _odom_arrays(raw['odom'], 'odom')
+        _check_finite('joint_states', joint_t, joints)
+        _check_finite('odom', odom_t, np.column_stack([hip_xy, pitch]))
+        contact_t = contacts = None
+        if 'foot_contacts' in conns:
+            contact_t, values = _joint_arrays(raw['foot_contacts'], FOOT_POINT_NAMES,
+                                              'foot_contacts')
+            contacts = values > 0.5
+        return RunData(
+            bag=str(bag), joint_t=joint_t, joints=joints, odom_t=odom_t, hip_xy=hip_xy,
+            pitch=pitch, hip_vx=hip_vx, contact_t=contact_t, contacts=contacts,
+            events=_events(reader, conns['gait_events'], raw['gait_events']),
+            desired_speed=_scalars(reader, conns.get('gait/desired_speed'),
+                                   raw.get('gait/desired_speed', []),
+                                   data['stamp'].get('gait/desired_speed', [])),
+            desired_frequency=_scalars(reader, conns.get('gait/desired_step_frequency'),
+                                       raw.get('gait/desired_step_frequency', []),
+                                       data['stamp'].get('gait/desired_step_frequency', [])))
