@@ -77,7 +77,8 @@ def _report_text(bag: str, summary: dict, last_n: int, n_steps: int, curves,
               f'## Joint angles over the gait cycle ({curves.n_strides} strides)', '',
               '![joint curves](joint_curves.png)', '', '![stick diagram](sticks.png)', '',
               '## Comparison with human walking', '',
-              f'Human reference: {human.source.rstrip(".")}. Human speed {human.speed_m_s:.2f} m/s, '
+              f'Human reference: {human.source.rstrip(".")}. '
+              f'Human speed {human.speed_m_s:.2f} m/s, '
               f'V/sqrt(g l) = {froude_h:.3f} with an assumed human leg length of '
               f'{HUMAN_LEG_LENGTH_M:.2f} m (0.53 × 1.70 m stature; the dataset gives none). '
               f'This run: {speed:.3f} m/s, V/sqrt(g l) = {froude:.3f} with l = '

@@ -1,0 +1,125 @@
+"""bag_recorder: records the walker's topics, bytes unchanged, into a crash-safe rosbag2 bag."""
+
+from __future__ import annotations
+
+import importlib
+import time
+
+import rclpy
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.clock import Clock, ClockType
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rosbags.rosbag2 import WriterError
+
+from cpg_walker.bags import (
+    FLUSH_PERIOD_S,
+    STAMP_FIRST_TYPES,
+    TOPIC_TYPES,
+    BagRecorder,
+    stamp_from_cdr,
+)
+from cpg_walker.errors import CpgWalkerError
+
+__all__ = ['BagRecorderNode', 'main', 'message_class']
+
+
+def message_class(msgtype: str):
+    """The rclpy message class of 'pkg/msg/Name'."""
+    package, _, name = msgtype.split('/')
+    return getattr(importlib.import_module(f'{package}.msg'), name)
+
+
+class BagRecorderNode(Node):
+    """Subscribes raw to each configured topic and writes what arrives into one bag.
+
+    Bag time stamps are sim time: the message's own stamp (header.stamp, or clock.clock) for
+    the stamped types of docs/topics.md, else the node's sim clock at reception.
+    """
+
+    def __init__(self) -> None:
+        super().__init__('bag_recorder',
+                         parameter_overrides=[Parameter('use_sim_time', value=True)])
+        self.declare_parameter('topics', list(TOPIC_TYPES), ParameterDescriptor(
+            description='relative topic names to record (types from docs/topics.md, others '
+                        'discovered on the graph)'))
+        self.declare_parameter('output', '', ParameterDescriptor(
+            description="new bag directory (default 'bag_<date>_<time>'); never overwritten"))
+        self.declare_parameter('storage', 'mcap', ParameterDescriptor(
+            description="'mcap' or 'sqlite3'"))
+        self.declare_parameter('queue_depth', 2000, ParameterDescriptor(
+            description='reliable KEEP_LAST depth per subscription (messages)'))
+        output = self.get_parameter('output').value or time.strftime('bag_%Y%m%d_%H%M%S')
+        self.recorder = BagRecorder(output, self.get_parameter('storage').value)
+        self._qos = QoSProfile(reliability=ReliabilityPolicy.RELIABLE,
+                               history=HistoryPolicy.KEEP_LAST,
+                               depth=int(self.get_parameter('queue_depth').value),
+                               durability=DurabilityPolicy.VOLATILE)
+        self._pending: dict[str, str] = {}
+        for name in self.get_parameter('topics').value:
+            topic = self.resolve_topic_name(name)
+            if name in TOPIC_TYPES:
+                self._subscribe(topic, TOPIC_TYPES[name])
+            else:
+                self._pending[topic] = name
+        wall = Clock(clock_type=ClockType.STEADY_TIME)
+        self.create_timer(FLUSH_PERIOD_S / 2.0, self._tick, clock=wall)
+        self.get_logger().info(f'recording {len(self.recorder.topics)} topics into '
+                               f'{self.recorder.path} ({self.recorder.storage})')
+
+    def _subscribe(self, topic: str, msgtype: str) -> None:
+        self.recorder.add_topic(topic, msgtype)
+        stamped = msgtype in STAMP_FIRST_TYPES
+
+        def on_message(data: bytes) -> None:
+            stamp = stamp_from_cdr(data) if stamped else None
+            if stamp is None:
+                stamp = max(self.get_clock().now().nanoseconds, 0)
+            try:
+                self.recorder.write(topic, stamp, data)
+            except (OSError, WriterError) as err:
+                self.get_logger().error(f'{topic}: cannot write to the bag: {err}',
+                                        throttle_duration_sec=5.0)
+
+        self.create_subscription(message_class(msgtype), topic, on_message, self._qos, raw=True)
+
+    def _tick(self) -> None:
+        if self._pending:
+            for topic, types in self.get_topic_names_and_types():
+                if topic in self._pending and types:
+                    del self._pending[topic]
+                    self._subscribe(topic, types[0])
+                    self.get_logger().info(f'recording {topic} ({types[0]})')
+        self.recorder.flush()
+
+    def destroy_node(self) -> None:
+        """Close the bag (summary, footer, metadata.yaml), then the node."""
+        self.recorder.close()
+        self.get_logger().info(f'wrote {self.recorder.message_count} messages to '
+                               f'{self.recorder.path}')
+        super().destroy_node()
+
+
+def main(args=None) -> int:
+    """Run bag_recorder until SIGINT or SIGTERM."""
+    rclpy.init(args=args)
+    try:
+        node = BagRecorderNode()
+    except CpgWalkerError as err:
+        rclpy.logging.get_logger('bag_recorder').fatal(str(err))
+        rclpy.try_shutdown()
+        return 1
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())

@@ -1,0 +1,129 @@
+"""bag_replay: publishes a bag's messages, bytes unchanged, in sim-time order with clock."""
+
+from __future__ import annotations
+
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+from builtin_interfaces.msg import Time
+import rclpy
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.serialization import serialize_message
+from rosbags.highlevel import AnyReader
+from rosgraph_msgs.msg import Clock
+
+from cpg_walker.bag_recorder_node import message_class
+from cpg_walker.bags import open_for_reading
+from cpg_walker.errors import BagError, CpgWalkerError
+
+__all__ = ['BagReplayNode', 'main']
+
+
+class BagReplayNode(Node):
+    """Replays one bag at a chosen rate; publishes clock from the bag (or from its stamps)."""
+
+    def __init__(self) -> None:
+        super().__init__('bag_replay')
+        self.declare_parameter('bag', '', ParameterDescriptor(description='bag directory'))
+        self.declare_parameter('rate', 1.0, ParameterDescriptor(
+            description='playback speed relative to sim time; <= 0 plays as fast as possible'))
+        self.declare_parameter('start_delay', 1.0, ParameterDescriptor(
+            description='wall time (s) to wait before playing, so subscribers connect'))
+        self.declare_parameter('queue_depth', 2000, ParameterDescriptor(
+            description='reliable KEEP_LAST depth per publisher (messages)'))
+        bag = self.get_parameter('bag').value
+        if not bag:
+            raise BagError("parameter 'bag' is empty: give the bag directory")
+        self._rate = float(self.get_parameter('rate').value)
+        self._delay = max(float(self.get_parameter('start_delay').value), 0.0)
+        self._workdir = tempfile.TemporaryDirectory()
+        path = open_for_reading(bag, Path(self._workdir.name), self.get_logger().info)
+        self._reader = AnyReader([path])
+        self._reader.open()
+        qos = QoSProfile(reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST,
+                         depth=int(self.get_parameter('queue_depth').value),
+                         durability=DurabilityPolicy.VOLATILE)
+        self._publishers = {}
+        for conn in self._reader.connections:
+            try:
+                cls = message_class(conn.msgtype)
+            except (ImportError, AttributeError, ValueError):
+                self.get_logger().warning(f'skipping {conn.topic}: no class for {conn.msgtype}')
+                continue
+            self._publishers[conn.id] = self.create_publisher(cls, conn.topic.lstrip('/'), qos)
+        self._has_clock = any(c.topic.rstrip('/').endswith('clock') and
+                              c.msgtype == 'rosgraph_msgs/msg/Clock'
+                              for c in self._reader.connections)
+        self._clock_pub = None if self._has_clock else self.create_publisher(Clock, 'clock', qos)
+        self.published = 0
+        self.done = threading.Event()
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._play, daemon=True)
+        self._thread.start()
+
+    def _publish_clock(self, stamp_ns: int) -> None:
+        time_msg = Time(sec=stamp_ns // 1_000_000_000, nanosec=stamp_ns % 1_000_000_000)
+        self._clock_pub.publish(serialize_message(Clock(clock=time_msg)))
+
+    def _play(self) -> None:
+        time.sleep(self._delay)
+        start_wall, start_bag, last_clock = time.monotonic(), None, None
+        try:
+            conns = [c for c in self._reader.connections if c.id in self._publishers]
+            for conn, stamp, raw in self._reader.messages(connections=conns):
+                if self._stop.is_set():
+                    return
+                start_bag = stamp if start_bag is None else start_bag
+                if self._rate > 0.0:
+                    delay = start_wall + (stamp - start_bag) * 1e-9 / self._rate - time.monotonic()
+                    if delay > 0.0:
+                        time.sleep(delay)
+                if self._clock_pub is not None and stamp != last_clock:
+                    self._publish_clock(stamp)
+                    last_clock = stamp
+                self._publishers[conn.id].publish(bytes(raw))
+                self.published += 1
+        finally:
+            self.done.set()
+
+    def destroy_node(self) -> None:
+        """Stop playing, close the bag, then the node."""
+        self._stop.set()
+        self._thread.join(timeout=2.0)
+        self._reader.close()
+        self._workdir.cleanup()
+        super().destroy_node()
+
+
+def main(args=None) -> int:
+    """Replay the bag once, then exit (or stop early on SIGINT or SIGTERM)."""
+    rclpy.init(args=args)
+    try:
+        node = BagReplayNode()
+    except CpgWalkerError as err:
+        rclpy.logging.get_logger('bag_replay').fatal(str(err))
+        rclpy.try_shutdown()
+        return 1
+    try:
+        while rclpy.ok() and not node.done.is_set():
+            rclpy.spin_once(node, timeout_sec=0.1)
+        # give reliable subscribers time to take the last messages before the node goes
+        linger_end = time.monotonic() + 1.0
+        while rclpy.ok() and time.monotonic() < linger_end:
+            rclpy.spin_once(node, timeout_sec=0.1)
+        node.get_logger().info(f'published {node.published} messages')
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())
