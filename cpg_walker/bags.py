@@ -102,6 +102,8 @@ def check_output_path(path: Path | str) -> Path:
     if path.exists() or path.is_symlink():
         raise BagExistsError(f'output {str(path)!r} exists already; bags are never overwritten')
     parent = path.parent
+    if parent.exists() and not parent.is_dir():
+        raise BagPathError(f'output {str(path)!r}: {str(parent)!r} is not a directory')
     if not parent.is_dir():
         raise BagPathError(
             f'output {str(path)!r}: parent directory {str(parent)!r} does not exist')
