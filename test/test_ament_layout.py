@@ -272,3 +272,17 @@ def test_colcon_build_gives_the_ament_layout(symlink_install, tmp_path, monkeypa
     check_layout(prefix, source, monkeypatch)
     if symlink_install:
         assert (prefix / 'share' / PACKAGE / 'package.xml').is_symlink()
+
+
+def test_pip_install_works_when_no_data_file_glob_matches(tmp_path, monkeypatch):
+    source = copy_source(tmp_path / 'source')
+    for pattern in SHARE_GLOBS:
+        for path in source.glob(pattern):
+            if path.is_file():
+                path.unlink()
+    prefix = tmp_path / 'prefix'
+    run_timed([sys.executable, '-m', 'pip', 'install', '--quiet', '--no-deps', '--prefix',
+               prefix, source], cwd=tmp_path, env=build_environment(tmp_path))
+    check_layout(prefix, source, monkeypatch)
+    assert not (prefix / 'share' / PACKAGE / 'launch').exists()
+    assert not (prefix / 'share' / PACKAGE / 'config').exists()
