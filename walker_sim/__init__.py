@@ -1,0 +1,1 @@
+"""Seven-link passivity-based walker: dynamics, contacts, impacts and the simulator node."""

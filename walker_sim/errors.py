@@ -1,0 +1,21 @@
+"""Typed errors of the walker simulator core."""
+
+
+class WalkerError(Exception):
+    """Base class of every error raised by the walker_sim core."""
+
+
+class ParameterError(WalkerError, ValueError):
+    """A parameter is missing, of the wrong type or outside its allowed range."""
+
+
+class CommandError(WalkerError, ValueError):
+    """A joint command has the wrong shape, is not finite or is out of range."""
+
+
+class StateError(WalkerError, ValueError):
+    """A state is malformed (wrong length, not finite) or violates its constraints."""
+
+
+class SimulationEnded(WalkerError):
+    """The walker has fallen (or the run was stopped); reset before stepping again."""

@@ -1,0 +1,221 @@
+"""The event table of DESIGN.md section 3: what each guard crossing does to the walker."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from walker_sim import contacts as ct
+from walker_sim import kernels as kn
+from walker_sim.dynamics import Foot
+
+_SETTLE_ROUNDS = 12
+
+
+def handle(w, gi: int) -> None:
+    """Apply the event of guard `gi` to walker `w`, then settle the new phase."""
+    if gi == kn.G_KNEE_STRIKE:
+        knee_strike(w)
+    elif gi == kn.G_KNEE_UNLOCK:
+        w.mode = dataclasses.replace(w.mode, knee_locked=False)
+        w._emit('knee_unlock', 2)
+    elif gi == kn.G_HIP_LOW:
+        w._fall(f'hip height {w.q[kn.YH]:.3f} m below {w.sim.fall_hip_height} m')
+    elif gi == kn.G_TILT:
+        w._fall(f'upper body tilt {w.q[kn.THB]:.3f} rad beyond {w.sim.fall_body_tilt} rad')
+    else:
+        foot, which = 1 + (gi - 2) // 4, (gi - 2) % 4
+        state = w.mode.foot(foot)
+        if which in (0, 1) and state == Foot.AIR:
+            touchdown(w, foot, 'heel' if which == 0 else 'toe')
+        elif which in (0, 1):
+            foot_strike(w, foot)
+        else:
+            _unload(w, foot, 'heel' if which == 2 else 'toe')
+    if not w.fallen:
+        settle(w)
+
+
+def _apply_impact(w, mode, making, what: str, leg: int) -> bool:
+    """Impact into mode; report dropped contacts; a pulling new contact is a fall."""
+    res = ct.impact_into(w.model, w.q, w.qd, mode, making)
+    if not res.admissible:
+        w._fall(f'{what} not admissible: the new contact would pull')
+        return False
+    w.qd, w.mode = res.qd, res.mode
+    for name in res.dropped:
+        _report_drop(w, name, 'at impact')
+    _project(w)
+    return True
+
+
+def _report_drop(w, name: str, when: str) -> None:
+    if name == 'knee':
+        w._emit('knee_unlock', 2, when)
+        return
+    foot = int(name[-1])
+    state = w.mode.foot(foot)
+    kind = {Foot.TOE: 'heel_off', Foot.HEEL: 'rock_back'}.get(state, 'lift_off')
+    if state == Foot.AIR and name.startswith('toe'):
+        kind = 'toe_off'
+    w._emit(kind, foot, when)
+    _after_unload(w, foot, state)
+
+
+def _project(w) -> None:
+    m, anchors = w.mode.arrays()
+    w.q, w.qd = kn.project(w.model.P, w.model.arms, w.q, w.qd, m, anchors)
+
+
+def _ground_s(w, pt: int) -> float:
+    return w.model.along_ground(w.model.points(w.q)[pt])
+
+
+def knee_strike(w) -> None:
+    """Swing knee reaches full extension while extending: lock it (impact)."""
+    mode = dataclasses.replace(w.mode, knee_locked=True)
+    if _apply_impact(w, mode, ('knee',), 'knee strike', 2):
+        w._emit('knee_strike', 2)
+
+
+def touchdown(w, foot: int, point: str) -> None:
+    """An airborne foot's heel or toe reaches the ground."""
+    if foot == 2 and w.mode.foot1 != Foot.AIR and w.swing_started:
+        if point == 'toe' or w.q[kn.TH2] <= w.q[kn.TH1]:
+            w._emit('scuff', 2, f'{point} touched the ground before the leg was ahead')
+            w._fall('scuff')
+            return
+        heel_strike(w)
+        return
+    state = Foot.HEEL if point == 'heel' else Foot.TOE
+    pt = (kn.PT_HEEL1 if point == 'heel' else kn.PT_TOE1) + 2 * (foot - 1)
+    anchors = list(w.mode.anchors)
+    anchors[2 * (foot - 1) + (0 if point == 'heel' else 1)] = _ground_s(w, pt)
+    mode = ct.with_foot(w.mode, foot, state, anchors)
+    making = (f'{point}{foot}',)
+    other = 3 - foot
+    if mode.foot(other) == Foot.AIR and _falling_onto(w, other, 'heel'):
+        anchors[2 * (other - 1)] = _ground_s(w, kn.PT_HEEL1 + 2 * (other - 1))
+        mode = ct.with_foot(mode, other, Foot.HEEL, anchors)
+        making += (f'heel{other}',)
+    if _apply_impact(w, mode, making, 'touchdown', foot):
+        for name in making:
+            w._emit('touchdown', int(name[-1]), name[:-1])
+
+
+def _falling_onto(w, foot: int, point: str) -> bool:
+    """Whether a point of an airborne foot is at the ground (within the guard) moving down."""
+    idx = (0 if point == 'heel' else 1) + 2 * (foot - 1)
+    height = w.model.heights(w.q)[idx]
+    pt = (kn.PT_HEEL1 if point == 'heel' else kn.PT_TOE1) + 2 * (foot - 1)
+    v = w.model.point_velocities(w.q, w.qd)[pt]
+    g = w.params.slope
+    return height <= 2.0 * w.sim.position_guard_offset and v[0] * np.sin(g) + v[1] * np.cos(
+        g) < 0.0
+
+
+def heel_strike(w) -> None:
+    """Swing heel lands ahead: relabel the legs, release the trailing knee, impact."""
+    knee = w.q[kn.TH2] - w.q[kn.TH2S]
+    if not w.mode.knee_locked:
+        if knee > w.sim.bent_knee_landing:
+            w._emit('bent_knee_landing', 2, f'knee flexion {knee:.4f} rad at heel strike')
+            w._fall('bent-knee landing')
+            return
+        knee_strike(w)
+        if w.fallen:
+            return
+    v_heel = w.model.point_velocities(w.q, w.qd)[kn.PT_HEEL2]
+    heel_s = _ground_s(w, kn.PT_HEEL2)
+    q, qd, mode = ct.relabel(w.q, w.qd, w.mode)
+    w.q, w.qd = q, qd
+    w.stance = 'right' if w.stance == 'left' else 'left'
+    w.step_index += 1
+    w.events_in_step = 0
+    w.swing_started = False
+    anchors = list(mode.anchors)
+    anchors[0] = heel_s
+    mode = ct.with_foot(mode, 1, Foot.HEEL, anchors)
+    release = w.sim.knee_release == 'heel_strike'
+    if release:
+        mode = dataclasses.replace(mode, knee_locked=False)
+    w._emit('heel_strike', 1, heel_s, float(v_heel[0]), float(v_heel[1]))
+    if release:
+        w._emit('knee_release', 2, 'at heel strike')
+    _apply_impact(w, mode, ('heel1',), 'heel strike (heel moving forward?)', 1)
+
+
+def foot_strike(w, foot: int) -> None:
+    """A foot on its heel (or toe) comes down flat: impact."""
+    state = w.mode.foot(foot)
+    anchors = list(w.mode.anchors)
+    if state in (Foot.TOE, Foot.TOE_SLIDE):
+        anchors[2 * (foot - 1)] = _ground_s(w, kn.PT_HEEL1 + 2 * (foot - 1))
+        making = (f'heel{foot}',)
+    else:
+        if state == Foot.HEEL_SLIDE:
+            anchors[2 * (foot - 1)] = _ground_s(w, kn.PT_HEEL1 + 2 * (foot - 1))
+        making = (f'toe{foot}',)
+    mode = ct.with_foot(w.mode, foot, Foot.FLAT, anchors)
+    if _apply_impact(w, mode, making, 'foot strike', foot):
+        w._emit('foot_strike', foot)
+
+
+def _unload(w, foot: int, point: str) -> None:
+    """A unilateral contact force of a foot reached zero: heel off, rock back or lift off."""
+    _drop(w, f'{point}{foot}', 'force reached zero')
+
+
+def _drop(w, name: str, when: str) -> None:
+    """Remove a pulling contact.  A point that would then accelerate into the ground keeps
+    its normal contact and slides (its tangential force had no normal force to stand on)."""
+    foot, point = int(name[-1]), name[:-1]
+    old = w.mode.foot(foot)
+    new = ct.drop_unilateral(w.model, w.q, w.mode, name)
+    if new.foot(foot) == Foot.AIR and old in (Foot.HEEL, Foot.TOE):
+        eq, k, c = w._leg_arrays(w._cmd, new)
+        if ct.normal_acceleration(w.model, w.q, w.qd, eq, k, c, new, foot, point) < 0.0:
+            slide = Foot.HEEL_SLIDE if point == 'heel' else Foot.TOE_SLIDE
+            w.mode = ct.with_foot(w.mode, foot, slide)
+            w._emit('slip', foot, point, when)
+            return
+    w.mode = new
+    _report_drop(w, name, when)
+
+
+def _after_unload(w, foot: int, new_state: Foot) -> None:
+    """Knee release, swing start and flight checks after a foot lost (part of) its contact."""
+    if foot == 2:
+        if w.mode.knee_locked and w.sim.knee_release == 'heel_off' and new_state in (
+                Foot.TOE, Foot.AIR):
+            w.mode = dataclasses.replace(w.mode, knee_locked=False)
+            w._emit('knee_release', 2, 'at heel off' if new_state == Foot.TOE else 'at toe off')
+    if new_state == Foot.AIR and w.mode.foot1 == Foot.AIR and w.mode.foot2 == Foot.AIR:
+        w._fall('both feet left the ground')
+    elif foot == 1 and new_state == Foot.AIR:
+        w._fall('the stance foot left the ground')
+
+
+def settle(w) -> None:
+    """After an event: strike an extending free knee, drop contacts whose force pulls."""
+    for _ in range(_SETTLE_ROUNDS):
+        if w.fallen:
+            return
+        knee = w.q[kn.TH2] - w.q[kn.TH2S]
+        knee_rate = w.qd[kn.TH2] - w.qd[kn.TH2S]
+        if not w.mode.knee_locked and knee <= w.sim.position_guard_offset and knee_rate < 0:
+            knee_strike(w)
+            continue
+        pulling = [(v, n) for n, v in ct.unilateral_values(w.mode, w.forces())
+                   if v < -w.sim.force_guard_offset]
+        if not pulling:
+            return
+        _, worst = min(pulling)
+        if worst == 'knee':
+            w.mode = dataclasses.replace(w.mode, knee_locked=False)
+            _report_drop(w, worst, 'force would pull')
+        else:
+            _drop(w, worst, 'force would pull')
+        _project(w)
+    w._fall('contact state did not settle')

@@ -1,0 +1,425 @@
+"""Compiled kernels: kinematics, equations of motion (paper eqs. 4-9), impacts (eq. 13), RK4.
+
+Notation maps to the paper: ``q = (x_h, y_h, th1, th2, thb, th2s, th1f, th2f)`` (eq. 1), ``J``
+the Jacobian of each stick's CoM and angle (eq. 2), ``M_q = J' M J`` (eq. 6),
+``F_q = J' (F - M Jdot qdot)`` (eq. 7), ``Phi`` the constraint Jacobian and the KKT system of
+eq. 9.  Kinematics is written in closed form for planar sticks: a point is the hip plus a sum of
+lever arms ``a_j u(th_j)`` with ``u`` a unit vector of one angle, so ``dp/dth_j = a_j u'(th_j)``
+and, because ``u'' = -u``, the convective acceleration is ``-sum_j a_j thdot_j^2 u(th_j)``.
+
+Everything here is a pure function of arrays; ``walker_sim.dynamics`` wraps it with named types.
+"""
+
+import numpy as np
+from numba import njit
+
+# Indices into the parameter array built by WalkerParams.as_array().
+P_MB, P_LB, P_CB, P_MT, P_LT, P_MS, P_LS, P_MF, P_DH, P_DT, P_G, P_SLOPE = range(12)
+P_ML, P_CL, P_IL = 12, 13, 14
+
+# Indices into q.
+XH, YH, TH1, TH2, THB, TH2S, TH1F, TH2F = range(8)
+NQ = 8
+
+# Kinds of angle: legs and shanks from the downward vertical, the body from the upward
+# vertical, feet from the horizontal.
+_DOWN, _UP, _HORIZ = 0, 1, 2
+ANGLE_KIND = np.array([_DOWN, _DOWN, _UP, _DOWN, _HORIZ, _HORIZ], dtype=np.int64)
+
+# Points: six CoMs, then heel/toe of each foot, swing knee and both ankles.
+PT_LEG, PT_THIGH, PT_BODY, PT_SHANK, PT_FOOT1, PT_FOOT2 = range(6)
+PT_HEEL1, PT_TOE1, PT_HEEL2, PT_TOE2, PT_KNEE2, PT_ANKLE1, PT_ANKLE2 = range(6, 13)
+NPT = 13
+
+# Foot contact states.  HEEL_SLIDE / TOE_SLIDE hold only the point's normal distance: the
+# contact a no-slip point passes through when its normal force reaches zero while the
+# tangential force does not (Coulomb friction mu N is then ~0), instead of chattering.
+AIR, HEEL, TOE, FLAT, HEEL_SLIDE, TOE_SLIDE = 0, 1, 2, 3, 4, 5
+
+# Named force slots: knee stop, then per foot heel tangential/normal, toe tangential/normal.
+NF_KNEE = 0
+NF_SIZE = 9
+
+# Guards: each fires when its value crosses from >= 0 to < 0.
+G_KNEE_STRIKE, G_KNEE_UNLOCK = 0, 1
+G_HIP_LOW, G_TILT = 10, 11
+NG = 12
+INACTIVE = 1e300
+
+
+@njit(cache=True)
+def lever_arms(P):
+    """Lever arm of every point on each of the six angles th1..th2f (rows = points)."""
+    a = np.zeros((NPT, 6))
+    L = P[P_LT] + P[P_LS]
+    mid = 0.5 * (P[P_DT] - P[P_DH])
+    a[PT_LEG, 0] = P[P_CL]
+    a[PT_THIGH, 1] = 0.5 * P[P_LT]
+    a[PT_BODY, 2] = P[P_CB]
+    a[PT_SHANK, 1] = P[P_LT]
+    a[PT_SHANK, 3] = 0.5 * P[P_LS]
+    for pt, foot_arm in ((PT_FOOT1, mid), (PT_HEEL1, -P[P_DH]), (PT_TOE1, P[P_DT])):
+        a[pt, 0] = L
+        a[pt, 4] = foot_arm
+    for pt, foot_arm in ((PT_FOOT2, mid), (PT_HEEL2, -P[P_DH]), (PT_TOE2, P[P_DT])):
+        a[pt, 1] = P[P_LT]
+        a[pt, 3] = P[P_LS]
+        a[pt, 5] = foot_arm
+    a[PT_KNEE2, 1] = P[P_LT]
+    a[PT_ANKLE1, 0] = L
+    a[PT_ANKLE2, 1] = P[P_LT]
+    a[PT_ANKLE2, 3] = P[P_LS]
+    return a
+
+
+@njit(cache=True)
+def kinematics(a, q, qd):
+    """Positions (NPT, 2), Jacobian columns of the angles (NPT, 2, 6), convective terms."""
+    u = np.empty((6, 2))
+    du = np.empty((6, 2))
+    for j in range(6):
+        s, c = np.sin(q[2 + j]), np.cos(q[2 + j])
+        kind = ANGLE_KIND[j]
+        if kind == _DOWN:
+            u[j, 0], u[j, 1], du[j, 0], du[j, 1] = s, -c, c, s
+        elif kind == _UP:
+            u[j, 0], u[j, 1], du[j, 0], du[j, 1] = -s, c, -c, -s
+        else:
+            u[j, 0], u[j, 1], du[j, 0], du[j, 1] = c, s, -s, c
+    pos = np.empty((NPT, 2))
+    jac = np.empty((NPT, 2, 6))
+    conv = np.empty((NPT, 2))
+    for p in range(NPT):
+        px, py, cx, cy = q[XH], q[YH], 0.0, 0.0
+        for j in range(6):
+            arm = a[p, j]
+            px += arm * u[j, 0]
+            py += arm * u[j, 1]
+            jac[p, 0, j] = arm * du[j, 0]
+            jac[p, 1, j] = arm * du[j, 1]
+            w2 = arm * qd[2 + j] * qd[2 + j]
+            cx -= w2 * u[j, 0]
+            cy -= w2 * u[j, 1]
+        pos[p, 0], pos[p, 1] = px, py
+        conv[p, 0], conv[p, 1] = cx, cy
+    return pos, jac, conv
+
+
+@njit(cache=True)
+def body_masses(P):
+    """Masses and CoM inertias of leg, thigh, body, shank, foot 1, foot 2."""
+    m = np.array([P[P_ML], P[P_MT], P[P_MB], P[P_MS], P[P_MF], P[P_MF]])
+    lf = P[P_DH] + P[P_DT]
+    inertia = np.array([P[P_IL], P[P_MT] * P[P_LT] ** 2 / 12.0, P[P_MB] * P[P_LB] ** 2 / 12.0,
+                        P[P_MS] * P[P_LS] ** 2 / 12.0, P[P_MF] * lf * lf / 12.0,
+                        P[P_MF] * lf * lf / 12.0])
+    return m, inertia
+
+
+@njit(cache=True)
+def joint_angles(q, qd):
+    """Clinical joint angles and rates: hip1, knee1 (always 0), ankle1, hip2, knee2, ankle2."""
+    phi = np.array([q[TH1] - q[THB], 0.0, q[TH1F] - q[TH1],
+                    q[TH2] - q[THB], q[TH2] - q[TH2S], q[TH2F] - q[TH2S]])
+    phid = np.array([qd[TH1] - qd[THB], 0.0, qd[TH1F] - qd[TH1],
+                     qd[TH2] - qd[THB], qd[TH2] - qd[TH2S], qd[TH2F] - qd[TH2S]])
+    return phi, phid
+
+
+@njit(cache=True)
+def joint_torques(q, qd, eq, k, c):
+    """Spring-damper torques tau = k (eq - phi) - c phidot; the rigid stance knee gives 0."""
+    phi, phid = joint_angles(q, qd)
+    tau = k * (eq - phi) - c * phid
+    tau[1] = 0.0
+    return tau
+
+
+@njit(cache=True)
+def mass_and_forces(P, a, q, qd, eq, k, c):
+    """M_q (eq. 6) and F_q (eq. 7) of the unconstrained 8-coordinate system."""
+    pos, jac, conv = kinematics(a, q, qd)
+    m, inertia = body_masses(P)
+    M = np.zeros((NQ, NQ))
+    F = np.zeros(NQ)
+    g = P[P_G]
+    for b in range(6):
+        # Full 2x8 Jacobian of the CoM: hip translation plus angle columns.
+        Jb = np.zeros((2, NQ))
+        Jb[0, XH] = 1.0
+        Jb[1, YH] = 1.0
+        for j in range(6):
+            Jb[0, 2 + j] = jac[b, 0, j]
+            Jb[1, 2 + j] = jac[b, 1, j]
+        fx = -m[b] * conv[b, 0]
+        fy = -m[b] * (g + conv[b, 1])
+        for r in range(NQ):
+            F[r] += Jb[0, r] * fx + Jb[1, r] * fy
+            for s in range(NQ):
+                M[r, s] += m[b] * (Jb[0, r] * Jb[0, s] + Jb[1, r] * Jb[1, s])
+        M[2 + b, 2 + b] += inertia[b]
+    tau = joint_torques(q, qd, eq, k, c)
+    # Generalized joint forces (dphi/dq)' tau for the linear joint angles.
+    F[TH1] += tau[0] - tau[2]
+    F[THB] -= tau[0] + tau[3]
+    F[TH1F] += tau[2]
+    F[TH2] += tau[3] + tau[4]
+    F[TH2S] += -tau[4] - tau[5]
+    F[TH2F] += tau[5]
+    return M, F, pos, jac, conv
+
+
+@njit(cache=True)
+def count_rows(mode):
+    """Number of constraint rows of a mode (knee_locked, foot1 state, foot2 state)."""
+    n = 1 + (1 if mode[0] else 0)
+    for f in (mode[1], mode[2]):
+        if f == HEEL or f == TOE:
+            n += 2
+        elif f == FLAT:
+            n += 3
+        elif f == HEEL_SLIDE or f == TOE_SLIDE:
+            n += 1
+    return n
+
+
+@njit(cache=True)
+def _point_row(Phi, rhs, xi, row, jac, conv, pos, pt, d0, d1, anchor):
+    """One constraint row d . p(q) - anchor = 0 for point pt along direction (d0, d1)."""
+    Phi[row, XH] = d0
+    Phi[row, YH] = d1
+    for j in range(6):
+        Phi[row, 2 + j] = d0 * jac[pt, 0, j] + d1 * jac[pt, 1, j]
+    rhs[row] = -(d0 * conv[pt, 0] + d1 * conv[pt, 1])
+    xi[row] = d0 * pos[pt, 0] + d1 * pos[pt, 1] - anchor
+
+
+@njit(cache=True)
+def constraints(P, mode, anchors, pos, jac, conv):
+    """Phi, -Phidot qdot, contact residuals xi and the named-force slot of each row.
+
+    The BODY and KNEE residuals need q and are filled by `residual`.
+
+    anchors = (heel1, toe1, heel2, toe2) positions along the ground, m.
+    """
+    n = count_rows(mode)
+    Phi = np.zeros((n, NQ))
+    rhs = np.zeros(n)
+    xi = np.zeros(n)
+    slot = np.full(n, -1, dtype=np.int64)
+    Phi[0, TH1] = -0.5
+    Phi[0, TH2] = -0.5
+    Phi[0, THB] = 1.0
+    row = 1
+    if mode[0]:
+        Phi[row, TH2] = 1.0
+        Phi[row, TH2S] = -1.0
+        slot[row] = NF_KNEE
+        row += 1
+    sg, cg = np.sin(P[P_SLOPE]), np.cos(P[P_SLOPE])
+    for foot in range(2):
+        state = mode[1 + foot]
+        heel, toe = PT_HEEL1 + 2 * foot, PT_TOE1 + 2 * foot
+        base = 1 + 4 * foot
+        if state == HEEL or state == FLAT:
+            _point_row(Phi, rhs, xi, row, jac, conv, pos, heel, cg, -sg, anchors[2 * foot])
+            slot[row] = base
+            row += 1
+        if state == HEEL or state == FLAT or state == HEEL_SLIDE:
+            _point_row(Phi, rhs, xi, row, jac, conv, pos, heel, sg, cg, 0.0)
+            slot[row] = base + 1
+            row += 1
+        if state == TOE:
+            _point_row(Phi, rhs, xi, row, jac, conv, pos, toe, cg, -sg, anchors[2 * foot + 1])
+            slot[row] = base + 2
+            row += 1
+        if state == TOE or state == FLAT or state == TOE_SLIDE:
+            _point_row(Phi, rhs, xi, row, jac, conv, pos, toe, sg, cg, 0.0)
+            slot[row] = base + 3
+            row += 1
+    return Phi, rhs, xi, slot
+
+
+@njit(cache=True)
+def accelerations(P, a, q, qd, eq, k, c, mode, anchors):
+    """Solve the KKT system of eq. 9: returns qdd (8) and the named forces (NF_SIZE)."""
+    M, F, pos, jac, conv = mass_and_forces(P, a, q, qd, eq, k, c)
+    Phi, crhs, _, slot = constraints(P, mode, anchors, pos, jac, conv)
+    n = Phi.shape[0]
+    A = np.zeros((NQ + n, NQ + n))
+    b = np.zeros(NQ + n)
+    A[:NQ, :NQ] = M
+    A[:NQ, NQ:] = -Phi.T
+    A[NQ:, :NQ] = Phi
+    b[:NQ] = F
+    b[NQ:] = crhs
+    sol = np.linalg.solve(A, b)
+    nf = np.zeros(NF_SIZE)
+    for r in range(n):
+        if slot[r] >= 0:
+            nf[slot[r]] = sol[NQ + r]
+    return sol[:NQ], nf, sol[NQ:]
+
+
+@njit(cache=True)
+def impact(P, a, q, qd, mode, anchors):
+    """Fully inelastic impact (eq. 13) into the constraint set of `mode`.
+
+    Returns the post-impact velocity, the named impulses and the raw impulses.  With the
+    current set this is also the mass-weighted projection of qdot onto Phi qdot = 0.
+    """
+    zeros6 = np.zeros(6)
+    M, _, pos, jac, conv = mass_and_forces(P, a, q, qd, zeros6, zeros6, zeros6)
+    Phi, _, _, slot = constraints(P, mode, anchors, pos, jac, conv)
+    n = Phi.shape[0]
+    A = np.zeros((NQ + n, NQ + n))
+    b = np.zeros(NQ + n)
+    A[:NQ, :NQ] = M
+    A[:NQ, NQ:] = -Phi.T
+    A[NQ:, :NQ] = Phi
+    b[:NQ] = M @ qd
+    sol = np.linalg.solve(A, b)
+    nf = np.zeros(NF_SIZE)
+    for r in range(n):
+        if slot[r] >= 0:
+            nf[slot[r]] = sol[NQ + r]
+    return sol[:NQ], nf
+
+
+@njit(cache=True)
+def residual(P, a, q, mode, anchors):
+    """Constraint residual xi(q) and Phi(q) of a mode."""
+    zeros = np.zeros(NQ)
+    pos, jac, conv = kinematics(a, q, zeros)
+    Phi, _, xi, _ = constraints(P, mode, anchors, pos, jac, conv)
+    xi[0] = q[THB] - 0.5 * (q[TH1] + q[TH2])
+    if mode[0]:
+        xi[1] = q[TH2] - q[TH2S]
+    return xi, Phi
+
+
+@njit(cache=True)
+def project(P, a, q, qd, mode, anchors):
+    """Drift control: Gauss-Newton onto xi(q) = 0, then qdot onto Phi qdot = 0."""
+    q = q.copy()
+    for _ in range(3):
+        xi, Phi = residual(P, a, q, mode, anchors)
+        if np.max(np.abs(xi)) < 1e-13:
+            break
+        q -= Phi.T @ np.linalg.solve(Phi @ Phi.T, xi)
+    qd_new, _ = impact(P, a, q, qd, mode, anchors)
+    return q, qd_new
+
+
+@njit(cache=True)
+def guards(P, q, pos, nf, mode, offsets):
+    """Guard values; an event happens where one crosses from >= 0 to < 0.
+
+    offsets = (position offset m, force offset N, fall hip height m, fall tilt rad).
+    """
+    g = np.full(NG, INACTIVE)
+    sg, cg = np.sin(P[P_SLOPE]), np.cos(P[P_SLOPE])
+    if mode[0]:
+        g[G_KNEE_UNLOCK] = nf[NF_KNEE] + offsets[1]
+    else:
+        g[G_KNEE_STRIKE] = q[TH2] - q[TH2S] + offsets[0]
+    for foot in range(2):
+        state = mode[1 + foot]
+        heel, toe = PT_HEEL1 + 2 * foot, PT_TOE1 + 2 * foot
+        base = 2 + 4 * foot
+        if state == AIR or state == TOE or state == TOE_SLIDE:
+            g[base] = sg * pos[heel, 0] + cg * pos[heel, 1] + offsets[0]
+        if state == AIR or state == HEEL or state == HEEL_SLIDE:
+            g[base + 1] = sg * pos[toe, 0] + cg * pos[toe, 1] + offsets[0]
+        if state == HEEL or state == FLAT or state == HEEL_SLIDE:
+            g[base + 2] = nf[1 + 4 * foot + 1] + offsets[1]
+        if state == TOE or state == FLAT or state == TOE_SLIDE:
+            g[base + 3] = nf[1 + 4 * foot + 3] + offsets[1]
+    g[G_HIP_LOW] = sg * q[XH] + cg * q[YH] - offsets[2]
+    g[G_TILT] = offsets[3] - abs(q[THB])
+    return g
+
+
+@njit(cache=True)
+def rk4_step(P, a, q, qd, h, eq, k, c, mode, anchors):
+    """One classical RK4 step of size h followed by projection onto the constraints."""
+    a1, _, _ = accelerations(P, a, q, qd, eq, k, c, mode, anchors)
+    q2, v2 = q + 0.5 * h * qd, qd + 0.5 * h * a1
+    a2, _, _ = accelerations(P, a, q2, v2, eq, k, c, mode, anchors)
+    q3, v3 = q + 0.5 * h * v2, qd + 0.5 * h * a2
+    a3, _, _ = accelerations(P, a, q3, v3, eq, k, c, mode, anchors)
+    q4, v4 = q + h * v3, qd + h * a3
+    a4, _, _ = accelerations(P, a, q4, v4, eq, k, c, mode, anchors)
+    qn = q + h / 6.0 * (qd + 2.0 * v2 + 2.0 * v3 + v4)
+    vn = qd + h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
+    return project(P, a, qn, vn, mode, anchors)
+
+
+@njit(cache=True)
+def guards_at(P, a, q, qd, eq, k, c, mode, anchors, offsets):
+    """Guard values, named forces and the lowest heel/toe height at a state."""
+    _, nf, _ = accelerations(P, a, q, qd, eq, k, c, mode, anchors)
+    pos, _, _ = kinematics(a, q, qd)
+    sg, cg = np.sin(P[P_SLOPE]), np.cos(P[P_SLOPE])
+    low = INACTIVE
+    for pt in (PT_HEEL1, PT_TOE1, PT_HEEL2, PT_TOE2):
+        low = min(low, sg * pos[pt, 0] + cg * pos[pt, 1])
+    return guards(P, q, pos, nf, mode, offsets), nf, low
+
+
+@njit(cache=True)
+def _locate(P, a, q0, qd0, h, eq, k, c, mode, anchors, offsets, gi, g0, g1, tol):
+    """Illinois root finding of guard gi on tau in (0, h]; returns the tau just past it."""
+    lo, hi, glo, ghi = 0.0, h, g0, g1
+    side = 0
+    for it in range(100):
+        if hi - lo <= tol:
+            break
+        tau = hi - ghi * (hi - lo) / (ghi - glo)
+        if not lo < tau < hi or it >= 40:
+            tau = 0.5 * (lo + hi)
+        qt, vt = rk4_step(P, a, q0, qd0, tau, eq, k, c, mode, anchors)
+        gt = guards_at(P, a, qt, vt, eq, k, c, mode, anchors, offsets)[0][gi]
+        if gt < 0.0:
+            hi, ghi = tau, gt
+            if side == -1:
+                glo *= 0.5
+            side = -1
+        else:
+            lo, glo = tau, gt
+            if side == 1:
+                ghi *= 0.5
+            side = 1
+    return hi
+
+
+@njit(cache=True)
+def advance(P, a, q, qd, nsteps, h, eq, k, c, mode, anchors, offsets, tol):
+    """Integrate up to nsteps RK4 steps of size h, stopping at the first guard crossing.
+
+    Returns (q, qd, time advanced, index of the guard that fired or -1, lowest heel/toe
+    height seen at any accepted step).
+    """
+    g0, _, low = guards_at(P, a, q, qd, eq, k, c, mode, anchors, offsets)
+    for gi in range(NG):
+        if g0[gi] < 0.0:
+            return q, qd, 0.0, gi, low
+    elapsed = 0.0
+    for _ in range(nsteps):
+        q1, qd1 = rk4_step(P, a, q, qd, h, eq, k, c, mode, anchors)
+        g1, _, low1 = guards_at(P, a, q1, qd1, eq, k, c, mode, anchors, offsets)
+        first, t_first = -1, h
+        for gi in range(NG):
+            if g1[gi] < 0.0:
+                tau = _locate(P, a, q, qd, h, eq, k, c, mode, anchors, offsets, gi,
+                              g0[gi], g1[gi], tol)
+                if tau < t_first or first < 0:
+                    first, t_first = gi, tau
+        if first >= 0:
+            qe, qde = rk4_step(P, a, q, qd, t_first, eq, k, c, mode, anchors)
+            _, _, lowe = guards_at(P, a, qe, qde, eq, k, c, mode, anchors, offsets)
+            return qe, qde, elapsed + t_first, first, min(low, lowe)
+        q, qd, g0 = q1, qd1, g1
+        low = min(low, low1)
+        elapsed += h
+    return q, qd, elapsed, -1, low

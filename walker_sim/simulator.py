@@ -1,0 +1,174 @@
+"""The walker simulator: advance one control period with held commands, events included."""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Optional
+
+import numpy as np
+
+from walker_sim import contacts as ct
+from walker_sim import kernels as kn
+from walker_sim.dynamics import Foot, Mode, Model
+from walker_sim.errors import CommandError, SimulationEnded, StateError
+from walker_sim.params import SimParams, WalkerParams
+
+SIDES = ('left', 'right')
+JOINT_NAMES = ('left_hip', 'left_knee', 'left_ankle', 'right_hip', 'right_knee', 'right_ankle')
+
+
+@dataclasses.dataclass(frozen=True)
+class JointCommands:
+    """Spring equilibrium (rad, clinical) and stiffness (N m/rad), order JOINT_NAMES."""
+
+    equilibrium: np.ndarray
+    stiffness: np.ndarray
+
+    @classmethod
+    def checked(cls, equilibrium, stiffness, sim: SimParams) -> 'JointCommands':
+        """Validate shape and finiteness, then clamp to the configured ranges."""
+        eq = np.asarray(equilibrium, dtype=np.float64)
+        k = np.asarray(stiffness, dtype=np.float64)
+        for name, arr in (('equilibrium', eq), ('stiffness', k)):
+            if arr.shape != (6,):
+                raise CommandError(f'{name} needs 6 values ({", ".join(JOINT_NAMES)}), '
+                                   f'got shape {arr.shape}')
+            if not np.all(np.isfinite(arr)):
+                raise CommandError(f'{name} has non-finite values: {arr.tolist()}')
+        if np.any(k < 0.0):
+            raise CommandError(f'stiffness must be >= 0 N m/rad, got {k.tolist()}')
+        return cls(np.clip(eq, -sim.max_equilibrium, sim.max_equilibrium),
+                   np.minimum(k, sim.max_stiffness))
+
+
+@dataclasses.dataclass(frozen=True)
+class Event:
+    """Something that happened at an exact sim time (s) to one side's leg or foot."""
+
+    time: float
+    kind: str
+    side: str
+    data: tuple = ()
+
+
+@dataclasses.dataclass(frozen=True)
+class WalkerState:
+    """Full simulator state; leg 1 is the stance leg, on side `stance_side`."""
+
+    t: float
+    q: np.ndarray
+    qd: np.ndarray
+    mode: Mode
+    stance_side: str = 'left'
+    step_index: int = 0
+    swing_started: bool = False
+
+
+@dataclasses.dataclass(frozen=True)
+class StepResult:
+    """State after one control period, the forces there and the events inside it."""
+
+    state: WalkerState
+    forces: np.ndarray  # named contact forces (kernels.NF_*) at the end of the period
+    events: tuple[Event, ...]
+    fallen: bool
+
+
+class Walker:
+    """Seven-link walker with unilateral contacts, stepped as a controller in the loop."""
+
+    def __init__(self, params: WalkerParams, sim: SimParams, state: WalkerState) -> None:
+        self.params, self.sim = params, sim
+        self.model = Model(params)
+        self.fallen: Optional[str] = None
+        self.min_clearance = np.inf
+        self.events_in_step = 0
+        self._pending: list[Event] = []
+        self._set_state(state)
+        self._cmd = JointCommands(np.zeros(6), np.zeros(6))
+        self._offsets = np.array([sim.position_guard_offset, sim.force_guard_offset,
+                                  sim.fall_hip_height, sim.fall_body_tilt])
+
+    def _set_state(self, state: WalkerState) -> None:
+        for name, arr in (('q', state.q), ('qd', state.qd)):
+            a = np.asarray(arr, float)
+            if a.shape != (8,) or not np.all(np.isfinite(a)):
+                raise StateError(f'{name} must be 8 finite numbers, got {arr!r}')
+        self.t = float(state.t)
+        q, qd = np.array(state.q, float), np.array(state.qd, float)
+        m, anchors = state.mode.arrays()
+        self.q, self.qd = kn.project(self.model.P, self.model.arms, q, qd, m, anchors)
+        self.mode, self.stance = state.mode, state.stance_side
+        self.step_index, self.swing_started = state.step_index, state.swing_started
+
+    @property
+    def state(self) -> WalkerState:
+        """The current state (a snapshot)."""
+        return WalkerState(self.t, self.q.copy(), self.qd.copy(), self.mode, self.stance,
+                           self.step_index, self.swing_started)
+
+    def _leg_arrays(self, cmd: JointCommands, mode: Optional[Mode] = None):
+        """Commands and damping in leg labels (hip1, knee1, ankle1, hip2, knee2, ankle2)."""
+        s = self.sim
+        mode = mode or self.mode
+        first = 0 if self.stance == 'left' else 3
+        idx = [first, first + 1, first + 2, 3 - first, 4 - first, 5 - first]
+        damp = np.array([s.damping_hip, s.damping_knee, 0.0, s.damping_hip, s.damping_knee,
+                         0.0])
+        for leg, slot in ((1, 2), (2, 5)):
+            on = mode.foot(leg) in (Foot.HEEL, Foot.TOE, Foot.FLAT)  # sliding counts as air
+            damp[slot] = s.damping_ankle_contact if on else s.damping_ankle_air
+        return cmd.equilibrium[idx], cmd.stiffness[idx], damp
+
+    def forces(self) -> np.ndarray:
+        """Named contact forces (kernels.NF_*) at the current state, N or N m."""
+        eq, k, c = self._leg_arrays(self._cmd)
+        return self.model.accelerations(self.q, self.qd, eq, k, c, self.mode)[1]
+
+    def step(self, commands: JointCommands) -> StepResult:
+        """Advance one control period holding `commands` (zero-order hold)."""
+        if self.fallen:
+            raise SimulationEnded(f'the walker has fallen ({self.fallen}); reset first')
+        self._cmd = commands
+        self._pending = []
+        t_end = self.t + self.sim.control_period
+        while not self.fallen:
+            rem = t_end - self.t
+            if rem <= 1e-12:
+                break
+            n = max(1, int(np.ceil(rem / self.sim.dt - 1e-9)))
+            eq, k, c = self._leg_arrays(commands)
+            m, anchors = self.mode.arrays()
+            q, qd, dt, gi, low = kn.advance(self.model.P, self.model.arms, self.q, self.qd,
+                                            n, rem / n, eq, k, c, m, anchors, self._offsets,
+                                            self.sim.event_time_tol)
+            self.q, self.qd = q, qd
+            self.t = t_end if gi < 0 else self.t + dt
+            self.min_clearance = min(self.min_clearance, low)
+            if low < -self.sim.penetration_limit:
+                self._fall(f'ground penetration {low:.3g} m')
+            elif gi >= 0:
+                self._handle(gi)
+            else:
+                break
+        if not self.fallen and not self.swing_started and self.mode.foot2 == Foot.AIR:
+            heights = self.model.heights(self.q)
+            self.swing_started = bool(min(heights[2], heights[3]) > self.sim.swing_clearance)
+        return StepResult(self.state, self.forces(), tuple(self._pending),
+                          self.fallen is not None)
+
+    def _emit(self, kind: str, leg: int, *data) -> None:
+        side = self.stance if leg == 1 else SIDES[1 - SIDES.index(self.stance)]
+        self._pending.append(Event(self.t, kind, side, tuple(data)))
+        self.events_in_step += 1
+        if self.events_in_step > self.sim.max_events_per_step and not self.fallen:
+            self._fall(f'more than {self.sim.max_events_per_step} events in one step')
+
+    def _fall(self, reason: str) -> None:
+        self.fallen = reason
+        self._emit('fall', 1, reason)
+
+    def _handle(self, gi: int) -> None:
+        """Apply the event of guard gi (see kernels.G_*)."""
+        from walker_sim import events  # local: events builds on this module's types
+        events.handle(self, gi)
