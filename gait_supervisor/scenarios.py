@@ -105,13 +105,14 @@ def _waypoint(index, entry):
     return Waypoint(time, speed, frequency)
 
 
-def resolve_scenario_path(scenario, share_directory=None):
+def resolve_scenario_path(scenario, share_directories=()):
     """Turn a path or a scenario name into a file path.
 
     Args:
         scenario: A path to a YAML file, or a name (with or without '.yaml') of a file in
-            ``<share_directory>/config/scenarios``.
-        share_directory: The package's installed share directory, or None.
+            ``<share directory>/config/scenarios``.
+        share_directories: Directories laid out like the package's share directory, tried
+            in order.
 
     Returns:
         The Path of an existing file.
@@ -121,9 +122,10 @@ def resolve_scenario_path(scenario, share_directory=None):
     """
     given = Path(scenario).expanduser()
     candidates = [given]
-    if share_directory is not None and given.parent == Path('.'):
-        folder = Path(share_directory) / 'config' / 'scenarios'
-        candidates += [folder / given.name, folder / f'{given.name}.yaml']
+    if given.parent == Path('.'):
+        for share in share_directories:
+            folder = Path(share) / 'config' / 'scenarios'
+            candidates += [folder / given.name, folder / f'{given.name}.yaml']
     for candidate in candidates:
         if candidate.is_file():
             return candidate

@@ -2,8 +2,14 @@
 
 from dataclasses import dataclass
 
+import math
+
 from gait_supervisor.control_law import NeuralSignalController
+from gait_supervisor.errors import TargetError
 from gait_supervisor.steps import StepMeter
+
+DISCARD_REASONS = ('duplicate', 'out_of_order', 'missing_event', 'implausible_period',
+                   'implausible_length', 'no_hip_data', 'dropped')
 
 
 @dataclass(frozen=True)
@@ -36,12 +42,52 @@ class GaitSupervisor:
         self.meter = StepMeter(params)
         self.controller = NeuralSignalController(params)
         self.falls = 0
+        self.rejected_targets = 0
         self.last_update = None
 
     @property
     def drive(self):
         """The Drive currently in effect."""
         return self.controller.drive
+
+    def set_desired_speed(self, speed):
+        """Request a speed (m/s); returns a TargetUpdate, raises TargetError (counted)."""
+        return self._count_rejection(self.controller.set_desired_speed, speed)
+
+    def set_desired_step_frequency(self, frequency):
+        """Request a step frequency (Hz); returns a TargetUpdate, raises TargetError."""
+        return self._count_rejection(self.controller.set_desired_step_frequency, frequency)
+
+    def _count_rejection(self, setter, value):
+        try:
+            return setter(value)
+        except TargetError:
+            self.rejected_targets += 1
+            raise
+
+    def health(self):
+        """Problems (list of text, empty when healthy) and key values for diagnostics."""
+        controller, drive = self.controller, self.controller.drive
+        problems = [text for flag, text in (
+            (controller.clipped, 'target clipped to the reachable region'),
+            (drive.saturated_e or drive.saturated_s, 'drive saturated'),
+            (self.falls > 0, f'{self.falls} fall(s)'),
+            (self.rejected_targets > 0, f'{self.rejected_targets} target(s) rejected'))
+            if flag]
+        step = self.last_update.step if self.last_update is not None else None
+        values = {
+            'desired_speed': controller.target.speed,
+            'desired_step_frequency': controller.target.step_frequency,
+            'requested_speed': controller.requested.speed,
+            'requested_step_frequency': controller.requested.step_frequency,
+            'u_e': drive.u_e, 'u_s': drive.u_s,
+            'steps': self.meter.counts['step'], 'falls': self.falls,
+            'rejected_targets': self.rejected_targets,
+            'last_speed': step.speed if step else math.nan,
+            'last_step_frequency': step.step_frequency if step else math.nan,
+        }
+        values.update({f'discarded_{key}': self.meter.counts[key] for key in DISCARD_REASONS})
+        return problems, values
 
     def add_hip_sample(self, time, hip_x):
         """Hip forward position hip_x (m) at sim time (s); raises MeasurementError."""

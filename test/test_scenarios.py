@@ -71,12 +71,13 @@ def test_scenario_names_resolve_in_the_share_directory(tmp_path):
     folder = tmp_path / 'share' / 'config' / 'scenarios'
     folder.mkdir(parents=True)
     (folder / 'walk.yaml').write_text('x')
-    assert resolve_scenario_path('walk', tmp_path / 'share') == folder / 'walk.yaml'
-    assert resolve_scenario_path('walk.yaml', tmp_path / 'share') == folder / 'walk.yaml'
+    shares = [tmp_path / 'elsewhere', tmp_path / 'share']
+    assert resolve_scenario_path('walk', shares) == folder / 'walk.yaml'
+    assert resolve_scenario_path('walk.yaml', shares) == folder / 'walk.yaml'
     direct = SCENARIOS / 'steady_0.46.yaml'
-    assert resolve_scenario_path(str(direct), None) == direct
+    assert resolve_scenario_path(str(direct)) == direct
     with pytest.raises(ScenarioError, match="scenario 'absent' not found"):
-        resolve_scenario_path('absent', tmp_path / 'share')
+        resolve_scenario_path('absent', shares)
 
 
 def play(player, times):

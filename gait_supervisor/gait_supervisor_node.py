@@ -1,0 +1,172 @@
+"""gait_supervisor node: measures each step and drives the CPG towards the desired gait."""
+
+from pathlib import Path
+
+from ament_index_python.packages import get_package_share_directory
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from nav_msgs.msg import Odometry
+from rcl_interfaces.msg import ParameterDescriptor
+import rclpy
+from rclpy.clock import Clock, ClockType
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64
+
+from gait_supervisor import messages
+from gait_supervisor.config import load_supervisor_params
+from gait_supervisor.errors import ConfigError, SupervisorError, TargetError
+from gait_supervisor.steps import parse_foot
+from gait_supervisor.supervisor import GaitSupervisor
+
+SENSOR_DEPTH = 200   # messages; a few hundred ms of 2 ms samples
+
+
+def default_config_path():
+    """config/supervisor.yaml of the source tree when run from it, else the installed one."""
+    source = Path(__file__).resolve().parents[1] / 'config' / 'supervisor.yaml'
+    if source.is_file():
+        return source
+    try:
+        return Path(get_package_share_directory('cpg_walker')) / 'config' / 'supervisor.yaml'
+    except (LookupError, ValueError, OSError) as error:
+        raise ConfigError(f'no config/supervisor.yaml found ({error}); set the config '
+                          'parameter') from error
+
+
+class GaitSupervisorNode(Node):
+    """ROS wrapper of GaitSupervisor (docs/topics.md, docs/supervisor.md)."""
+
+    def __init__(self):
+        super().__init__('gait_supervisor',
+                         parameter_overrides=[Parameter('use_sim_time', value=True)])
+        self.declare_parameter('config', '', ParameterDescriptor(
+            description="supervisor YAML file ('' = config/supervisor.yaml of the package)",
+            read_only=True))
+        path = self.get_parameter('config').value or default_config_path()
+        self.core = GaitSupervisor(load_supervisor_params(path))
+        self._logged_target = None
+        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self._drive_pub = self.create_publisher(JointState, 'cpg/drive', latched)
+        self._metrics_pub = self.create_publisher(JointState, 'gait/step_metrics', 50)
+        self._diag_pub = self.create_publisher(DiagnosticArray, 'diagnostics', 10)
+        self.create_subscription(Float64, 'gait/desired_speed', self._on_speed, 10)
+        self.create_subscription(Float64, 'gait/desired_step_frequency', self._on_frequency,
+                                 10)
+        self.create_subscription(DiagnosticArray, 'gait_events', self._on_events, 50)
+        self.create_subscription(Odometry, 'odom', self._on_odom, SENSOR_DEPTH)
+        self.create_subscription(JointState, 'foot_contacts', self._on_contacts, SENSOR_DEPTH)
+        self.create_timer(1.0, self._publish_diagnostics,
+                          clock=Clock(clock_type=ClockType.STEADY_TIME))
+        self._publish_drive(self.get_clock().now().nanoseconds * 1e-9)
+        self.get_logger().info(f'config {path}; nominal drive u_e={self.core.drive.u_e:.3f} '
+                               f'u_s={self.core.drive.u_s:.3f}')
+
+    def _on_speed(self, message):
+        self._set_target(self.core.set_desired_speed, message.data)
+
+    def _on_frequency(self, message):
+        self._set_target(self.core.set_desired_step_frequency, message.data)
+
+    def _set_target(self, setter, value):
+        try:
+            update = setter(value)
+        except TargetError as error:
+            target = self.core.controller.target
+            self.get_logger().error(f'{error}; keeping {target.speed:.3f} m/s, '
+                                    f'{target.step_frequency:.3f} Hz')
+            return
+        if update == self._logged_target:
+            return   # a republished target: nothing new to say
+        self._logged_target = update
+        applied = update.applied
+        text = f'target {applied.speed:.3f} m/s, {applied.step_frequency:.3f} Hz'
+        if update.clipped:
+            self.get_logger().warning(
+                f'requested {update.requested.speed:.3f} m/s, '
+                f'{update.requested.step_frequency:.3f} Hz is outside the reachable region; '
+                f'clipped to {text}')
+        else:
+            self.get_logger().info(text)
+
+    def _on_events(self, message):
+        try:
+            for kind, foot, time in messages.gait_events(message):
+                self._handle_event(kind, foot, time)
+        except SupervisorError as error:
+            self.get_logger().error(f'gait_events: {error}', throttle_duration_sec=5.0)
+        self._poll()
+
+    def _handle_event(self, kind, foot, time):
+        if kind == 'heel_strike':
+            self.core.add_heel_strike(time, parse_foot(foot))
+        elif kind == 'fall':
+            self.core.fall()
+            self.get_logger().warning(f'fall at {time:.3f} s: holding the drive')
+        elif kind == 'reset':
+            self.core.reset()
+            self._publish_drive(time)
+            self.get_logger().info(f'walker reset at {time:.3f} s: nominal drive')
+
+    def _on_odom(self, message):
+        try:
+            self.core.add_hip_sample(*messages.hip_sample(message))
+        except SupervisorError as error:
+            self.get_logger().error(f'odom: {error}', throttle_duration_sec=5.0)
+            return
+        self._poll()
+
+    def _on_contacts(self, message):
+        try:
+            self.core.add_contacts(*messages.foot_contacts(message))
+        except SupervisorError as error:
+            self.get_logger().error(f'foot_contacts: {error}', throttle_duration_sec=5.0)
+
+    def _poll(self):
+        for update in self.core.poll():
+            if update.step is not None:
+                self._metrics_pub.publish(
+                    messages.step_metrics_message(update.step, update.drive_during_step))
+            self._publish_drive(update.time)
+
+    def _publish_drive(self, seconds):
+        self._drive_pub.publish(messages.drive_message(self.core.drive, max(seconds, 0.0)))
+
+    def _publish_diagnostics(self):
+        self._diag_pub.publish(self.diagnostics(self.get_clock().now().to_msg()))
+
+    def diagnostics(self, stamp):
+        """The node's health as a DiagnosticArray stamped ``stamp``."""
+        problems, values = self.core.health()
+        level = DiagnosticStatus.WARN if problems else DiagnosticStatus.OK
+        status = messages.status_message(
+            'gait_supervisor', level, '; '.join(problems) or 'ok', values)
+        array = DiagnosticArray(status=[status])
+        array.header.stamp = stamp
+        return array
+
+
+def main(args=None):
+    """Run gait_supervisor until SIGINT or SIGTERM."""
+    rclpy.init(args=args)
+    try:
+        node = GaitSupervisorNode()
+    except ConfigError as error:
+        rclpy.logging.get_logger('gait_supervisor').fatal(str(error))
+        rclpy.try_shutdown()
+        return 1
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())

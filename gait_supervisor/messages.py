@@ -1,0 +1,106 @@
+"""Conversions between the supervisor's values and its ROS messages (docs/topics.md)."""
+
+import math
+
+from builtin_interfaces.msg import Time
+from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
+from sensor_msgs.msg import JointState
+
+from gait_supervisor.errors import MeasurementError
+
+DRIVE_NAMES = ('u_e', 'u_s')
+STEP_METRICS_NAMES = (
+    'step_index', 'foot', 'step_length', 'step_period', 'step_frequency', 'speed', 'froude',
+    'double_support_fraction', 'u_e', 'u_s', 'stance_fraction', 'swing_fraction')
+CONTACT_NAMES = ('left_heel', 'left_toe', 'right_heel', 'right_toe')
+EVENT_KINDS = ('heel_strike', 'fall', 'reset')   # the kinds the supervisor acts on
+
+
+def to_seconds(stamp):
+    """builtin_interfaces/Time to float seconds."""
+    return stamp.sec + stamp.nanosec * 1e-9
+
+
+def to_stamp(seconds):
+    """Float seconds (>= 0) to builtin_interfaces/Time, rounded to the nanosecond."""
+    total = int(round(seconds * 1e9))
+    return Time(sec=total // 1_000_000_000, nanosec=total % 1_000_000_000)
+
+
+def gait_events(message):
+    """Events of a gait_events DiagnosticArray that the supervisor acts on.
+
+    The event time is the status's 'time' value when present (events batched in one array
+    share the header), else the header stamp.
+
+    Returns:
+        A list of (kind, hardware_id, time s), in message order.
+    """
+    events = []
+    header_time = to_seconds(message.header.stamp)
+    for status in message.status:
+        if status.name not in EVENT_KINDS:
+            continue
+        values = {item.key: item.value for item in status.values}
+        try:
+            time = float(values['time'])
+        except (KeyError, ValueError):
+            time = header_time
+        if not math.isfinite(time):
+            raise MeasurementError(f'{status.name} event time {values["time"]!r} is not finite')
+        events.append((status.name, status.hardware_id, time))
+    return events
+
+
+def foot_contacts(message):
+    """(time s, left foot on the ground, right foot on the ground) from foot_contacts.
+
+    Raises:
+        MeasurementError: A contact name is missing, the arrays differ in length or a flag
+            is not finite.
+    """
+    if len(message.position) != len(message.name):
+        raise MeasurementError(f'foot_contacts has {len(message.name)} names but '
+                               f'{len(message.position)} positions')
+    flags = dict(zip(message.name, message.position))
+    missing = [name for name in CONTACT_NAMES if name not in flags]
+    if missing:
+        raise MeasurementError(f'foot_contacts lacks {missing}')
+    if not all(math.isfinite(flags[name]) for name in CONTACT_NAMES):
+        raise MeasurementError('foot_contacts holds a non-finite contact flag')
+    down = {name: flags[name] > 0.5 for name in CONTACT_NAMES}
+    return (to_seconds(message.header.stamp), down['left_heel'] or down['left_toe'],
+            down['right_heel'] or down['right_toe'])
+
+
+def hip_sample(message):
+    """(time s, hip forward position m) from an odom Odometry message."""
+    return to_seconds(message.header.stamp), message.pose.pose.position.x
+
+
+def drive_message(drive, seconds):
+    """cpg/drive JointState: names u_e, u_s in ``position``, stamped at ``seconds``."""
+    message = JointState(name=list(DRIVE_NAMES), position=[drive.u_e, drive.u_s])
+    message.header.stamp = to_stamp(seconds)
+    return message
+
+
+def step_metrics_message(step, drive):
+    """gait/step_metrics JointState for a step and the drive in effect during it."""
+    values = (step.index, int(step.foot), step.step_length, step.step_period,
+              step.step_frequency, step.speed, step.froude, step.double_support_fraction,
+              drive.u_e, drive.u_s, step.stance_fraction, step.swing_fraction)
+    message = JointState(name=list(STEP_METRICS_NAMES), position=[float(v) for v in values])
+    message.header.stamp = to_stamp(step.t_end)
+    return message
+
+
+def status_message(name, level, text, values):
+    """A DiagnosticStatus with the given level (DiagnosticStatus.OK/WARN/ERROR)."""
+    return DiagnosticStatus(
+        level=level, name=name, hardware_id=name, message=text,
+        values=[KeyValue(key=key, value=_text(value)) for key, value in values.items()])
+
+
+def _text(value):
+    return f'{value:.6g}' if isinstance(value, float) else str(value)

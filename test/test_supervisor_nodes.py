@@ -1,0 +1,230 @@
+"""gait_supervisor and scenario_player as processes, driven by fake publishers over DDS."""
+
+import math
+from pathlib import Path
+import sys
+import time
+
+from builtin_interfaces.msg import Time
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from nav_msgs.msg import Odometry
+import pytest
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import JointState
+from std_msgs.msg import Float64
+
+from gait_supervisor.config import load_supervisor_params
+from gait_supervisor.control_law import NeuralSignalController
+from gait_supervisor.messages import STEP_METRICS_NAMES
+from gait_supervisor.steps import Foot, StepMeter
+from test_supervisor_steps import synthetic_gait
+
+REPO = Path(__file__).resolve().parents[1]
+CONFIG = REPO / 'config' / 'supervisor.yaml'
+SAMPLE = 0.01   # s between fake samples (coarser than the walker's, to keep DDS unhurried)
+
+
+def stamp(seconds):
+    nanoseconds = int(round(seconds * 1e9))
+    return Time(sec=nanoseconds // 10**9, nanosec=nanoseconds % 10**9)
+
+
+class FakeWalker:
+    """An in-process node playing walker_sim and a user, recording what comes back."""
+
+    def __init__(self):
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context)
+        self.node = Node('fake_walker', context=self.context)
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        make = self.node.create_publisher
+        self.clock = make(Clock, '/clock', 10)
+        self.odom = make(Odometry, 'odom', 100)
+        self.contacts = make(JointState, 'foot_contacts', 100)
+        self.events = make(DiagnosticArray, 'gait_events', 100)
+        self.speed = make(Float64, 'gait/desired_speed', 10)
+        self.received = {'drive': [], 'metrics': [], 'diagnostics': [], 'speed': [],
+                         'frequency': []}
+        latched = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self._listen(JointState, 'cpg/drive', 'drive', latched)
+        self._listen(JointState, 'gait/step_metrics', 'metrics', 100)
+        self._listen(DiagnosticArray, 'diagnostics', 'diagnostics', 10)
+        self._listen(Float64, 'gait/desired_speed', 'speed', 100)
+        self._listen(Float64, 'gait/desired_step_frequency', 'frequency', 100)
+
+    def _listen(self, kind, topic, key, qos):
+        self.node.create_subscription(kind, topic, self.received[key].append, qos)
+
+    def spin_until(self, condition, timeout=15.0):
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if condition():
+                return True
+            self.executor.spin_once(timeout_sec=0.02)
+        return condition()
+
+    def close(self):
+        self.executor.shutdown()
+        self.node.destroy_node()
+        rclpy.try_shutdown(context=self.context)
+
+    def publish_sample(self, t, x, left, right):
+        self.clock.publish(Clock(clock=stamp(t)))
+        odom = Odometry()
+        odom.header.stamp = stamp(t)
+        odom.pose.pose.position.x = x
+        self.odom.publish(odom)
+        flags = [float(left), float(left), float(right), float(right)]
+        contacts = JointState(name=['left_heel', 'left_toe', 'right_heel', 'right_toe'],
+                              position=flags, velocity=[0.0] * 4, effort=[0.0] * 4)
+        contacts.header.stamp = stamp(t)
+        self.contacts.publish(contacts)
+
+    def publish_heel_strike(self, t, foot):
+        status = DiagnosticStatus(name='heel_strike', hardware_id=foot.name.lower(),
+                                  message='heel strike',
+                                  values=[KeyValue(key='time', value=repr(t))])
+        array = DiagnosticArray(status=[status])
+        array.header.stamp = stamp(t)
+        self.events.publish(array)
+
+
+@pytest.fixture
+def walker(ros_env):
+    fake = FakeWalker()
+    yield fake
+    fake.close()
+
+
+def start_supervisor(start_process, walker):
+    process = start_process([sys.executable, '-m', 'gait_supervisor.gait_supervisor_node',
+                             '--ros-args', '-p', f'config:={CONFIG}'])
+    assert walker.spin_until(lambda: walker.received['drive']), process.output()
+    for publisher in (walker.odom, walker.contacts, walker.events, walker.speed):
+        assert walker.spin_until(lambda p=publisher: p.get_subscription_count() > 0)
+    return process
+
+
+def diagnostic_values(walker):
+    status = walker.received['diagnostics'][-1].status[0]
+    return {item.key: item.value for item in status.values}
+
+
+def test_nan_desired_speed_is_rejected_and_the_last_valid_one_kept(start_process, walker):
+    process = start_supervisor(start_process, walker)
+    walker.speed.publish(Float64(data=0.9))
+    assert walker.spin_until(
+        lambda: walker.received['diagnostics']
+        and diagnostic_values(walker)['desired_speed'] == '0.9'), process.output()
+    for bad in (math.nan, math.inf, -0.5, 50.0):
+        walker.speed.publish(Float64(data=bad))
+    assert walker.spin_until(
+        lambda: diagnostic_values(walker)['rejected_targets'] == '4'), process.output()
+    values = diagnostic_values(walker)
+    assert values['desired_speed'] == '0.9'
+    assert values['requested_speed'] == '0.9'
+    assert walker.received['diagnostics'][-1].status[0].level == DiagnosticStatus.WARN
+    log = process.output()
+    assert 'desired speed nan m/s rejected' in log
+    assert 'keeping 0.900 m/s' in log
+
+
+def test_heel_strike_stream_gives_the_expected_step_metrics(start_process, walker):
+    start_supervisor(start_process, walker)
+    periods = [0.8] * 5
+    strikes, hip, contacts = synthetic_gait(periods, speed=0.5, double_support=0.3,
+                                            start=1.0, sample=SAMPLE)
+    pending = list(strikes)
+    for (t, x), (_, left, right) in zip(hip, contacts):
+        while pending and pending[0][0] <= t:
+            walker.publish_heel_strike(*pending.pop(0))
+        walker.publish_sample(t, x, left, right)
+        walker.executor.spin_once(timeout_sec=0.001)
+    assert walker.spin_until(lambda: len(walker.received['metrics']) >= 5)
+    assert walker.spin_until(lambda: len(walker.received['drive']) >= 1 + len(strikes))
+    metrics = [dict(zip(m.name, m.position)) for m in walker.received['metrics']]
+    assert list(walker.received['metrics'][0].name) == list(STEP_METRICS_NAMES)
+    assert len(metrics) == 5
+    assert [m['step_index'] for m in metrics] == [0, 1, 2, 3, 4]
+    assert [m['foot'] for m in metrics] == [1, 0, 1, 0, 1]
+    for m in metrics:
+        assert m['step_length'] == pytest.approx(0.4, abs=1e-6)
+        assert m['step_period'] == pytest.approx(0.8, abs=1e-6)
+        assert m['step_frequency'] == pytest.approx(1.25, abs=1e-5)
+        assert m['speed'] == pytest.approx(0.5, abs=1e-5)
+        assert m['froude'] == pytest.approx(0.5 / math.sqrt(9.81 * 0.8), abs=1e-5)
+        assert m['double_support_fraction'] == pytest.approx(0.3, abs=2 * SAMPLE / 0.8)
+    assert math.isnan(metrics[0]['stance_fraction'])
+    assert metrics[-1]['stance_fraction'] == pytest.approx(0.65, abs=2 * SAMPLE / 1.6)
+    stamps = [m.header.stamp for m in walker.received['metrics']]
+    assert [s.sec + s.nanosec * 1e-9 for s in stamps] == pytest.approx(
+        [t for t, _ in strikes[1:]], abs=1e-6)
+    expected = expected_drives(strikes, hip, contacts)
+    drives = [value for d in walker.received['drive'][1:] for value in d.position]
+    assert drives == pytest.approx([value for pair in expected for value in pair], abs=1e-9)
+    during = [value for m in metrics for value in (m['u_e'], m['u_s'])]
+    assert during == pytest.approx([value for pair in expected[:-1] for value in pair],
+                                   abs=1e-9)
+    assert expected[-1][0] > expected[0][0]   # 0.5 m/s is below the 0.56 m/s target
+
+
+def expected_drives(strikes, hip, contacts):
+    """The drives the pure cores give for the same streams, one per heel strike."""
+    params = load_supervisor_params(CONFIG)
+    meter, controller = StepMeter(params), NeuralSignalController(params)
+    for t, x in hip:
+        meter.add_hip_sample(t, x)
+    for t, left, right in contacts:
+        meter.add_contacts(t, left, right)
+    for t, foot in strikes:
+        meter.add_heel_strike(t, Foot(foot))
+    drive_values = []
+    for outcome in meter.poll():
+        drive = controller.update(outcome.step)
+        drive_values.append((drive.u_e, drive.u_s))
+    return drive_values
+
+
+def test_scenario_player_publishes_targets_at_their_sim_times(start_process, walker):
+    process = start_process([sys.executable, '-m', 'gait_supervisor.scenario_player_node',
+                             '--ros-args', '-p', 'scenario:=transition_method1',
+                             '-p', 'on_end:=exit'])
+    assert walker.spin_until(lambda: walker.clock.get_subscription_count() > 0)
+    assert walker.spin_until(lambda: walker.node.count_publishers('gait/desired_speed') >= 2)
+    assert walker.spin_until(lambda: walker.node.count_subscribers('/clock') >= 1)
+    heard = []
+    for i in range(0, 4101):
+        t = 0.01 * i
+        walker.clock.publish(Clock(clock=stamp(t)))
+        walker.executor.spin_once(timeout_sec=0.0005)
+        while len(heard) < len(walker.received['speed']):
+            heard.append((t, walker.received['speed'][len(heard)].data))
+        if process.popen.poll() is not None:
+            break
+    walker.spin_until(lambda: process.popen.poll() is not None, timeout=5.0)
+    assert process.popen.returncode == 0, process.output()
+    before = [t for t, speed in heard if speed == 0.56]
+    after = [t for t, speed in heard if speed == 1.0]
+    assert before and after and max(before) < 20.0 <= min(after)
+    assert min(after) == pytest.approx(20.0, abs=0.1)
+    assert 18 <= len(before) <= 21            # once a second of sim time, 0 to 19 s
+    assert 18 <= len(after) <= 22             # 20 to 40 s
+    assert set(m.data for m in walker.received['frequency']) == {1.06, 1.12}
+    assert 'scenario ended' in process.output()
+
+
+def test_scenario_player_refuses_a_bad_file_with_a_clear_error(start_process, tmp_path):
+    bad = tmp_path / 'bad.yaml'
+    bad.write_text('end_time: 10.0\ntimeline:\n  - {time: 0.0, speed: -1.0, '
+                   'step_frequency: 1.0}\n')
+    process = start_process([sys.executable, '-m', 'gait_supervisor.scenario_player_node',
+                             '--ros-args', '-p', f'scenario:={bad}'])
+    process.popen.wait(timeout=20)
+    assert process.popen.returncode == 1
+    assert 'timeline[0].speed = -1.0 is outside the allowed range' in process.output()
