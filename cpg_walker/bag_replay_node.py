@@ -48,14 +48,14 @@ class BagReplayNode(Node):
         qos = QoSProfile(reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST,
                          depth=int(self.get_parameter('queue_depth').value),
                          durability=DurabilityPolicy.VOLATILE)
-        self._publishers = {}
+        self._topic_publishers = {}
         for conn in self._reader.connections:
             try:
                 cls = message_class(conn.msgtype)
             except (ImportError, AttributeError, ValueError):
                 self.get_logger().warning(f'skipping {conn.topic}: no class for {conn.msgtype}')
                 continue
-            self._publishers[conn.id] = self.create_publisher(cls, conn.topic.lstrip('/'), qos)
+            self._topic_publishers[conn.id] = self.create_publisher(cls, conn.topic.lstrip('/'), qos)
         self._has_clock = any(c.topic.rstrip('/').endswith('clock') and
                               c.msgtype == 'rosgraph_msgs/msg/Clock'
                               for c in self._reader.connections)
@@ -74,7 +74,7 @@ class BagReplayNode(Node):
         time.sleep(self._delay)
         start_wall, start_bag, last_clock = time.monotonic(), None, None
         try:
-            conns = [c for c in self._reader.connections if c.id in self._publishers]
+            conns = [c for c in self._reader.connections if c.id in self._topic_publishers]
             for conn, stamp, raw in self._reader.messages(connections=conns):
                 if self._stop.is_set():
                     return
@@ -86,7 +86,7 @@ class BagReplayNode(Node):
                 if self._clock_pub is not None and stamp != last_clock:
                     self._publish_clock(stamp)
                     last_clock = stamp
-                self._publishers[conn.id].publish(bytes(raw))
+                self._topic_publishers[conn.id].publish(bytes(raw))
                 self.published += 1
         finally:
             self.done.set()
