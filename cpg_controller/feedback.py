@@ -1,0 +1,132 @@
+"""Sensory feedback and output stage of the CPG: roles, neuron inputs, commands.
+
+Inputs to the twelve neurons (dimensionless; leg roles from signals.py):
+
+- tonic c_j u_e into every neuron of joint j;
+- hip and ankle derivative feedback: -r phi_dot into the flexor, +r phi_dot into the
+  extensor (a joint moving fast in flexion is slowed), r = rate_to_neuron (s/rad);
+- knee mode drives, scaled like the tonic input: flexion_drive c u_e into the knee flexor of
+  the non-stance leg from heel strike until its extension gate opens; extension_drive c u_e
+  into the knee extensor otherwise. The gate opens (and stays open until the next heel
+  strike) once t >= extension_delay and theta_thigh,leg - theta_thigh,stance >
+  extension_inter_leg_angle;
+- foot clearance, swing role only (foot in the air): g_c max(0, h_ref - h_toe) into the knee
+  flexor (until the gate opens) and, with its own gain, into the ankle dorsiflexor (flexor).
+
+Outputs (rad for equilibria, N m/rad for stiffnesses), then clipped to the joint's range:
+
+    hip:    phi_eq = offset + g (1 + eps) (y_f - y_e) - g_rate phi_dot_hip
+    knee:   phi_eq = offset + g (y_f - y_e)
+    ankle:  base = offset[role] + g (y_f - y_e) + z_touchdown (stance role only)
+            swing role: base + lambda (delta_f - theta_shank - base)
+            phi_eq = base - g_rate phi_dot_ankle
+    k_j = kappa_j[role] u_s^q (1 + rho_j s_j)
+          + stance ankle on the ground: K_phi max(0, phi_a) + K_rate max(0, phi_dot_a)
+
+eps is the hip washout factor set at heel strike, z_touchdown the decaying offset that makes
+the new stance ankle's equilibrium match the foot at touchdown (network.py).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cpg_controller.signals import ANKLE, EXTENSOR, FLEXOR, HIP, KNEE, STANCE, SWING
+from cpg_controller.signals import LEFT, RIGHT, Sensors, TRAILING
+
+
+def neuron(leg: int, joint: int, kind: int) -> int:
+    """Index of a neuron in the network's 12 (two per joint, JOINT_NAMES order)."""
+    return 2 * (3 * leg + joint) + kind
+
+
+def leg_roles(sensors: Sensors, stance: int) -> tuple[int, int]:
+    """Roles (STANCE, TRAILING or SWING) of (left, right) given the stance leg index."""
+    roles = []
+    for leg, data in enumerate(sensors.legs()):
+        if leg == stance:
+            roles.append(STANCE)
+        else:
+            roles.append(TRAILING if data.in_contact else SWING)
+    return roles[LEFT], roles[RIGHT]
+
+
+def update_knee_gates(c, sensors: Sensors, stance: int, extending: list[bool]) -> None:
+    """Open the knee-extension gate of the non-stance leg when its conditions hold.
+
+    Args:
+        c: network constants (network.NetworkConstants).
+        sensors: this step's sensors.
+        stance: stance leg index.
+        extending: per-leg gate flags, updated in place.
+    """
+    other = 1 - stance
+    if extending[other]:
+        return
+    legs = sensors.legs()
+    inter_leg = legs[other].thigh_angle - legs[stance].thigh_angle
+    if (sensors.time_since_heel_strike >= c.knee_extension_delay
+            and inter_leg > c.knee_extension_angle):
+        extending[other] = True
+
+
+def neuron_inputs(c, sensors: Sensors, roles, extending, u_e: float,
+                  out: np.ndarray) -> np.ndarray:
+    """Fill `out` (12) with every neuron's input for this step (held over the step)."""
+    np.multiply(c.tonic, u_e, out=out)
+    for leg, data in enumerate(sensors.legs()):
+        hip_f, ankle_f = neuron(leg, HIP, FLEXOR), neuron(leg, ANKLE, FLEXOR)
+        out[hip_f] -= c.hip_rate_to_neuron * data.hip_rate
+        out[hip_f + 1] += c.hip_rate_to_neuron * data.hip_rate
+        out[ankle_f] -= c.ankle_rate_to_neuron * data.ankle_rate
+        out[ankle_f + 1] += c.ankle_rate_to_neuron * data.ankle_rate
+        knee_f = neuron(leg, KNEE, FLEXOR)
+        flexing = roles[leg] != STANCE and not extending[leg]
+        if flexing:
+            out[knee_f] += c.knee_flexion_drive * u_e
+        else:
+            out[knee_f + 1] += c.knee_extension_drive * u_e
+        if roles[leg] == SWING:
+            shortfall = max(0.0, c.clearance_reference - data.toe_height)
+            if flexing:
+                out[knee_f] += c.knee_clearance_gain * shortfall
+            out[ankle_f] += c.ankle_clearance_gain * shortfall
+    return out
+
+
+def equilibria(c, unit_out: list, sensors: Sensors, roles, touchdown: list,
+               hip_factor: float) -> np.ndarray:
+    """Joint equilibria (6, rad) from the E-unit outputs (6, a list of floats)."""
+    out = [g * y + o for g, y, o in zip(c.output_gain_list, unit_out, c.offset_list)]
+    for leg, data in enumerate(sensors.legs()):
+        hip, ankle = 3 * leg + HIP, 3 * leg + ANKLE
+        out[hip] += ((hip_factor - 1.0) * c.output_gain_list[hip] * unit_out[hip]
+                     - c.hip_rate_to_equilibrium * data.hip_rate)
+        role = roles[leg]
+        base = out[ankle] + c.ankle_offset[role]
+        if role == STANCE:
+            base += touchdown[leg][1]
+        elif role == SWING:
+            base += c.level_gain * (c.level_angle - data.shank_angle - base)
+        out[ankle] = base - c.ankle_rate_to_equilibrium * data.ankle_rate
+    return np.maximum(np.minimum(out, c.equilibrium_max), c.equilibrium_min)
+
+
+def stiffnesses(c, activation: list, sensors: Sensors, roles, u_s: float) -> np.ndarray:
+    """Joint stiffnesses (6, N m/rad) from the S-unit states (6, a list of floats)."""
+    level = u_s ** c.stiffness_exponent
+    out = [1.0 + rho * s for rho, s in zip(c.modulation_list, activation)]
+    for leg, data in enumerate(sensors.legs()):
+        role = roles[leg]
+        ankle = 3 * leg + ANKLE
+        out[3 * leg + HIP] *= c.hip_stiffness * level
+        out[3 * leg + KNEE] *= c.knee_stiffness * level
+        out[ankle] *= c.ankle_stiffness[role] * level
+        if role == STANCE and data.in_contact:
+            out[ankle] += (c.dorsiflexion_stiffness * max(0.0, data.ankle_angle)
+                           + c.dorsiflexion_rate_stiffness * max(0.0, data.ankle_rate))
+    return np.maximum(np.minimum(out, c.stiffness_max), c.stiffness_min)
+
+
+__all__ = ['neuron', 'leg_roles', 'update_knee_gates', 'neuron_inputs', 'equilibria',
+           'stiffnesses', 'TRAILING']
