@@ -109,11 +109,10 @@ def _strides(times: np.ndarray, feet: np.ndarray) -> np.ndarray:
 
 def _rom_deg(run: RunData, start: np.ndarray, stop: np.ndarray, feet: np.ndarray, joint: int):
     out = np.full(len(stop), np.nan)
-    for i, (a, b) in enumerate(zip(start, stop, strict=True)):
-        if np.isfinite(a):
-            inside = (run.joint_t >= a) & (run.joint_t <= b)
-            if inside.any():
-                out[i] = np.degrees(np.ptp(run.joints[inside, 3 * feet[i] + joint]))
+    first = np.searchsorted(run.joint_t, np.nan_to_num(start, nan=np.inf), side='left')
+    last = np.searchsorted(run.joint_t, stop, side='right')
+    for i in np.flatnonzero(last > first):
+        out[i] = np.degrees(np.ptp(run.joints[first[i]:last[i], 3 * feet[i] + joint]))
     return out
 
 
