@@ -162,3 +162,14 @@ def test_figures_of_several_bags(bag, tmp_path):
     assert [p.name for p in paths] == ['hip_over_time.png', 'joint_curves.png',
                                        'speed_step_length.png', 'sticks.png']
     assert all(p.stat().st_size > 10_000 for p in paths)
+
+
+def test_a_malformed_human_reference_is_refused(tmp_path):
+    from cpg_walker.errors import ReferenceDataError
+    bad = tmp_path / 'ref.json'
+    bad.write_text('{"percent": [0, 50, 100], "speed_m_s": 1.26, "source": "x", '
+                   '"hip": {"mean": [1, 2], "sd": [1, 1, 1]}, '
+                   '"knee": {"mean": [1, 2, 3], "sd": [1, 1, 1]}, '
+                   '"ankle": {"mean": [1, 2, 3], "sd": [1, 1, 1]}}')
+    with pytest.raises(ReferenceDataError, match='hip.mean has 2 values .* expected 3'):
+        load_human_reference(bad)

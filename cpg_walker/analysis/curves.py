@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -30,8 +31,17 @@ PERCENT = np.linspace(0.0, 100.0, 101)
 #: length as a fraction of stature from Winter's anthropometric table); the dataset file
 #: gives no leg length.
 HUMAN_LEG_LENGTH_M = 0.90
-DEFAULT_REFERENCE = Path(__file__).resolve().parents[2] / 'reference' / (
-    'human_walk_fukuchi2018.json')
+_REFERENCE_NAME = 'human_walk_fukuchi2018.json'
+#: Where the reference is looked for: the source tree, then the installed share directory.
+REFERENCE_CANDIDATES = (
+    Path(__file__).resolve().parents[2] / 'reference' / _REFERENCE_NAME,
+    Path(sys.prefix) / 'share' / 'cpg_walker' / 'reference' / _REFERENCE_NAME,
+)
+
+
+def default_reference() -> Path:
+    """The first existing candidate path of the human reference (the first if none exists)."""
+    return next((p for p in REFERENCE_CANDIDATES if p.is_file()), REFERENCE_CANDIDATES[0])
 
 
 @dataclass(frozen=True)
@@ -86,13 +96,13 @@ class HumanReference:
     source: str
 
 
-def load_human_reference(path: Path | str = DEFAULT_REFERENCE) -> HumanReference:
+def load_human_reference(path: Path | str | None = None) -> HumanReference:
     """Load and check reference/human_walk_fukuchi2018.json.
 
     Raises:
         ReferenceDataError: Missing file or key, arrays of the wrong length, or NaN.
     """
-    path = Path(path)
+    path = default_reference() if path is None else Path(path)
     try:
         data = json.loads(path.read_text())
         percent = np.asarray(data['percent'], dtype=float)
