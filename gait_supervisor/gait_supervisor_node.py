@@ -94,10 +94,16 @@ class GaitSupervisorNode(Node):
 
     def _on_events(self, message):
         try:
-            for kind, foot, time in messages.gait_events(message):
-                self._handle_event(kind, foot, time)
+            events = messages.gait_events(message)
         except SupervisorError as error:
             self.get_logger().error(f'gait_events: {error}', throttle_duration_sec=5.0)
+            return
+        for kind, foot, time in events:
+            try:
+                self._handle_event(kind, foot, time)
+            except SupervisorError as error:
+                self.get_logger().error(f'gait_events: {kind} at {time:.3f} s ignored: '
+                                        f'{error}', throttle_duration_sec=5.0)
         self._poll()
 
     def _handle_event(self, kind, foot, time):
