@@ -45,7 +45,7 @@ import math
 import numpy as np
 
 from cpg_controller import feedback as fb
-from cpg_controller.errors import CpgInputError
+from cpg_controller.errors import CpgInputError, CpgSetupError
 from cpg_controller.oscillators import hip_cycle, HipCycle
 from cpg_controller.params import CpgParams
 from cpg_controller.signals import ANKLE, FLEXOR, HIP, JointCommands, KNEE, LEFT, leg_index
@@ -215,6 +215,7 @@ class Cpg:
         self._inputs = np.zeros(N_NEURONS)
         self._b = np.zeros(30)
         self._z = np.zeros(30 + N_NEURONS)
+        self._saved = np.zeros(30)
         self._stages = tuple(np.zeros(30) for _ in range(5))
         self.reset(stance_leg)
 
@@ -227,10 +228,14 @@ class Cpg:
         self.unit_outputs = [0.0] * 12
 
     def _reset_hips(self, strength: float, u_e: float) -> None:
-        target = self.cycle.state_at(self.params.hip.reset_phase) * (
+        cycle = self.cycle.state_at(self.params.hip.reset_phase) * (
             self.params.hip.tonic_weight * u_e)
-        if self.state.stance_leg == LEFT:  # the cycle's left hip is the swing hip
-            target = target[[2, 3, 0, 1, 6, 7, 4, 5]]
+        # The cycle's left hip is the swing hip; the stance hip gets its exact mirror
+        # (flexor and extensor swapped), the anti-phase solution.
+        swing, stance = cycle[[0, 1, 4, 5]], cycle[[1, 0, 5, 4]]
+        pair = (stance, swing) if self.state.stance_leg == LEFT else (swing, stance)
+        target = np.array([pair[0][0], pair[0][1], pair[1][0], pair[1][1],
+                           pair[0][2], pair[0][3], pair[1][2], pair[1][3]])
         x = self.state.x
         for src, dst in enumerate(np.concatenate((HIP_PAIR, 12 + HIP_PAIR))):
             x[dst] += strength * (target[src] - x[dst])
@@ -300,11 +305,16 @@ class Cpg:
         if key != self._drive_key:
             a, bmat = self.constants.linear_system(u_e, u_s)
             self._system = np.hstack((a, bmat))
+            # RK4 is stable on the negative real axis up to |lambda| h = 2.78; keep h below
+            # 2 / rho for both extreme active sets (all neurons silent, all active).
+            active = a.copy()
+            active[:, U] += bmat
+            rho = max(np.max(np.abs(np.linalg.eigvals(m))) for m in (a, active))
+            self._max_substep = 2.0 / rho
             self._inv_tau_r = u_s ** self.constants.rhythm_exponent / self.constants.tau_rise
             self._drive_key = key
         system, b, z = self._system, self._b, self._z
         np.multiply(inputs, self._inv_tau_r, out=b[U])
-        k1, k2, k3, k4, trial = self._stages
 
         def rhs(x, out):
             z[:30] = x
@@ -313,6 +323,19 @@ class Cpg:
             out += b
 
         x = self.state.x
+        substeps = max(1, math.ceil(dt / self._max_substep))
+        h = dt / substeps
+        saved = self._saved
+        saved[:] = x
+        for _ in range(substeps):
+            self._rk4(rhs, x, h)
+        if not math.isfinite(float(x.sum())):
+            x[:] = saved
+            raise CpgSetupError(f'the network state diverged over dt = {dt} s; state kept')
+
+    def _rk4(self, rhs, x: np.ndarray, dt: float) -> None:
+        """One classical Runge-Kutta step of x (in place) with preallocated stages."""
+        k1, k2, k3, k4, trial = self._stages
         rhs(x, k1)
         np.multiply(k1, 0.5 * dt, out=trial)
         trial += x

@@ -215,12 +215,20 @@ def hip_cycle(tau_rise: float, tau_adapt: float, adaptation: float, inhibition: 
         crossings = _upward_crossings(times[:i + 2], output)
         if crossings.size >= WARM_UP_CYCLES:
             periods = np.diff(crossings[-4:])
-            if np.ptp(periods) <= 1e-4 * periods.mean():
+            if np.ptp(periods) <= 1e-4 * periods.mean() and _steady(
+                    times[:i + 2], output, crossings):
                 return _sample_cycle(times[:i + 2], trajectory[:i + 2], output,
                                      crossings[-2], float(periods.mean()))
     raise CpgSetupError(
         'hip units do not settle to an oscillation within '
         f'{MAX_CYCLE_TIME} s: check tau_rise, tau_adapt, beta, w_fe and w_lr')
+
+
+def _steady(times: np.ndarray, output: np.ndarray, crossings: np.ndarray) -> bool:
+    """True when the last two cycles have the same, non-vanishing, peak-to-peak size."""
+    sizes = [np.ptp(output[(times >= a) & (times < b)])
+             for a, b in zip(crossings[-3:-1], crossings[-2:])]
+    return bool(sizes[1] > 1e-3 and abs(sizes[1] - sizes[0]) <= 1e-4 * sizes[1])
 
 
 def _sample_cycle(times, trajectory, output, start, period, count=256) -> HipCycle:

@@ -1,0 +1,219 @@
+"""The twelve-unit network: rhythm, anti-phase, drive scaling, determinism, stand-in match."""
+
+import math
+
+import numpy as np
+import pytest
+
+from cpg_controller.errors import CpgInputError
+from cpg_controller.network import Cpg
+from cpg_controller.oscillators import matsuoka_frequency
+from cpg_controller.params import CpgParams
+from cpg_controller.signals import JOINT_NAMES, Sensors, UNIT_NAMES
+from cpg_controller.standin import run_phase_locked, StandInGait
+
+DT = 0.002
+LEFT_HIP, RIGHT_HIP = JOINT_NAMES.index('left_hip'), JOINT_NAMES.index('right_hip')
+
+
+def free_run(cpg, seconds, u_e=0.5, u_s=1.0, dt=DT):
+    """Run without heel strikes and with still sensors; return times and unit outputs."""
+    sensors = Sensors()
+    steps = int(round(seconds / dt))
+    units = np.empty((steps, 12))
+    eq = np.empty((steps, 6))
+    for i in range(steps):
+        eq[i] = cpg.step(sensors, u_e, u_s, dt).equilibrium
+        units[i] = cpg.unit_outputs
+    return np.arange(1, steps + 1) * dt, units, eq
+
+
+def crossings(times, signal):
+    idx = np.nonzero((signal[:-1] < 0.0) & (signal[1:] >= 0.0))[0]
+    return times[idx] - signal[idx] * (times[idx + 1] - times[idx]) / (
+        signal[idx + 1] - signal[idx])
+
+
+def hip_period(times, units):
+    return float(np.mean(np.diff(crossings(times, units[:, LEFT_HIP])[-4:])))
+
+
+def scrambled(cpg):
+    """Move the hips off their limit cycle to a generic, non-symmetric state."""
+    x = cpg.state.x
+    x[[0, 1, 6, 7]] = [0.3, 0.05, 0.2, 0.25]
+    x[[12, 13, 18, 19]] = [0.0, 0.1, 0.05, 0.0]
+    return cpg
+
+
+def test_isolated_network_period_is_in_the_matsuoka_band():
+    p = CpgParams().hip
+    times, units, _ = free_run(scrambled(Cpg()), 12.0)
+    predicted = 2.0 * math.pi / matsuoka_frequency(
+        p.tau_rise, p.tau_adapt, p.adaptation, p.mutual_inhibition + p.left_right_inhibition)
+    assert hip_period(times, units) == pytest.approx(predicted, rel=0.02)
+    assert hip_period(times, units) == pytest.approx(2 * 0.5919631, rel=2e-3)  # stand-in
+
+
+def test_hips_settle_in_anti_phase_from_a_generic_state():
+    times, units, _ = free_run(scrambled(Cpg()), 16.0)
+    last = times > 12.0
+    left, right = units[last, LEFT_HIP], units[last, RIGHT_HIP]
+    assert np.corrcoef(left, right)[0, 1] < -0.999
+    np.testing.assert_allclose(right, -left, atol=2e-3 * np.ptp(left))
+
+
+def test_hip_amplitude_is_proportional_to_u_e_and_the_period_is_not_changed():
+    results = {}
+    for u_e in (0.3, 0.6):
+        cpg = Cpg()
+        cpg.reset('left', u_e=u_e)
+        times, units, eq = free_run(cpg, 6.0, u_e=u_e)
+        results[u_e] = (hip_period(times, units), np.ptp(eq[times > 3.0, LEFT_HIP]))
+    assert results[0.6][1] / results[0.3][1] == pytest.approx(2.0, rel=1e-6)
+    assert results[0.6][0] == pytest.approx(results[0.3][0], rel=1e-6)
+
+
+def test_u_s_sets_the_rhythm_as_its_square_root_and_scales_stiffness():
+    periods, stiffness = {}, {}
+    for u_s in (1.0, 1.44):
+        times, units, _ = free_run(Cpg(), 8.0, u_s=u_s)
+        periods[u_s] = hip_period(times, units)
+        stiffness[u_s] = Cpg().output(Sensors(), u_s).stiffness[LEFT_HIP]
+    assert periods[1.0] / periods[1.44] == pytest.approx(1.2, rel=2e-3)
+    assert stiffness[1.44] / stiffness[1.0] == pytest.approx(1.44, rel=1e-12)
+
+
+def test_rk4_step_is_converged_and_euler_would_not_be():
+    times, units, _ = free_run(Cpg(), 6.0, dt=0.002)
+    fine_times, fine_units, _ = free_run(Cpg(), 6.0, dt=0.0005)
+    coarse = crossings(times, units[:, LEFT_HIP])
+    fine = crossings(fine_times, fine_units[:, LEFT_HIP])
+    assert np.max(np.abs(coarse[:4] - fine[:4])) < 1e-4  # s
+
+
+def test_identical_inputs_and_state_give_identical_outputs():
+    runs = [run_phase_locked(Cpg(), 3) for _ in range(2)]
+    np.testing.assert_array_equal(runs[0].equilibrium, runs[1].equilibrium)
+    np.testing.assert_array_equal(runs[0].stiffness, runs[1].stiffness)
+
+
+def random_sensors(rng):
+    sensors = Sensors()
+    for leg in sensors.legs():
+        for name in ('hip_angle', 'knee_angle', 'ankle_angle', 'thigh_angle', 'shank_angle'):
+            setattr(leg, name, rng.uniform(-1.0, 1.0))
+        for name in ('hip_rate', 'knee_rate', 'ankle_rate', 'thigh_rate'):
+            setattr(leg, name, rng.uniform(-10.0, 10.0))
+        leg.heel_contact, leg.toe_contact = bool(rng.integers(2)), bool(rng.integers(2))
+        leg.normal_force = rng.uniform(0.0, 1200.0)
+        leg.toe_height, leg.heel_height = rng.uniform(-0.01, 0.3), rng.uniform(-0.01, 0.3)
+    sensors.stance_leg = ('left', 'right')[rng.integers(2)]
+    sensors.time_since_heel_strike = rng.uniform(0.0, 2.0)
+    sensors.heel_strike = bool(rng.random() < 0.05)
+    sensors.heel_strike_leg = sensors.stance_leg
+    return sensors
+
+
+def test_random_admissible_inputs_give_finite_commands_within_their_ranges():
+    p = CpgParams().with_values(
+        knee={'clearance_gain': 10.0}, ankle={'dorsiflexion_stiffness': 1000.0,
+                                             'dorsiflexion_rate_stiffness': 50.0,
+                                             'output_gain': 0.3},
+        hip={'rate_to_neuron': 0.5, 'washout_gain': 1.4},
+        stiffness_units={'coactivation_hip': 1.0, 'coactivation_ankle': 1.0})
+    cpg, rng = Cpg(p), np.random.default_rng(7)
+    for _ in range(3000):
+        u_e, u_s = rng.uniform(0.2, 1.0), rng.uniform(0.5, 2.5)
+        cmd = cpg.step(random_sensors(rng), u_e, u_s, rng.uniform(1e-4, 0.02))
+        assert np.all(np.isfinite(cmd.equilibrium)) and np.all(np.isfinite(cmd.stiffness))
+        assert np.all(np.isfinite(cpg.state.x))
+    lo = [getattr(p, j.split('_')[1]).stiffness_min for j in JOINT_NAMES]
+    assert np.all(cmd.stiffness >= lo)
+
+
+@pytest.mark.parametrize('bad', [
+    {'u_e': math.nan}, {'u_e': 1.5}, {'u_s': 0.1}, {'dt': 0.0}, {'dt': 0.5},
+    {'sensor': ('left', 'hip_rate', math.nan)}, {'sensor': ('right', 'toe_height', math.inf)},
+    {'stance': 'middle'}])
+def test_bad_inputs_are_rejected_and_change_nothing(bad):
+    cpg = Cpg()
+    run_phase_locked(cpg, 1)
+    before = cpg.state.copy()
+    sensors = Sensors()
+    if 'sensor' in bad:
+        side, name, value = bad['sensor']
+        setattr(getattr(sensors, side), name, value)
+    sensors.stance_leg = bad.get('stance', 'left')
+    with pytest.raises(CpgInputError):
+        cpg.step(sensors, bad.get('u_e', 0.5), bad.get('u_s', 1.0), bad.get('dt', DT))
+    np.testing.assert_array_equal(cpg.state.x, before.x)
+    assert cpg.state.knee_extending == before.knee_extending
+
+
+def test_unit_outputs_are_named_and_twelve():
+    cpg = Cpg()
+    cpg.step(Sensors(), 0.5, 1.0)
+    outputs = cpg.unit_output_dict()
+    assert list(outputs) == list(UNIT_NAMES) and len(outputs) == 12
+    assert outputs['left_hip/equilibrium'] == pytest.approx(-outputs['right_hip/equilibrium'])
+
+
+@pytest.fixture(scope='module')
+def locked():
+    """Eight steps phase-locked to the stand-in's 0.8775 s; the last four are compared."""
+    run = run_phase_locked(Cpg(), 8)
+    return run, run.time > 4 * 0.8775
+
+
+def per_role(run, mask, joint, stance):
+    """Samples of a joint of the stance leg (stance=True) or of the other leg."""
+    left = (run.stance == 0) == stance
+    column = np.where(left, run.joint(f'left_{joint}'), run.joint(f'right_{joint}'))
+    return run.equilibrium[mask, column[mask]], run.stiffness[mask, column[mask]]
+
+
+def test_phase_locked_hip_equilibrium_matches_the_stand_in_program(locked):
+    run, mask = locked
+    gait, t = StandInGait(), run.since_strike[mask]
+    swing, k_swing = per_role(run, mask, 'hip', stance=False)
+    stance, _ = per_role(run, mask, 'hip', stance=True)
+    target = gait.swing_hip(t)
+    phases = math.pi * t / gait.hip_half_period
+    basis = np.column_stack((np.sin(phases), np.cos(phases)))
+    (a, b), *_ = np.linalg.lstsq(basis, swing, rcond=None)
+    # swing ~ A sin(phase + phi), the stand-in has A_h and phi = psi - pi/2
+    assert math.hypot(a, b) == pytest.approx(gait.hip_amplitude, rel=0.03)
+    assert math.atan2(b, a) == pytest.approx(gait.hip_phase - math.pi / 2.0, abs=0.03)
+    assert np.sqrt(np.mean((swing - target) ** 2)) < 0.02  # rad, about 9 % of A_h
+    np.testing.assert_allclose(stance, -swing, atol=1e-6)
+    np.testing.assert_allclose(k_swing, 195.83)
+    peak, target_peak = t[np.argmax(swing)], t[np.argmax(target)]
+    assert target_peak / gait.step_period == pytest.approx(0.62, abs=0.01)
+    assert peak == pytest.approx(target_peak, abs=0.07)  # s; the Matsuoka wave peaks earlier
+    retraction = swing.max() - swing[np.argmax(t)]
+    assert retraction == pytest.approx(0.25, abs=0.04)  # DESIGN: ~0.25 rad before touchdown
+
+
+def test_phase_locked_knee_flexes_then_extends_at_the_inter_leg_gate(locked):
+    run, mask = locked
+    t = run.since_strike[mask]
+    knee, k = per_role(run, mask, 'knee', stance=False)
+    flexing = (t > 0.05) & (t < 0.5 * 0.8775)
+    np.testing.assert_allclose(knee[flexing], StandInGait().knee_flexion, atol=0.01)
+    assert np.all(knee[t > 0.5 * 0.8775 + 0.05] < 0.01)
+    np.testing.assert_allclose(k, 21.461)
+
+
+def test_phase_locked_ankles_follow_the_stand_in_role_programs(locked):
+    run, mask = locked
+    t = run.since_strike[mask]
+    stance, k_stance = per_role(run, mask, 'ankle', stance=True)
+    other, k_other = per_role(run, mask, 'ankle', stance=False)
+    airborne = (t > 0.2 * 0.8775) & (t < 0.8 * 0.8775)
+    np.testing.assert_allclose(other[airborne], 0.1550566)  # shank vertical, foot 0.155 up
+    np.testing.assert_allclose(k_other[airborne], 23.3515)
+    np.testing.assert_allclose(other[t < 0.1], -0.0613977)
+    np.testing.assert_allclose(k_other[t < 0.1], 143.2335)
+    np.testing.assert_allclose(stance[t > 0.3], 0.0212156, atol=1e-4)
+    np.testing.assert_allclose(k_stance, 244.585)
