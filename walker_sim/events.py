@@ -158,8 +158,13 @@ def foot_strike(w, foot: int) -> None:
             anchors[2 * (foot - 1)] = _ground_s(w, kn.PT_HEEL1 + 2 * (foot - 1))
         making = (f'toe{foot}',)
     mode = ct.with_foot(w.mode, foot, Foot.FLAT, anchors)
+    other = 3 - foot
+    if mode.foot(other) == Foot.HEEL and _falling_onto(w, other, 'toe'):
+        mode = ct.with_foot(mode, other, Foot.FLAT)  # both feet come down flat at once
+        making += (f'toe{other}',)
     if _apply_impact(w, mode, making, 'foot strike', foot):
-        w._emit('foot_strike', foot)
+        for name in making:
+            w._emit('foot_strike', int(name[-1]))
 
 
 def _unload(w, foot: int, point: str) -> None:
