@@ -55,7 +55,8 @@ class BagReplayNode(Node):
             except (ImportError, AttributeError, ValueError):
                 self.get_logger().warning(f'skipping {conn.topic}: no class for {conn.msgtype}')
                 continue
-            self._topic_publishers[conn.id] = self.create_publisher(cls, conn.topic.lstrip('/'), qos)
+            self._topic_publishers[conn.id] = self.create_publisher(
+                cls, conn.topic.lstrip('/'), qos)
         self._has_clock = any(c.topic.rstrip('/').endswith('clock') and
                               c.msgtype == 'rosgraph_msgs/msg/Clock'
                               for c in self._reader.connections)
