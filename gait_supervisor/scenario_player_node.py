@@ -82,10 +82,13 @@ class ScenarioPlayerNode(Node):
                 self.done.set_result(True)
 
     def _publish_diagnostics(self):
-        scenario = self.player.scenario
+        scenario, current = self.player.scenario, self.player.current
+        nan = float('nan')
         status = messages.status_message(
             'scenario_player', DiagnosticStatus.OK, 'ended' if self._ended else 'playing',
             {'scenario': scenario.name, 'end_time': scenario.end_time,
+             'speed': current.speed if current else nan,
+             'step_frequency': current.step_frequency if current else nan,
              'restarts': self.player.restarts})
         array = DiagnosticArray(status=[status])
         array.header.stamp = self.get_clock().now().to_msg()

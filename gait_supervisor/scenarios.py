@@ -169,6 +169,11 @@ class ScenarioPlayer:
             return self.scenario.waypoints[index]
         return None
 
+    @property
+    def current(self):
+        """The Waypoint last published, or None before the first."""
+        return self.scenario.waypoints[self._index] if self._index >= 0 else None
+
     def finished(self, time):
         """True once sim time (s) has reached the scenario's end_time."""
         return time >= self.scenario.end_time

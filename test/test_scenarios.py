@@ -94,6 +94,7 @@ def test_player_publishes_at_waypoint_times_and_republishes_every_second():
     assert all(speed == 0.56 for t, speed in published if t < 20.0)
     assert all(speed == 1.0 for t, speed in published if t >= 20.0)
     assert len(published) == 23          # 0, 1, ..., 22 s
+    assert player.current.speed == 1.0
     assert not player.finished(39.99) and player.finished(40.0)
 
 

@@ -135,15 +135,29 @@ def test_nan_desired_speed_is_rejected_and_the_last_valid_one_kept(start_process
     assert 'keeping 0.900 m/s' in log
 
 
+def publish_garbage(walker, t):
+    """A malformed contact message, a NaN hip position and a heel strike of no foot."""
+    walker.contacts.publish(JointState(name=['left_heel'], position=[1.0, 0.0]))
+    odom = Odometry()
+    odom.header.stamp = stamp(t)
+    odom.pose.pose.position.x = math.nan
+    walker.odom.publish(odom)
+    status = DiagnosticStatus(name='heel_strike', hardware_id='middle',
+                              values=[KeyValue(key='time', value=repr(t))])
+    walker.events.publish(DiagnosticArray(status=[status]))
+
+
 def test_heel_strike_stream_gives_the_expected_step_metrics(start_process, walker):
-    start_supervisor(start_process, walker)
+    process = start_supervisor(start_process, walker)
     periods = [0.8] * 5
     strikes, hip, contacts = synthetic_gait(periods, speed=0.5, double_support=0.3,
                                             start=1.0, sample=SAMPLE)
     pending = list(strikes)
-    for (t, x), (_, left, right) in zip(hip, contacts):
+    for i, ((t, x), (_, left, right)) in enumerate(zip(hip, contacts)):
         while pending and pending[0][0] <= t:
             walker.publish_heel_strike(*pending.pop(0))
+        if i == len(hip) // 2:
+            publish_garbage(walker, t)
         walker.publish_sample(t, x, left, right)
         walker.executor.spin_once(timeout_sec=0.001)
     assert walker.spin_until(lambda: len(walker.received['metrics']) >= 5)
@@ -172,6 +186,10 @@ def test_heel_strike_stream_gives_the_expected_step_metrics(start_process, walke
     assert during == pytest.approx([value for pair in expected[:-1] for value in pair],
                                    abs=1e-9)
     assert expected[-1][0] > expected[0][0]   # 0.5 m/s is below the 0.56 m/s target
+    log = process.output()
+    assert 'foot_contacts: foot_contacts has 1 names but 2 positions' in log
+    assert 'odom: hip sample' in log and 'is not finite' in log
+    assert "heel_strike at" in log and "foot 'middle' is neither left nor right" in log
 
 
 def expected_drives(strikes, hip, contacts):
