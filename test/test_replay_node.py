@@ -45,7 +45,7 @@ def test_replay_republishes_every_message_unchanged(listener, start_process, tmp
     started = time.monotonic()
     replay = start_process([sys.executable, '-m', 'cpg_walker.bag_replay_node', '--ros-args',
                             '-p', f'bag:={tmp_path / "bag"}', '-p', f'rate:={rate}',
-                            '-p', 'start_delay:=2.0'])
+                            '-p', 'start_delay:=3.0'])
     deadline = time.monotonic() + 30.0
     while (len(got['joint_states']) < len(expected) or len(got['clock']) < len(clocks)) and (
             time.monotonic() < deadline):
@@ -55,5 +55,5 @@ def test_replay_republishes_every_message_unchanged(listener, start_process, tmp
     assert got['joint_states'] == expected
     assert got['clock'] == clocks
     if rate == 2.0:
-        # 2.6 s of sim time at twice real time, after the 2 s start delay
-        assert elapsed > 2.0 + 1.2
+        # 2.6 s of sim time at twice real time, after the 3 s start delay
+        assert elapsed > 3.0 + 1.2
