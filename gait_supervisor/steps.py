@@ -243,13 +243,13 @@ class StepMeter:
     def _resolve(self, strike):
         previous, self._last_strike = self._last_strike, strike
         note = self._reject_reason(previous, strike)
-        if note != 'step':
-            self._last_step = None
-            return StrikeOutcome(strike, None, note)
-        step = self._measure(previous, strike)
-        self._contacts.prune(step.t_start)
+        step = self._measure(previous, strike) if note == 'step' else None
         self._last_step = step
-        self._index += 1
+        # Keep the contacts the next step needs: from this step's start (the landing foot's
+        # stride), else from this heel strike.
+        self._contacts.prune(step.t_start if step is not None else strike.time)
+        if step is not None:
+            self._index += 1
         return StrikeOutcome(strike, step, note)
 
     def _reject_reason(self, previous, strike):
