@@ -398,16 +398,16 @@ def advance(P, a, q, qd, nsteps, h, eq, k, c, mode, anchors, offsets, tol):
     """Integrate up to nsteps RK4 steps of size h, stopping at the first guard crossing.
 
     Returns (q, qd, time advanced, index of the guard that fired or -1, lowest heel/toe
-    height seen at any accepted step).
+    height seen at any accepted step, named contact forces at the returned state).
     """
-    g0, _, low = guards_at(P, a, q, qd, eq, k, c, mode, anchors, offsets)
+    g0, nf0, low = guards_at(P, a, q, qd, eq, k, c, mode, anchors, offsets)
     for gi in range(NG):
         if g0[gi] < 0.0:
-            return q, qd, 0.0, gi, low
+            return q, qd, 0.0, gi, low, nf0
     elapsed = 0.0
     for _ in range(nsteps):
         q1, qd1 = rk4_step(P, a, q, qd, h, eq, k, c, mode, anchors)
-        g1, _, low1 = guards_at(P, a, q1, qd1, eq, k, c, mode, anchors, offsets)
+        g1, nf1, low1 = guards_at(P, a, q1, qd1, eq, k, c, mode, anchors, offsets)
         first, t_first = -1, h
         for gi in range(NG):
             if g1[gi] < 0.0:
@@ -417,9 +417,9 @@ def advance(P, a, q, qd, nsteps, h, eq, k, c, mode, anchors, offsets, tol):
                     first, t_first = gi, tau
         if first >= 0:
             qe, qde = rk4_step(P, a, q, qd, t_first, eq, k, c, mode, anchors)
-            _, _, lowe = guards_at(P, a, qe, qde, eq, k, c, mode, anchors, offsets)
-            return qe, qde, elapsed + t_first, first, min(low, lowe)
-        q, qd, g0 = q1, qd1, g1
+            _, nfe, lowe = guards_at(P, a, qe, qde, eq, k, c, mode, anchors, offsets)
+            return qe, qde, elapsed + t_first, first, min(low, lowe), nfe
+        q, qd, g0, nf0 = q1, qd1, g1, nf1
         low = min(low, low1)
         elapsed += h
-    return q, qd, elapsed, -1, low
+    return q, qd, elapsed, -1, low, nf0

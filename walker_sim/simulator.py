@@ -131,6 +131,7 @@ class Walker:
             raise SimulationEnded(f'the walker has fallen ({self.fallen}); reset first')
         self._cmd = commands
         self._pending = []
+        self._forces = None
         t_end = self.t + self.sim.control_period
         while not self.fallen:
             rem = t_end - self.t
@@ -139,7 +140,7 @@ class Walker:
             n = max(1, int(np.ceil(rem / self.sim.dt - 1e-9)))
             eq, k, c = self._leg_arrays(commands)
             m, anchors = self.mode.arrays()
-            q, qd, dt, gi, low = kn.advance(self.model.P, self.model.arms, self.q, self.qd,
+            q, qd, dt, gi, low, nf = kn.advance(self.model.P, self.model.arms, self.q, self.qd,
                                             n, rem / n, eq, k, c, m, anchors, self._offsets,
                                             self.sim.event_time_tol)
             self.q, self.qd = q, qd
@@ -150,11 +151,13 @@ class Walker:
             elif gi >= 0:
                 self._handle(gi)
             else:
+                self._forces = nf
                 break
         if not self.fallen and not self.swing_started and self.mode.foot2 == Foot.AIR:
             heights = self.model.heights(self.q)
             self.swing_started = bool(min(heights[2], heights[3]) > self.sim.swing_clearance)
-        return StepResult(self.state, self.forces(), tuple(self._pending),
+        forces = self._forces if self._forces is not None else self.forces()
+        return StepResult(self.state, forces, tuple(self._pending),
                           self.fallen is not None)
 
     def _emit(self, kind: str, leg: int, *data) -> None:
