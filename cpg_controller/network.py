@@ -240,12 +240,17 @@ class Cpg:
         for src, dst in enumerate(np.concatenate((HIP_PAIR, 12 + HIP_PAIR))):
             x[dst] += strength * (target[src] - x[dst])
 
-    def _check_drive(self, u_e: float, u_s: float, dt: float) -> None:
-        d, t = self.params.drive, self.params.timing
+    def check_drive(self, u_e: float, u_s: float) -> None:
+        """Raise CpgInputError unless u_e and u_s are numbers within their ranges."""
+        d = self.params.drive
         for name, value, low, high in (('u_e', u_e, d.u_e_min, d.u_e_max),
                                        ('u_s', u_s, d.u_s_min, d.u_s_max)):
             if not isinstance(value, (int, float)) or not low <= value <= high:
                 raise CpgInputError(f'{name} = {value!r} is outside [{low}, {high}]')
+
+    def _check_drive(self, u_e: float, u_s: float, dt: float) -> None:
+        t = self.params.timing
+        self.check_drive(u_e, u_s)
         if not isinstance(dt, (int, float)) or not 0.0 < dt <= t.max_step:
             raise CpgInputError(f'dt = {dt!r} s is outside (0, {t.max_step}]')
 
