@@ -223,6 +223,7 @@ class Cpg:
         """Put the hips on the limit cycle at the reset phase, everything else at rest."""
         u_e = self.params.drive.u_e_nominal if u_e is None else u_e
         self.state = CpgState(x=np.zeros(30), stance_leg=leg_index(stance_leg))
+        self.state.knee_extending[1 - self.state.stance_leg] = False  # as after heel strike
         self.state.x[fb.neuron(0, KNEE, 0):N_NEURONS:2] += 1e-3  # break the symmetry
         self._reset_hips(1.0, u_e)
         self.unit_outputs = [0.0] * 12
