@@ -1,0 +1,452 @@
+"""walker_sim node: steps the walker in lockstep with its controller and publishes sim time."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path
+import time
+
+from builtin_interfaces.msg import Time
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import Point, WrenchStamped
+from nav_msgs.msg import Odometry
+import numpy as np
+from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
+import rclpy
+from rclpy.clock import Clock, ClockType
+from rclpy.exceptions import ParameterException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rosgraph_msgs.msg import Clock as ClockMsg
+from sensor_msgs.msg import JointState
+from std_msgs.msg import ColorRGBA
+from visualization_msgs.msg import Marker, MarkerArray
+
+from walker_sim import messages as mg
+from walker_sim.errors import CommandError, ParameterError, WalkerError
+from walker_sim.initial_states import INITIAL_STATES, initial_state, shifted_along_ground
+from walker_sim.params import load_walker_config
+from walker_sim.simulator import JOINT_NAMES, Event, JointCommands, Walker
+
+__all__ = ['WalkerSim', 'default_params_file', 'main']
+
+MODES = ('lockstep', 'free')
+ON_FALL = ('stop', 'reset')
+REPUBLISH_PERIOD_S = 0.5     # wall s between repeats of the first state while waiting
+POLL_PERIOD_S = 0.01         # wall s: lockstep timeouts, waiting, free running
+MARKER_PERIOD_S = 1.0 / 30.0  # sim s
+MAX_FREE_STEPS_PER_TICK = 50
+LINGER_S = 0.3               # wall s of spinning after the last step, to deliver it
+ERROR_EVENTS = ('fall', 'scuff', 'bent_knee_landing')
+SIDE_COLOURS = {'body': (0.5, 0.5, 0.5), 'left': (0.1, 0.3, 0.9), 'right': (0.9, 0.2, 0.1)}
+
+
+def default_params_file() -> Path:
+    """share/cpg_walker/config/walker.yaml when installed, else the source tree's copy."""
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        installed = Path(get_package_share_directory('cpg_walker')) / 'config' / 'walker.yaml'
+        if installed.is_file():
+            return installed
+    except (ImportError, LookupError, ValueError, OSError):
+        pass
+    return Path(__file__).resolve().parents[1] / 'config' / 'walker.yaml'
+
+
+def stamp_of(t: float) -> Time:
+    """builtin_interfaces/Time of a sim time t >= 0 (s), rounded to the nanosecond."""
+    ns = int(round(t * 1e9))
+    return Time(sec=ns // 1_000_000_000, nanosec=ns % 1_000_000_000)
+
+
+def nanoseconds(stamp: Time) -> int:
+    """Integer nanoseconds of a builtin_interfaces/Time."""
+    return stamp.sec * 1_000_000_000 + stamp.nanosec
+
+
+@dataclasses.dataclass
+class Counters:
+    """What the diagnostics report (totals since start, wait time per interval)."""
+
+    steps: int = 0
+    commands: int = 0
+    rejected: int = 0
+    stale: int = 0
+    timeouts: int = 0
+    falls: int = 0
+    resets: int = 0
+    wait_s: float = 0.0
+
+
+class Outputs:
+    """Publishers and their prebuilt messages; fill and publish one state per call."""
+
+    def __init__(self, node: Node, model) -> None:
+        state_qos = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
+                               history=HistoryPolicy.KEEP_LAST)
+        self.model = model
+        self.clock_pub = node.create_publisher(ClockMsg, 'clock', state_qos)
+        self.joint_pub = node.create_publisher(JointState, 'joint_states', state_qos)
+        self.odom_pub = node.create_publisher(Odometry, 'odom', state_qos)
+        self.contact_pub = node.create_publisher(JointState, 'foot_contacts', state_qos)
+        self.wrench_pubs = {side: node.create_publisher(WrenchStamped, f'{side}_foot/wrench',
+                                                        state_qos) for side in ('left', 'right')}
+        self.event_pub = node.create_publisher(DiagnosticArray, 'gait_events', 100)
+        self.marker_pub = node.create_publisher(MarkerArray, 'markers', 10)
+        self.diag_pub = node.create_publisher(DiagnosticArray, 'diagnostics', 10)
+        self.clock = ClockMsg()
+        self.joints = JointState(name=list(JOINT_NAMES))
+        self.contacts = JointState(name=list(mg.CONTACT_NAMES))
+        self.odom = Odometry(child_frame_id='hip')
+        self.odom.header.frame_id = 'world'
+        self.wrenches = {side: WrenchStamped() for side in ('left', 'right')}
+        for msg in self.wrenches.values():
+            msg.header.frame_id = 'world'
+        self.markers = self._build_markers()
+
+    @staticmethod
+    def _build_markers() -> MarkerArray:
+        figure, ground = Marker(ns='walker', id=0), Marker(ns='ground', id=1)
+        for marker in (figure, ground):
+            marker.header.frame_id = 'world'
+            marker.type, marker.action = Marker.LINE_LIST, Marker.ADD
+            marker.pose.orientation.w = 1.0
+            marker.color = ColorRGBA(r=0.5, g=0.5, b=0.5, a=1.0)
+        figure.scale.x, ground.scale.x = 0.02, 0.005
+        figure.points = [Point() for _ in range(2 * len(mg.SEGMENT_NAMES))]
+        colours = [SIDE_COLOURS[name.split('_')[0]] for name in mg.SEGMENT_NAMES]
+        figure.colors = [ColorRGBA(r=r, g=g, b=b, a=1.0) for r, g, b in colours for _ in '12']
+        ground.points = [Point(), Point()]
+        return MarkerArray(markers=[figure, ground])
+
+    def publish_state(self, state, forces, sim, command) -> None:
+        """Publish one control period's state (stamps = state.t); joint_states goes last."""
+        stamp = stamp_of(state.t)
+        self.clock.clock = stamp
+        self.clock_pub.publish(self.clock)
+        odom = mg.odometry_values(state.q, state.qd)
+        pose, twist = self.odom.pose.pose, self.odom.twist.twist
+        pose.position.x, pose.position.y = odom.x, odom.y
+        pose.orientation.z, pose.orientation.w = odom.quaternion_zw
+        twist.linear.x, twist.linear.y, twist.angular.z = odom.vx, odom.vy, odom.pitch_rate
+        self.odom.header.stamp = stamp
+        self.odom_pub.publish(self.odom)
+        flags, tangential, normal = mg.contact_values(state.mode, forces, state.stance_side)
+        self.contacts.header.stamp = stamp
+        self.contacts.position, self.contacts.velocity = flags.tolist(), tangential.tolist()
+        self.contacts.effort = normal.tolist()
+        self.contact_pub.publish(self.contacts)
+        for side, wrench in mg.foot_wrenches(self.model, state.q, forces,
+                                             state.stance_side).items():
+            msg = self.wrenches[side]
+            msg.header.stamp = stamp
+            msg.wrench.force.x, msg.wrench.force.y = wrench.force_x, wrench.force_y
+            msg.wrench.torque.z = wrench.torque_z
+            self.wrench_pubs[side].publish(msg)
+        position, velocity, effort = mg.joint_state_values(state, sim, command)
+        self.joints.header.stamp = stamp
+        self.joints.position, self.joints.velocity = position.tolist(), velocity.tolist()
+        self.joints.effort = effort.tolist()
+        self.joint_pub.publish(self.joints)
+
+    def publish_markers(self, state) -> None:
+        """Stick figure and a ground line 4 m long under the hip."""
+        figure, ground = self.markers.markers
+        stamp = stamp_of(state.t)
+        ends = mg.stick_segments(self.model, state.q, state.stance_side).reshape(-1, 2)
+        for point, (x, y) in zip(figure.points, ends.tolist()):
+            point.x, point.y = x, y
+        line = mg.ground_segment(self.model.params.slope, float(state.q[0]), 2.0).tolist()
+        for point, (x, y) in zip(ground.points, line):
+            point.x, point.y = x, y
+        figure.header.stamp = ground.header.stamp = stamp
+        self.marker_pub.publish(self.markers)
+
+    def publish_events(self, events, step_before: int) -> None:
+        """One gait_events message per distinct event time (header.stamp = that time)."""
+        for group in mg.event_records(events, step_before):
+            msg = DiagnosticArray()
+            msg.header.stamp = stamp_of(group[0].time)
+            for record in group:
+                level = DiagnosticStatus.ERROR if record.kind in ERROR_EVENTS else (
+                    DiagnosticStatus.WARN if record.kind == 'reset' else DiagnosticStatus.OK)
+                msg.status.append(DiagnosticStatus(
+                    level=level, name=record.kind, hardware_id=record.side,
+                    message=record.message,
+                    values=[KeyValue(key=k, value=v) for k, v in record.values]))
+            self.event_pub.publish(msg)
+
+
+def _descriptor(text: str, read_only: bool = True, low=None, high=None):
+    ranges = [FloatingPointRange(from_value=low, to_value=high)] if low is not None else []
+    return ParameterDescriptor(description=text, read_only=read_only,
+                               floating_point_range=ranges)
+
+
+class WalkerSim(Node):
+    """ROS wrapper of walker_sim.simulator.Walker (docs/topics.md, docs/walker_sim_node.md)."""
+
+    def __init__(self) -> None:
+        super().__init__('walker_sim')
+        self._declare()
+        self.settings = self._settings()
+        path = Path(self.settings['params_file'] or default_params_file())
+        self.params, self.sim = load_walker_config(path)
+        self.walker = Walker(self.params, self.sim,
+                             initial_state(self.settings['initial_state'], self.params))
+        self.out = Outputs(self, self.walker.model)
+        self.command = JointCommands(np.zeros(6), np.zeros(6))
+        self.count = Counters()
+        self.phase = 'waiting'  # waiting, running, fallen, finished
+        self._published_at = self._last_log = time.monotonic()
+        self._expected_ns = -1
+        self._next_marker = 0.0
+        self._free_origin = (0.0, 0.0)
+        self._diag_mark = (time.monotonic(), 0.0, 0)
+        self.create_subscription(JointState, 'joint_commands', self._on_command,
+                                 QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+        steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self.create_timer(self._poll_period(), self._poll, clock=steady)
+        self.create_timer(1.0, self._publish_diagnostics, clock=steady)
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+        self._publish(self.walker.state, self.walker.forces())
+        self.get_logger().info(
+            f"{self.settings['mode']} mode, initial state {self.settings['initial_state']!r}, "
+            f'parameters from {path}; waiting for the first joint_commands')
+
+    def _declare(self) -> None:
+        self.declare_parameter('params_file', '', _descriptor(
+            "walker YAML (sections walker:, simulation:); '' = the package's config/walker.yaml"))
+        self.declare_parameter('mode', 'lockstep', _descriptor(
+            "'lockstep': advance when the command for the published step arrives; 'free': "
+            'advance at real_time_factor with the latest command'))
+        self.declare_parameter('real_time_factor', 1.0, _descriptor(
+            'free mode: sim seconds per wall second', False, 0.01, 100.0))
+        self.declare_parameter('lockstep_timeout', 1.0, _descriptor(
+            'lockstep: wall s to wait for a command before holding the last one', False,
+            0.001, 3600.0))
+        self.declare_parameter('max_sim_time', 0.0, _descriptor(
+            'sim s after which the node stops stepping and exits (0 = unlimited)'))
+        self.declare_parameter('on_fall', 'stop', _descriptor(
+            "'stop': stop stepping, keep publishing diagnostics; 'reset': start again"))
+        self.declare_parameter('initial_state', 'orbit', _descriptor(
+            f'one of {INITIAL_STATES}'))
+
+    def _settings(self) -> dict:
+        """The node parameters, checked; ParameterError names the bad one."""
+        values = {name: self.get_parameter(name).value for name in (
+            'params_file', 'mode', 'real_time_factor', 'lockstep_timeout', 'max_sim_time',
+            'on_fall', 'initial_state')}
+        for name, allowed in (('mode', MODES), ('on_fall', ON_FALL),
+                              ('initial_state', INITIAL_STATES)):
+            if values[name] not in allowed:
+                raise ParameterError(f'parameter {name} = {values[name]!r} is not one of '
+                                     f'{allowed}')
+        if not (math.isfinite(values['max_sim_time']) and values['max_sim_time'] >= 0.0):
+            raise ParameterError(f"parameter max_sim_time = {values['max_sim_time']} s must be "
+                                 '>= 0 (0 = unlimited)')
+        return values
+
+    def _on_set_parameters(self, params) -> SetParametersResult:
+        for param in params:
+            if param.name in ('real_time_factor', 'lockstep_timeout'):
+                if not (isinstance(param.value, float) and math.isfinite(param.value)
+                        and param.value > 0.0):
+                    return SetParametersResult(
+                        successful=False, reason=f'{param.name} must be a number > 0')
+        for param in params:
+            if param.name in self.settings:
+                self.settings[param.name] = param.value
+                if param.name == 'real_time_factor':
+                    self._free_origin = (time.monotonic(), self.walker.t)
+        return SetParametersResult(successful=True)
+
+    def _poll_period(self) -> float:
+        if self.settings['mode'] == 'lockstep':
+            return POLL_PERIOD_S
+        return min(POLL_PERIOD_S, max(0.001, self.sim.control_period
+                                      / self.settings['real_time_factor']))
+
+    @property
+    def finished(self) -> bool:
+        """True once max_sim_time is reached."""
+        return self.phase == 'finished'
+
+    def _publish(self, state, forces) -> None:
+        self.out.publish_state(state, forces, self.sim, self.command)
+        if state.t >= self._next_marker - 1e-9:
+            self.out.publish_markers(state)
+            self._next_marker = max(self._next_marker + MARKER_PERIOD_S, state.t)
+        self._expected_ns = nanoseconds(self.out.clock.clock)
+        self._published_at = time.monotonic()
+
+    def _on_command(self, msg: JointState) -> None:
+        try:
+            command = mg.command_from_joint_state(msg.name, msg.position, msg.effort, self.sim)
+        except CommandError as err:
+            self.count.rejected += 1
+            self.get_logger().error(f'joint_commands rejected (keeping the last valid '
+                                    f'command): {err}', throttle_duration_sec=1.0)
+            return
+        self.count.commands += 1
+        self.command = command
+        if self.phase not in ('waiting', 'running'):
+            return
+        if self.settings['mode'] == 'free':
+            if self.phase == 'waiting':
+                self.phase = 'running'
+                self._free_origin = (time.monotonic(), self.walker.t)
+            return
+        if nanoseconds(msg.header.stamp) != self._expected_ns:
+            self.count.stale += 1
+            return
+        self.phase = 'running'
+        self._advance()
+
+    def _advance(self) -> None:
+        """One control period with the held command; publish events, then the state."""
+        self.count.wait_s += time.monotonic() - self._published_at
+        step_before = self.walker.step_index
+        try:
+            result = self.walker.step(self.command)
+            if not (np.all(np.isfinite(result.state.q)) and np.all(np.isfinite(result.state.qd))
+                    and np.all(np.isfinite(result.forces))):
+                raise WalkerError(f'non-finite state at t = {result.state.t} s')
+        except (WalkerError, np.linalg.LinAlgError, FloatingPointError) as err:
+            self._failed(f'simulation error: {err}')
+            return
+        self.count.steps += 1
+        self.out.publish_events(result.events, step_before)
+        self._publish(result.state, result.forces)
+        if result.fallen:
+            self._fallen(self.walker.fallen)
+        elif 0.0 < self.settings['max_sim_time'] <= result.state.t + 1e-9:
+            self.phase = 'finished'
+            self.get_logger().info(f'max_sim_time {self.settings["max_sim_time"]} s reached '
+                                   f'after {self.count.steps} steps; stopping')
+
+    def _failed(self, reason: str) -> None:
+        """The core failed: report it as a fall at the last valid state, which is kept."""
+        self.get_logger().error(f'{reason}; keeping the last valid state')
+        state = self.walker.state
+        self.out.publish_events([Event(state.t, 'fall', state.stance_side, (reason,))],
+                                state.step_index)
+        self._fallen(reason)
+
+    def _fallen(self, reason: str) -> None:
+        self.count.falls += 1
+        if self.settings['on_fall'] == 'stop':
+            self.phase = 'fallen'
+            self.get_logger().error(f'the walker fell at t = {self.walker.t:.4f} s ({reason}); '
+                                    'stopped')
+            return
+        old = self.walker.state
+        period = self.sim.control_period
+        t = (math.floor(old.t / period + 1e-6) + 1) * period
+        fresh = initial_state(self.settings['initial_state'], self.params, t,
+                              old.step_index + 1)
+        model = self.walker.model
+        distance = model.along_ground(old.q[:2]) - model.along_ground(fresh.q[:2])
+        self.walker = Walker(self.params, self.sim, shifted_along_ground(fresh, self.params,
+                                                                         distance))
+        self.count.resets += 1
+        self.get_logger().warning(f'the walker fell at t = {old.t:.4f} s ({reason}); reset '
+                                  f'at t = {t:.4f} s')
+        state = self.walker.state
+        self.out.publish_events([Event(t, 'reset', state.stance_side, (reason,))],
+                                state.step_index)
+        self._publish(state, self.walker.forces())
+        if self.settings['mode'] == 'free':
+            self._free_origin = (time.monotonic(), t)
+
+    def _poll(self) -> None:
+        now = time.monotonic()
+        if self.phase == 'waiting':
+            if now - self._published_at >= REPUBLISH_PERIOD_S:
+                self._publish(self.walker.state, self.walker.forces())
+            if now - self._last_log >= 5.0:
+                self._last_log = now
+                self.get_logger().info(f'waiting for the first joint_commands (stamped '
+                                       f'{self._expected_ns * 1e-9:.3f} s in lockstep)')
+        elif self.phase == 'running' and self.settings['mode'] == 'lockstep':
+            if now - self._published_at > self.settings['lockstep_timeout']:
+                self.count.timeouts += 1
+                self.get_logger().warning(
+                    f'no joint_commands stamped {self._expected_ns * 1e-9:.4f} s within '
+                    f"{self.settings['lockstep_timeout']} s; holding the last command",
+                    throttle_duration_sec=1.0)
+                self._advance()
+        elif self.phase == 'running':
+            self._run_free(now)
+
+    def _run_free(self, now: float) -> None:
+        wall0, sim0 = self._free_origin
+        target = sim0 + self.settings['real_time_factor'] * (now - wall0)
+        due = int((target - self.walker.t) / self.sim.control_period + 1e-9)
+        if due > MAX_FREE_STEPS_PER_TICK:  # cannot keep up: run as fast as possible
+            due = MAX_FREE_STEPS_PER_TICK
+            self._free_origin = (now, self.walker.t + due * self.sim.control_period)
+        for _ in range(due):
+            if self.phase != 'running':
+                break
+            self._published_at = now
+            self._advance()
+
+    def _publish_diagnostics(self) -> None:
+        now, c = time.monotonic(), self.count
+        wall0, sim0, steps0 = self._diag_mark
+        elapsed = max(now - wall0, 1e-9)
+        rate = (self.walker.t - sim0) / elapsed
+        self._diag_mark = (now, self.walker.t, c.steps)
+        level = {'fallen': DiagnosticStatus.ERROR, 'waiting': DiagnosticStatus.WARN}.get(
+            self.phase, DiagnosticStatus.OK)
+        values = {
+            'mode': self.settings['mode'], 'state': self.phase,
+            'sim_time': f'{self.walker.t:.6f}', 'steps': c.steps,
+            'real_time_factor': f'{rate:.3f}',
+            'step_rate_hz': f'{(c.steps - steps0) / elapsed:.1f}',
+            'lockstep_wait_fraction': f'{min(c.wait_s / elapsed, 1.0):.3f}',
+            'lockstep_timeouts': c.timeouts, 'commands_received': c.commands,
+            'commands_rejected': c.rejected, 'commands_stale': c.stale, 'falls': c.falls,
+            'resets': c.resets, 'step_index': self.walker.step_index,
+        }
+        c.wait_s = 0.0
+        msg = DiagnosticArray()
+        msg.header.stamp = stamp_of(self.walker.t)
+        msg.status.append(DiagnosticStatus(
+            level=level, name='walker_sim', hardware_id='walker',
+            message=f'{self.phase}, {rate:.2f}x real time',
+            values=[KeyValue(key=k, value=str(v)) for k, v in values.items()]))
+        self.out.diag_pub.publish(msg)
+
+
+def main(args=None) -> int:
+    """Run walker_sim until SIGINT/SIGTERM or max_sim_time; 1 on invalid parameters."""
+    rclpy.init(args=args)
+    try:
+        node = WalkerSim()
+    except (WalkerError, ParameterException) as err:
+        rclpy.logging.get_logger('walker_sim').fatal(f'cannot start: {err}')
+        rclpy.try_shutdown()
+        return 1
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    try:
+        while rclpy.ok() and not node.finished:
+            executor.spin_once(timeout_sec=0.1)
+        deadline = time.monotonic() + LINGER_S
+        while rclpy.ok() and time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.05)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        executor.shutdown()
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())
