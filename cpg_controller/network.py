@@ -33,7 +33,8 @@ Integration: classical RK4 at the control period with inputs held over the step 
 hold, as the simulator holds the commands). RK4 because the fastest unit has dt / tau up to
 0.1 and explicit Euler's phase error would shift the rhythm by about 1 %, which a search over
 step frequency would see; RK4's is far below 1e-4 (test_cpg_network.py). The network is
-piecewise linear, so one right-hand side is two small matrix products.
+piecewise linear, so one right-hand side is one small matrix product (kernels.py, compiled);
+steps longer than 2 / (largest |eigenvalue|) are split into equal RK4 sub-steps.
 """
 
 from __future__ import annotations
@@ -46,6 +47,7 @@ import numpy as np
 
 from cpg_controller import feedback as fb
 from cpg_controller.errors import CpgInputError, CpgSetupError
+from cpg_controller.kernels import new_work, rk4_substeps
 from cpg_controller.oscillators import hip_cycle, HipCycle
 from cpg_controller.params import CpgParams
 from cpg_controller.signals import ANKLE, FLEXOR, HIP, JointCommands, KNEE, LEFT, leg_index
@@ -214,9 +216,8 @@ class Cpg:
         self._drive_key = None
         self._inputs = np.zeros(N_NEURONS)
         self._b = np.zeros(30)
-        self._z = np.zeros(30 + N_NEURONS)
         self._saved = np.zeros(30)
-        self._stages = tuple(np.zeros(30) for _ in range(5))
+        self._work = new_work(30, N_NEURONS)
         self.reset(stance_leg)
 
     def reset(self, stance_leg: str = 'left', u_e: float | None = None) -> None:
@@ -319,45 +320,16 @@ class Cpg:
             self._max_substep = 2.0 / rho
             self._inv_tau_r = u_s ** self.constants.rhythm_exponent / self.constants.tau_rise
             self._drive_key = key
-        system, b, z = self._system, self._b, self._z
+        b = self._b
         np.multiply(inputs, self._inv_tau_r, out=b[U])
-
-        def rhs(x, out):
-            z[:30] = x
-            np.maximum(x[U], 0.0, out=z[30:])
-            np.dot(system, z, out=out)
-            out += b
-
         x = self.state.x
         substeps = max(1, math.ceil(dt / self._max_substep))
-        h = dt / substeps
         saved = self._saved
         saved[:] = x
-        for _ in range(substeps):
-            self._rk4(rhs, x, h)
+        rk4_substeps(self._system, b, x, dt / substeps, substeps, self._work)
         if not math.isfinite(float(x.sum())):
             x[:] = saved
             raise CpgSetupError(f'the network state diverged over dt = {dt} s; state kept')
-
-    def _rk4(self, rhs, x: np.ndarray, dt: float) -> None:
-        """One classical Runge-Kutta step of x (in place) with preallocated stages."""
-        k1, k2, k3, k4, trial = self._stages
-        rhs(x, k1)
-        np.multiply(k1, 0.5 * dt, out=trial)
-        trial += x
-        rhs(trial, k2)
-        np.multiply(k2, 0.5 * dt, out=trial)
-        trial += x
-        rhs(trial, k3)
-        np.multiply(k3, dt, out=trial)
-        trial += x
-        rhs(trial, k4)
-        k2 += k3
-        k2 *= 2.0
-        k1 += k2
-        k1 += k4
-        k1 *= dt / 6.0
-        x += k1
 
     def _on_heel_strike(self, sensors: Sensors, u_e: float) -> None:
         st, p = self.state, self.params

@@ -217,3 +217,20 @@ def test_phase_locked_ankles_follow_the_stand_in_role_programs(locked):
     np.testing.assert_allclose(k_other[t < 0.1], 143.2335)
     np.testing.assert_allclose(stance[t > 0.3], 0.0212156, atol=1e-4)
     np.testing.assert_allclose(k_stance, 244.585)
+
+
+def test_compiled_kernel_equals_the_numpy_rk4_of_the_same_system():
+    from cpg_controller.kernels import new_work, rk4_substeps
+    from cpg_controller.network import NetworkConstants
+    from cpg_controller.oscillators import rk4
+    a, bmat = NetworkConstants(CpgParams()).linear_system(0.7, 1.3)
+    system = np.hstack((a, bmat))
+    rng = np.random.default_rng(3)
+    x0, b = rng.normal(size=30), rng.normal(size=30)
+    expected = x0.copy()
+    for _ in range(3):
+        expected = rk4(lambda x: system @ np.concatenate((x, np.maximum(x[:12], 0.0))) + b,
+                       expected, 0.001)
+    x = x0.copy()
+    rk4_substeps(system, b, x, 0.001, 3, new_work(30, 12))
+    np.testing.assert_allclose(x, expected, rtol=1e-13, atol=1e-13)
