@@ -20,6 +20,7 @@ __all__ = ['COMMAND_MODULES', 'build_parser', 'main', 'register']
 #: Modules whose register(subparsers) adds subcommands, in help order.
 COMMAND_MODULES = (
     'cpg_walker.cli',
+    'cpg_walker.bringup',
 )
 
 

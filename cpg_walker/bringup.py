@@ -1,0 +1,215 @@
+"""cpg-walker run: every node of one walker in its own process, a bag, then its analysis."""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import sys
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+from cpg_walker.bringup_processes import NodeProcess, child_environment, stop_all
+from cpg_walker.errors import CpgWalkerError
+
+__all__ = ['BringupError', 'NodeSpec', 'command_line', 'node_specs', 'register',
+           'ros_environment']
+
+DEFAULT_SCENARIO = 'transition_method2'
+#: Wall s the walking part may last, so that start, walk, stop and analysis stay < 2 min.
+DEFAULT_WALL_LIMIT_S = 80.0
+FALL_GRACE_S = 1.0         # wall s between a fall event and the end of the run
+MAX_SIM_TIME_MARGIN_S = 1.0   # walker_sim's own limit lies this far past the run's end
+START_TIMEOUT_S = 30.0     # wall s from the start of walker_sim to its first clock
+STALL_TIMEOUT_S = 10.0     # wall s without sim time advancing before the run is abandoned
+DISCOVERY_TIMEOUT_S = 15.0   # wall s to see the other nodes before walker_sim starts
+STOP_TIMEOUT_S = 5.0       # wall s after SIGINT before SIGKILL, per stage
+PROGRESS_PERIOD_S = 1.0    # wall s between progress lines
+ON_FALL = ('stop', 'reset')   # walker_sim's on_fall choices
+RECORDER = 'bag_recorder'
+SIMULATOR = 'walker_sim'
+EXIT_ON_SIGNAL = {2: 130, 15: 143}   # SIGINT, SIGTERM: the shells' convention
+
+
+class BringupError(CpgWalkerError):
+    """The run cannot start or a node failed while it ran."""
+
+
+@dataclass(frozen=True)
+class NodeSpec:
+    """One node of the run.
+
+    Attributes:
+        name: Node name and console script name.
+        module: Module whose main(args) runs the node (used without an installed script).
+        params: (name, value) parameter pairs passed with -p.
+        sim_time: Whether the node runs on walker_sim's clock (use_sim_time:=true).
+    """
+
+    name: str
+    module: str
+    params: tuple[tuple[str, object], ...] = ()
+    sim_time: bool = True
+
+
+def share_directories() -> list[Path]:
+    """Directories laid out like share/cpg_walker: the source tree first, then installs."""
+    found = [Path(__file__).resolve().parents[1]]
+    prefixes = [sys.prefix, *os.environ.get('AMENT_PREFIX_PATH', '').split(os.pathsep)]
+    found += [Path(p) / 'share' / 'cpg_walker' for p in prefixes if p]
+    return [d for d in found if (d / 'config').is_dir()]
+
+
+def load_scenario(name: str):
+    """Find and validate a scenario by path or name; returns (path, Scenario).
+
+    Raises:
+        BringupError: Not found, or invalid (the message names file, key, value, range).
+    """
+    from gait_supervisor.errors import ConfigError
+    from gait_supervisor.scenarios import load_scenario as load, resolve_scenario_path
+
+    try:
+        path = resolve_scenario_path(name, share_directories()).resolve()
+        return path, load(path)
+    except ConfigError as err:
+        raise BringupError(str(err)) from None
+
+
+def node_specs(scenario: Path, duration_s: float, bag: Path,
+               on_fall: str = 'stop') -> list[NodeSpec]:
+    """The nodes of a run, in start order (walker_sim last, the recorder first)."""
+    cpg_config = [d / 'config' / 'cpg.yaml' for d in share_directories()]
+    cpg = [('config', str(p)) for p in cpg_config if p.is_file()][:1]
+    return [
+        NodeSpec(RECORDER, 'cpg_walker.bag_recorder_node', (('output', str(bag)),)),
+        NodeSpec('gait_supervisor', 'gait_supervisor.gait_supervisor_node'),
+        NodeSpec('scenario_player', 'gait_supervisor.scenario_player_node',
+                 (('scenario', str(scenario)), ('on_end', 'idle'))),
+        NodeSpec('cpg_controller', 'cpg_controller.cpg_controller_node', tuple(cpg)),
+        NodeSpec(SIMULATOR, 'walker_sim.walker_sim_node',
+                 (('max_sim_time', duration_s + MAX_SIM_TIME_MARGIN_S), ('on_fall', on_fall)),
+                 sim_time=False),
+    ]
+
+
+def _ros_value(value: object) -> str:
+    if isinstance(value, bool):
+        return 'true' if value else 'false'
+    if isinstance(value, float):
+        return repr(value)   # always with a '.' or an exponent: a double, not an integer
+    return str(value)
+
+
+def command_line(spec: NodeSpec, bin_dir: Path) -> list[str]:
+    """The argv of a node: the console script in bin_dir, else this interpreter on main."""
+    script = bin_dir / spec.name
+    if script.is_file() and os.access(script, os.X_OK):
+        argv = [str(script)]
+    else:
+        argv = [sys.executable, '-c',
+                f'import sys; from {spec.module} import main; sys.exit(main())']
+    argv.append('--ros-args')
+    params = ((('use_sim_time', True),) if spec.sim_time else ()) + spec.params
+    for key, value in params:
+        argv += ['-p', f'{key}:={_ros_value(value)}']
+    return argv
+
+
+def ros_environment(environ: Mapping[str, str], pid: int, log_dir: Path) -> dict[str, str]:
+    """Variables the run adds to the environment (a user's own settings win).
+
+    ROS_DOMAIN_ID from the pid, discovery on this host only, a log directory when there is
+    no HOME/ROS_HOME/ROS_LOG_DIR, this prefix on AMENT_PREFIX_PATH when installed there.
+    """
+    extra = {'PYTHONUNBUFFERED': '1'}
+    if not environ.get('ROS_DOMAIN_ID'):
+        extra['ROS_DOMAIN_ID'] = str(pid % 100 + 1)
+    if not environ.get('ROS_AUTOMATIC_DISCOVERY_RANGE'):
+        extra['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+    if not any(environ.get(k) for k in ('HOME', 'ROS_HOME', 'ROS_LOG_DIR')):
+        extra['ROS_LOG_DIR'] = str(log_dir)
+    marker = Path(sys.prefix) / 'share' / 'ament_index' / 'resource_index' / 'packages'
+    prefixes = [p for p in environ.get('AMENT_PREFIX_PATH', '').split(os.pathsep) if p]
+    if (marker / 'cpg_walker').is_file() and sys.prefix not in prefixes:
+        extra['AMENT_PREFIX_PATH'] = os.pathsep.join([sys.prefix, *prefixes])
+    return extra
+
+
+def new_run_directory(root: Path, scenario_name: str) -> Path:
+    """Create root/<date>_<time>_<scenario> (with a suffix if that exists already)."""
+    stem = f'{time.strftime("%Y%m%d_%H%M%S")}_{scenario_name}'
+    try:
+        root.mkdir(parents=True, exist_ok=True)
+        for attempt in range(1, 100):
+            path = root / (stem if attempt == 1 else f'{stem}_{attempt}')
+            try:
+                path.mkdir()
+                return path
+            except FileExistsError:
+                continue
+    except OSError as err:
+        raise BringupError(f'cannot create a run directory in {str(root)!r}: {err}') from None
+    raise BringupError(f'{str(root)!r} holds 99 runs named {stem!r} already')
+
+
+def _say(line: str) -> None:
+    print(line, flush=True)
+
+
+def _positive(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'{text!r} is not a number') from None
+    if not (math.isfinite(value) and 0.0 < value <= 1.0e6):
+        raise argparse.ArgumentTypeError(f'{text!r} is not in (0, 1e6]')
+    return value
+
+
+def _handler(args: argparse.Namespace) -> int:
+    from cpg_walker.bringup_run import execute, Limits
+
+    path, scenario = load_scenario(args.scenario)
+    duration = args.duration if args.duration is not None else scenario.end_time
+    run_dir = new_run_directory(args.output_dir, scenario.name)
+    logs = run_dir / 'logs'
+    logs.mkdir()
+    extra = ros_environment(os.environ, os.getpid(), logs / 'ros')
+    os.environ.update(extra)   # the bringup's own listener joins the same domain
+    env = child_environment(os.environ, extra)
+    bin_dir = Path(sys.executable).parent
+    processes = [NodeProcess(s.name, command_line(s, bin_dir), logs / f'{s.name}.log')
+                 for s in node_specs(path, duration, run_dir / 'bag', args.on_fall)]
+    _say(f'run {run_dir}: scenario {scenario.name} ({path}), {duration:g} s sim time, '
+         f'ROS_DOMAIN_ID={os.environ["ROS_DOMAIN_ID"]}; node logs in {logs}')
+    limits = Limits(duration, args.wall_limit, args.on_fall == 'stop')
+    return execute(processes, env, run_dir, limits, args.steady_steps, _say)
+
+
+def register(subparsers) -> None:
+    """Add the run subcommand."""
+    p = subparsers.add_parser(
+        'run', help='start the walker, its controller, supervisor, scenario and recorder',
+        description='Start walker_sim, cpg_controller, gait_supervisor, scenario_player and '
+                    'bag_recorder as separate processes, play the scenario until its end '
+                    '(or a fall), stop them all and analyse the bag.')
+    p.add_argument('scenario', nargs='?', default=DEFAULT_SCENARIO,
+                   help='scenario file, or a name in config/scenarios '
+                        f'(default {DEFAULT_SCENARIO})')
+    p.add_argument('--duration', type=_positive, default=None, metavar='S',
+                   help="sim seconds to run (default: the scenario's end_time)")
+    p.add_argument('--wall-limit', type=_positive, default=DEFAULT_WALL_LIMIT_S, metavar='S',
+                   help='end the run after this many wall seconds of walking, whatever the '
+                        f'sim time (default {DEFAULT_WALL_LIMIT_S:g})')
+    p.add_argument('--on-fall', choices=ON_FALL, default='stop',
+                   help="'stop': end the run shortly after a fall (default); 'reset': "
+                        'walker_sim starts the walker again and the run goes on')
+    p.add_argument('--output-dir', type=Path, default=Path('runs'), metavar='DIR',
+                   help='where the run directory <date>_<time>_<scenario> is made '
+                        '(default runs)')
+    p.add_argument('--steady-steps', type=int, default=10, metavar='N',
+                   help='steps at the end that the analysis counts as steady (default 10)')
+    p.set_defaults(handler=_handler)
