@@ -3,8 +3,9 @@
 # Origins: SI = stand-in gait (reference/stand-in-gait.md), SP = starting point
 # (reference/cpg-starting-point.md), M11 = Matsuoka (2011), T91 = Taga et al. (1991).
 # This set reproduces the stand-in programs (test_cpg_network.py); terms the stand-in did
-# not have start at 0 (clearance, stance-ankle stiffening, co-activation, washout) with the
-# starting-point value named in the comment.
+# not have start at 0 (clearance, stance-ankle stiffening, co-activation) with the
+# starting-point value named in the comment. The hip washout is on: it removes the
+# left/right step alternation the open-loop gait shows with walker_sim.
 
 # Hip equilibrium units: the rhythm generator, reset at heel strike; hip stiffness.
 hip:
@@ -21,7 +22,7 @@ hip:
   stiffness: 195.83                     # N m/rad, [0, 1000], SI
   reset_strength: 1.0                   # -, [0, 1], Taga-style phase reset, 1 = full
   reset_phase: 0.242882                 # rad, [-3.14159, 3.14159], psi, SI
-  washout_gain: 0.0                     # s/rad, [0, 10], SI family: 0.3 / A_h = 1.39
+  washout_gain: 3.0                     # s/rad, [0, 10], closed loop: 2 flips, 4.5 falls
   equilibrium_min: -0.6                 # rad, [-1.5, 1.5], SP
   equilibrium_max: 0.6                  # rad, [-1.5, 1.5], SP
   stiffness_min: 20.0                   # N m/rad, [0, 1000], SP: ~50 needed to walk

@@ -23,8 +23,7 @@ DRIVE_NAMES = ('u_e', 'u_s')
 
 def _finite(values: Sequence[float], what: str) -> list[float]:
     values = [float(v) for v in values]
-    bad = [v for v in values if not math.isfinite(v)]
-    if bad:
+    if not math.isfinite(math.fsum(values)):  # one NaN or infinity makes the sum so
         raise CpgInputError(f'{what} has non-finite values: {values}')
     return values
 
@@ -37,6 +36,8 @@ def by_name(names: Sequence[str], values: Sequence[float], wanted: Sequence[str]
         CpgInputError: lengths differ, a name is missing or repeated, or a value not finite.
     """
     names = list(names)
+    if names == list(wanted) and len(values) == len(names):
+        return _finite(values, what)
     if len(values) != len(names):
         raise CpgInputError(f'{what}: {len(names)} names but {len(values)} values')
     if len(set(names)) != len(names):

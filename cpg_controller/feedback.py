@@ -109,7 +109,8 @@ def equilibria(c, unit_out: list, sensors: Sensors, roles, touchdown: list,
         elif role == SWING:
             base += c.level_gain * (c.level_angle - data.shank_angle - base)
         out[ankle] = base - c.ankle_rate_to_equilibrium * data.ankle_rate
-    return np.maximum(np.minimum(out, c.equilibrium_max), c.equilibrium_min)
+    return np.array([min(max(v, lo), hi) for v, lo, hi in
+                     zip(out, c.equilibrium_min_list, c.equilibrium_max_list)])
 
 
 def stiffnesses(c, activation: list, sensors: Sensors, roles, u_s: float) -> np.ndarray:
@@ -125,7 +126,8 @@ def stiffnesses(c, activation: list, sensors: Sensors, roles, u_s: float) -> np.
         if role == STANCE and data.in_contact:
             out[ankle] += (c.dorsiflexion_stiffness * max(0.0, data.ankle_angle)
                            + c.dorsiflexion_rate_stiffness * max(0.0, data.ankle_rate))
-    return np.maximum(np.minimum(out, c.stiffness_max), c.stiffness_min)
+    return np.array([min(max(v, lo), hi) for v, lo, hi in
+                     zip(out, c.stiffness_min_list, c.stiffness_max_list)])
 
 
 __all__ = ['neuron', 'leg_roles', 'update_knee_gates', 'neuron_inputs', 'equilibria',

@@ -83,7 +83,7 @@ def leg_pose(hip_x: float, hip_y: float, body_pitch: float, body_pitch_rate: flo
     values = (hip_x, hip_y, body_pitch, body_pitch_rate, *joint_angles, *joint_rates, slope)
     if len(joint_angles) != 3 or len(joint_rates) != 3:
         raise CpgInputError('joint_angles and joint_rates need 3 values (hip, knee, ankle)')
-    if not all(math.isfinite(v) for v in values):
+    if not math.isfinite(math.fsum(values)):  # one NaN or infinity makes the sum so
         raise CpgInputError(f'leg_pose inputs must be finite, got {values}')
     hip, knee, ankle = joint_angles
     thigh = body_pitch + hip

@@ -126,6 +126,10 @@ class NetworkConstants:
         su = p.stiffness_units
         self.modulation_list = [su.modulation_hip, su.modulation_knee, su.modulation_ankle] * 2
         self.output_gain_list = self.output_gain.tolist()
+        self.equilibrium_min_list = self.equilibrium_min.tolist()
+        self.equilibrium_max_list = self.equilibrium_max.tolist()
+        self.stiffness_min_list = self.stiffness_min.tolist()
+        self.stiffness_max_list = self.stiffness_max.tolist()
         self.offset_list = self.offset.tolist()
         self.coactivation = np.tile(
             [su.coactivation_hip, su.coactivation_knee, su.coactivation_ankle], 2)
