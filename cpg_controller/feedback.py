@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cpg_controller.signals import ANKLE, EXTENSOR, FLEXOR, HIP, KNEE, STANCE, SWING
+from cpg_controller.signals import ANKLE, FLEXOR, HIP, KNEE, STANCE, SWING
 from cpg_controller.signals import LEFT, RIGHT, Sensors, TRAILING
 
 
