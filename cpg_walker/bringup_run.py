@@ -140,10 +140,12 @@ def _walk(processes: Sequence[NodeProcess], env: Mapping[str, str], monitor: Run
     *others, simulator = processes
     for process in others:
         process.start(env)
+        say(f'started {process.name} (pid {process.pid})')
     waited = _wait_for_nodes(monitor, others, signals)
     if waited is not None:
         return waited
     simulator.start(env)
+    say(f'started {simulator.name} (pid {simulator.pid})')
     started = next_line = time.monotonic()
     while True:
         outcome = _check(processes, monitor.progress, started, limits, signals)

@@ -1,0 +1,216 @@
+"""cpg-walker run: the node command lines, the environment, and whole runs as processes."""
+
+import os
+from pathlib import Path
+import re
+import signal
+import subprocess
+import sys
+import time
+
+from conftest import is_alive
+import pytest
+from rosbags.highlevel import AnyReader
+
+from cpg_walker import bringup
+from cpg_walker.bags import open_for_reading
+from cpg_walker.bringup_processes import child_environment
+from cpg_walker.cli import build_parser
+
+NODES = ('bag_recorder', 'gait_supervisor', 'scenario_player', 'cpg_controller', 'walker_sim')
+RUN_TIMEOUT_S = 150.0   # the command is meant to finish within 120 s
+
+
+# Command lines and environment -------------------------------------------------------------
+
+def test_node_command_lines_pass_sim_time_and_doubles_with_a_decimal_point(tmp_path):
+    specs = bringup.node_specs(Path('/x/s.yaml'), 5.0, tmp_path / 'bag', 'reset')
+    assert [s.name for s in specs] == list(NODES)
+    argv = {s.name: bringup.command_line(s, tmp_path) for s in specs}
+    sim = argv['walker_sim']
+    assert 'use_sim_time:=true' not in sim
+    assert sim[sim.index('--ros-args') + 1:] == [
+        '-p', 'max_sim_time:=6.0', '-p', 'on_fall:=reset']
+    for name in NODES[:-1]:
+        assert argv[name][argv[name].index('--ros-args') + 1:][:2] == ['-p',
+                                                                       'use_sim_time:=true']
+    assert f'output:={tmp_path / "bag"}' in argv['bag_recorder']
+    assert 'scenario:=/x/s.yaml' in argv['scenario_player']
+
+
+def test_command_line_prefers_the_console_script_of_the_interpreters_bin(tmp_path):
+    spec = bringup.NodeSpec('walker_sim', 'walker_sim.walker_sim_node', sim_time=False)
+    fallback = bringup.command_line(spec, tmp_path)
+    assert fallback[:2] == [sys.executable, '-c']
+    assert 'from walker_sim.walker_sim_node import main' in fallback[2]
+    script = tmp_path / 'walker_sim'
+    script.write_text('#!/bin/sh\n')
+    script.chmod(0o755)
+    assert bringup.command_line(spec, tmp_path) == [str(script), '--ros-args']
+
+
+def test_environment_keeps_the_users_domain_and_drops_the_bootstrap_variables(tmp_path):
+    user = {'ROS_DOMAIN_ID': '42', 'HOME': '/home/x', 'LD_LIBRARY_PATH': '/other/venv',
+            '_ROS_WHEELS_BOOTSTRAP_COMPLETE': '1', 'PATH': '/bin'}
+    extra = bringup.ros_environment(user, 1234, tmp_path)
+    assert 'ROS_DOMAIN_ID' not in extra
+    assert extra['ROS_AUTOMATIC_DISCOVERY_RANGE'] == 'LOCALHOST'
+    assert 'ROS_LOG_DIR' not in extra
+    env = child_environment(user, extra)
+    assert env['ROS_DOMAIN_ID'] == '42' and env['PATH'] == '/bin'
+    assert 'LD_LIBRARY_PATH' not in env and '_ROS_WHEELS_BOOTSTRAP_COMPLETE' not in env
+
+
+def test_environment_chooses_the_domain_from_the_pid_and_a_log_directory(tmp_path):
+    extra = bringup.ros_environment({'ROS_AUTOMATIC_DISCOVERY_RANGE': 'SUBNET'}, 1234,
+                                    tmp_path)
+    assert extra['ROS_DOMAIN_ID'] == '35'
+    assert 'ROS_AUTOMATIC_DISCOVERY_RANGE' not in extra
+    assert extra['ROS_LOG_DIR'] == str(tmp_path)
+
+
+def test_run_directories_are_never_reused(tmp_path):
+    first = bringup.new_run_directory(tmp_path / 'runs', 'demo')
+    second = bringup.new_run_directory(tmp_path / 'runs', 'demo')
+    assert first != second and first.is_dir() and second.is_dir()
+    assert re.fullmatch(r'\d{8}_\d{6}_demo(_\d+)?', first.name)
+
+
+def test_a_bad_scenario_is_named_in_the_error(tmp_path):
+    bad = tmp_path / 'bad.yaml'
+    bad.write_text('end_time: 10.0\ntimeline:\n  - {time: 0.0, speed: 9.0, '
+                   'step_frequency: 1.0}\n')
+    with pytest.raises(bringup.BringupError, match=r'bad\.yaml.*timeline\[0\]\.speed'):
+        bringup.load_scenario(str(bad))
+    with pytest.raises(bringup.BringupError, match='not found'):
+        bringup.load_scenario('no_such_scenario')
+
+
+@pytest.mark.parametrize('value', ['nan', '-1', '0', 'inf', 'five'])
+def test_duration_must_be_a_positive_number(value, capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        build_parser().parse_args(['run', '--duration', value])
+    assert exit_info.value.code == 2
+    assert '--duration' in capsys.readouterr().err
+
+
+# Whole runs ---------------------------------------------------------------------------------
+
+def start_run(ros_env, out, *args):
+    """Start cpg-walker run in a session of its own; returns (Popen, log path)."""
+    log = out / 'run.log'
+    argv = [sys.executable, '-m', 'cpg_walker.cli', 'run', '--output-dir', str(out), *args]
+    with open(log, 'wb') as sink:
+        popen = subprocess.Popen(argv, env=ros_env, stdin=subprocess.DEVNULL, stdout=sink,
+                                 stderr=subprocess.STDOUT, start_new_session=True)
+    return popen, log
+
+
+@pytest.fixture
+def run_command(ros_env, tmp_path):
+    """Start runs; any still going at teardown have their process group killed."""
+    started = []
+
+    def start(*args):
+        popen, log = start_run(ros_env, tmp_path, *args)
+        started.append(popen)
+        return popen, log
+
+    yield start
+    for popen in started:
+        if popen.poll() is None:
+            os.killpg(popen.pid, signal.SIGKILL)
+            popen.wait()
+
+
+def finish(popen, log):
+    """Wait for the run; returns its output."""
+    try:
+        popen.wait(timeout=RUN_TIMEOUT_S)
+    except subprocess.TimeoutExpired:
+        pytest.fail(f'cpg-walker run took more than {RUN_TIMEOUT_S} s:\n{log.read_text()}')
+    return log.read_text()
+
+
+def node_pids(output):
+    """Pid of each started node, from the 'started NAME (pid N)' lines."""
+    return {m[1]: int(m[2]) for m in re.finditer(r'started (\w+) \(pid (\d+)\)', output)}
+
+
+def bag_spans(out, tmp_path):
+    """(first s, last s, count) of clock values and joint_states stamps in the run's bag."""
+    bags = list(out.glob('*_transition_method2/bag'))
+    assert len(bags) == 1, list(out.iterdir())
+    readable = open_for_reading(bags[0], tmp_path, lambda _: None)
+    spans = {}
+    with AnyReader([readable]) as reader:
+        for topic in ('/clock', '/joint_states'):
+            conns = [c for c in reader.connections if c.topic == topic]
+            times = []
+            for conn, stamp, raw in reader.messages(connections=conns):
+                if topic == '/clock':
+                    clock = reader.deserialize(raw, conn.msgtype).clock
+                    stamp = clock.sec * 1_000_000_000 + clock.nanosec
+                times.append(stamp * 1e-9)
+            spans[topic] = (min(times), max(times), len(times)) if times else (0.0, 0.0, 0)
+    return spans
+
+
+def assert_no_node_left(output):
+    pids = node_pids(output)
+    assert sorted(pids) == sorted(NODES), output
+    left = [name for name, pid in pids.items() if is_alive(pid)]
+    assert not left, f'still running after cpg-walker run ended: {left}'
+
+
+@pytest.mark.slow
+def test_run_with_resets_records_five_seconds_of_sim_time_and_stops_every_node(
+        run_command, tmp_path):
+    popen, log = run_command('--duration', '5', '--on-fall', 'reset')
+    output = finish(popen, log)
+    assert popen.returncode == 0, output
+    assert 'run ended: 5 s of sim time done' in output
+    assert_no_node_left(output)
+    spans = bag_spans(tmp_path, tmp_path)
+    for topic, (first, last, count) in spans.items():
+        assert first <= 0.01 and last - first >= 4.0, (topic, first, last)
+        # Lockstep publishes every 2 ms control period once; the recorder is reliable.
+        assert count >= 0.95 * (last - first) / 0.002, (topic, count)
+    assert re.search(r'summary: \d+ steps, distance -?\d+\.\d+ m, mean speed', output)
+    assert re.search(r'bag: \S+/bag$', output, re.MULTILINE)
+
+
+@pytest.mark.slow
+def test_default_run_ends_after_a_fall_or_at_the_duration_and_stops_every_node(
+        run_command, tmp_path):
+    popen, log = run_command('--duration', '5')
+    output = finish(popen, log)
+    assert popen.returncode == 0, output
+    assert_no_node_left(output)
+    first, last, _ = bag_spans(tmp_path, tmp_path)['/clock']
+    fell = re.search(r'the walker fell at t=(\d+\.\d+) s after (\d+) steps .*; analysis: ',
+                     output)
+    if fell:
+        # walker_sim stops stepping at the fall; the run ends soon after.
+        assert abs(last - float(fell[1])) < 0.01, (last, fell[0])
+        assert re.search(rf'summary: {fell[2]} steps, .* fell (\d+ times, first )?at t = '
+                         rf'{fell[1]} s', output)
+    else:
+        assert last - first >= 4.0, (first, last)
+        assert 'report: ' in output
+
+
+@pytest.mark.slow
+def test_sigint_stops_every_node_and_keeps_a_readable_bag(run_command, tmp_path):
+    popen, log = run_command('--duration', '60', '--on-fall', 'reset')
+    deadline = time.monotonic() + 60.0
+    while not re.search(r't = +[1-9]\.\d+ s sim', log.read_text()):
+        assert popen.poll() is None and time.monotonic() < deadline, log.read_text()
+        time.sleep(0.1)
+    popen.send_signal(signal.SIGINT)
+    output = finish(popen, log)
+    assert popen.returncode == 130, output
+    assert 'run ended: interrupted by signal 2' in output
+    assert_no_node_left(output)
+    first, last, count = bag_spans(tmp_path, tmp_path)['/clock']
+    assert last >= 1.0 and count > 400, (first, last, count)
