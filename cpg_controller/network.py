@@ -30,11 +30,12 @@ through two cascaded lags (S-shaped, like the stand-in's smoothstep); and the hi
 factor becomes 1 - washout_gain (w_k - w_{k-1}), w the stance thigh's rate just after impact.
 
 Integration: classical RK4 at the control period with inputs held over the step (zero-order
-hold, as the simulator holds the commands). RK4 because the fastest unit has dt / tau up to
-0.1 and explicit Euler's phase error would shift the rhythm by about 1 %, which a search over
-step frequency would see; RK4's is far below 1e-4 (test_cpg_network.py). The network is
-piecewise linear, so one right-hand side is one small matrix product (kernels.py, compiled);
-steps longer than 2 / (largest |eigenvalue|) are split into equal RK4 sub-steps.
+hold, as the simulator holds the commands). Measured on the hip pair at 2 ms against a 0.2 ms
+reference, explicit Euler lengthens the period by 1.2e-3 (relative) and RK4 by 1e-4; more to
+the point, the knee follower has dt / tau up to 0.4, where Euler's step response is off by
+tens of percent and RK4's by well under one, and RK4 stays stable to |lambda| dt = 2.78.
+The network is piecewise linear, so one right-hand side is one small matrix product
+(kernels.py, compiled); steps longer than 2 / (largest |eigenvalue|) are split into equal RK4 sub-steps.
 """
 
 from __future__ import annotations
