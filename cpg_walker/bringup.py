@@ -174,7 +174,7 @@ def _handler(args: argparse.Namespace) -> int:
 
     path, scenario = load_scenario(args.scenario)
     duration = args.duration if args.duration is not None else scenario.end_time
-    run_dir = new_run_directory(args.output_dir, scenario.name)
+    run_dir = new_run_directory(args.output_dir.absolute(), scenario.name)
     logs = run_dir / 'logs'
     logs.mkdir()
     extra = ros_environment(os.environ, os.getpid(), logs / 'ros')

@@ -42,6 +42,7 @@ class Progress:
         hip_start, hip_end: (t s, hip x m) of the first and latest odom; None before one.
         falls: fall events seen (more than one when walker_sim resets after a fall).
         fall_time: Sim time of the first fall event, s; None when no fall.
+        fall_steps: heel_strike events seen before the first fall.
         fall_text: Its message.
         fall_wall: time.monotonic() when the fall event arrived, s.
     """
@@ -56,6 +57,7 @@ class Progress:
     hip_end: tuple[float, float] | None = None
     falls: int = 0
     fall_time: float | None = None
+    fall_steps: int = 0
     fall_text: str = ''
     fall_wall: float = 0.0
 
@@ -112,6 +114,7 @@ class RunMonitor(Node):
                 except (KeyError, ValueError):
                     self.progress.fall_time = _seconds(message.header.stamp)
                 self.progress.fall_text = status.message
+                self.progress.fall_steps = self.progress.heel_strikes
                 self.progress.fall_wall = time.monotonic()
 
     def _on_step(self, message: JointState) -> None:

@@ -87,7 +87,7 @@ def _wait(processes: Sequence[NodeProcess], timeout_s: float) -> None:
 
 
 def stop_all(processes: Sequence[NodeProcess], timeout_s: float = 5.0,
-             last: Sequence[str] = ()) -> dict[str, int]:
+             last: Sequence[str] = ()) -> tuple[dict[str, int], list[str]]:
     """Interrupt every process group, then kill what is still there after timeout_s.
 
     Args:
@@ -97,7 +97,8 @@ def stop_all(processes: Sequence[NodeProcess], timeout_s: float = 5.0,
             recorder, so that it writes what the others sent last).
 
     Returns:
-        Exit code of each process by name (negative: the signal that ended it).
+        Exit code of each process by name (negative: the signal that ended it), and the
+        names of those that had to be killed.
     """
     stages = [[p for p in processes if p.name not in last],
               [p for p in processes if p.name in last]]
@@ -106,11 +107,9 @@ def stop_all(processes: Sequence[NodeProcess], timeout_s: float = 5.0,
             if process.running():
                 process.signal_group(signal.SIGINT)
         _wait(stage, timeout_s)
+    killed = [p.name for p in processes if p.running()]
     for process in processes:
-        if process.running():
+        if process.name in killed:
             process.signal_group(signal.SIGKILL)
-    codes = {}
-    for process in processes:
-        if process.popen is not None:
-            codes[process.name] = process.popen.wait()
-    return codes
+    codes = {p.name: p.popen.wait() for p in processes if p.popen is not None}
+    return codes, killed

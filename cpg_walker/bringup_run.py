@@ -105,8 +105,8 @@ def _check(processes: Sequence[NodeProcess], progress: Progress, started: float,
     for process in processes:
         if process.running():
             continue
-        if process.name != cfg.SIMULATOR or progress.fall_time is None and \
-                process.returncode() != 0:
+        if process.name != cfg.SIMULATOR or (progress.fall_time is None
+                                              and process.returncode() != 0):
             return Outcome('a node failed', error=_failure(process))
         return Outcome('walker_sim stopped' + (' after the fall' if progress.fall_time
                                                 is not None else ''))
@@ -173,13 +173,12 @@ def _run_nodes(processes: Sequence[NodeProcess], env: Mapping[str, str], limits:
                 outcome = _walk(processes, env, monitor, limits, signals, say)
             finally:
                 say('stopping the nodes')
-                codes = stop_all(processes, cfg.STOP_TIMEOUT_S, last=(cfg.RECORDER,))
+                _, killed = stop_all(processes, cfg.STOP_TIMEOUT_S, last=(cfg.RECORDER,))
     finally:
         executor.shutdown(timeout_sec=1.0)
         monitor.destroy_node()
         rclpy.try_shutdown(context=context)
         spinner.join(timeout=1.0)
-    killed = [name for name, code in codes.items() if code == -signal.SIGKILL]
     if killed:
         say(f'killed after {cfg.STOP_TIMEOUT_S:g} s without ending: {", ".join(killed)}')
     return outcome, monitor.progress
@@ -233,7 +232,7 @@ def execute(processes: Sequence[NodeProcess], env: Mapping[str, str], run_dir: P
     analysis = run_dir / 'analysis'
     problem = _analyse(bag, analysis, steady_steps, say)
     if progress.fall_time is not None:
-        say(f'the walker fell at t={progress.fall_time:.3f} s after {progress.heel_strikes} '
+        say(f'the walker fell at t={progress.fall_time:.3f} s after {progress.fall_steps} '
             f'steps ({progress.fall_text}); analysis: {problem or "done"}')
     elif problem:
         say(f'analysis: {problem}')

@@ -14,7 +14,7 @@ from rosbags.highlevel import AnyReader
 
 from cpg_walker import bringup
 from cpg_walker.bags import open_for_reading
-from cpg_walker.bringup_processes import child_environment
+from cpg_walker.bringup_processes import child_environment, NodeProcess, stop_all
 from cpg_walker.cli import build_parser
 
 NODES = ('bag_recorder', 'gait_supervisor', 'scenario_player', 'cpg_controller', 'walker_sim')
@@ -92,6 +92,27 @@ def test_duration_must_be_a_positive_number(value, capsys):
         build_parser().parse_args(['run', '--duration', value])
     assert exit_info.value.code == 2
     assert '--duration' in capsys.readouterr().err
+
+
+def test_stop_all_interrupts_the_recorder_last_and_kills_what_ignores_sigint(tmp_path):
+    stamp = tmp_path / 'interrupted_at'
+    stubborn = NodeProcess('stubborn', ['/bin/sh', '-c', 'trap "" INT; sleep 30'],
+                           tmp_path / 'stubborn.log')
+    polite = NodeProcess('polite', ['/bin/sh', '-c', 'sleep 30'], tmp_path / 'polite.log')
+    recorder = NodeProcess('bag_recorder', ['/bin/sh', '-c', f'trap "date +%s.%N > {stamp}; '
+                                            f'exit 3" INT; while :; do sleep 0.02; done'],
+                           tmp_path / 'recorder.log')
+    processes = [stubborn, polite, recorder]
+    for process in processes:
+        process.start(dict(os.environ))
+    time.sleep(0.2)   # let the shells install their traps
+    begin = time.time()
+    codes, killed = stop_all(processes, timeout_s=0.5, last=('bag_recorder',))
+    assert killed == ['stubborn']
+    assert codes == {'stubborn': -signal.SIGKILL, 'polite': -signal.SIGINT, 'bag_recorder': 3}
+    # The recorder is interrupted only once the first stage has ended (here: timed out).
+    assert float(stamp.read_text()) - begin >= 0.45
+    assert not any(is_alive(p.pid) for p in processes)
 
 
 # Whole runs ---------------------------------------------------------------------------------
