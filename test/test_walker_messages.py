@@ -1,5 +1,6 @@
 """Conversions from simulator results to topic values, and the named initial states."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -169,6 +170,19 @@ def test_odometry_quaternion_encodes_the_body_pitch():
     z, w = odom.quaternion_zw
     assert 2.0 * math.atan2(z, w) == pytest.approx(state.q[kn.THB])
     assert odom.x == state.q[kn.XH] and odom.vy == state.qd[kn.YH]
+
+
+@pytest.mark.parametrize('side', ['left', 'right'])
+def test_coordinates_are_rebuilt_from_joint_states_and_odometry(side):
+    rng = np.random.default_rng(11)
+    q, qd = rng.uniform(-0.5, 0.5, 8), rng.uniform(-2.0, 2.0, 8)
+    q[kn.THB] = 0.5 * (q[kn.TH1] + q[kn.TH2])
+    state = dataclasses.replace(ORBIT, q=q, qd=qd, stance_side=side)
+    position, velocity, _ = mg.joint_state_values(
+        state, SIM, JointCommands(np.zeros(6), np.zeros(6)))
+    q2, qd2 = mg.coordinates_from_topics(position, velocity, mg.odometry_values(q, qd), side)
+    np.testing.assert_allclose(q2, q, atol=1e-15)
+    np.testing.assert_allclose(qd2, qd, atol=1e-14)
 
 
 def test_commands_are_reordered_by_name():

@@ -15,7 +15,7 @@ from walker_sim.params import SimParams
 from walker_sim.simulator import JOINT_NAMES, SIDES, Event, JointCommands, WalkerState
 
 __all__ = ['CONTACT_NAMES', 'SEGMENT_NAMES', 'EventRecord', 'Odometry', 'Wrench',
-           'command_from_joint_state', 'contact_values', 'event_records', 'foot_wrenches',
+           'command_from_joint_state', 'contact_values', 'coordinates_from_topics', 'event_records', 'foot_wrenches',
            'joint_state_values', 'leg_arrays', 'leg_to_sides', 'odometry_values',
            'stick_segments', 'ground_segment']
 
@@ -179,6 +179,34 @@ def odometry_values(q: np.ndarray, qd: np.ndarray) -> Odometry:
     """Hip and upper-body pose and rates from generalized coordinates and rates."""
     return Odometry(float(q[kn.XH]), float(q[kn.YH]), float(qd[kn.XH]), float(qd[kn.YH]),
                     float(q[kn.THB]), float(qd[kn.THB]))
+
+
+def coordinates_from_topics(position: Sequence[float], velocity: Sequence[float],
+                            odom: Odometry, stance_side: str) -> tuple[np.ndarray, np.ndarray]:
+    """Generalized coordinates and rates rebuilt from joint_states and odom values.
+
+    Inverts joint_state_values and odometry_values: the body pitch anchors the absolute
+    angles, then each joint angle adds the next body (hip -> leg, knee -> shank,
+    ankle -> foot).
+
+    Args:
+        position: joint angles, rad, JOINT_NAMES order.
+        velocity: joint rates, rad/s, JOINT_NAMES order.
+        odom: hip position (m), velocity (m/s), body pitch (rad) and pitch rate (rad/s).
+        stance_side: side of leg 1 (the last heel strike's side).
+
+    Returns:
+        (q, qd), each (8,), in the simulator's coordinates.
+    """
+    out = []
+    for values, hip, pitch in ((position, (odom.x, odom.y), odom.pitch),
+                               (velocity, (odom.vx, odom.vy), odom.pitch_rate)):
+        phi = leg_to_sides(values, stance_side)
+        th1, th2 = phi[0] + pitch, phi[3] + pitch
+        th2s = th2 - phi[4]
+        out.append(np.array([hip[0], hip[1], th1, th2, pitch, th2s, phi[2] + th1,
+                             phi[5] + th2s]))
+    return out[0], out[1]
 
 
 def stick_segments(model: Model, q: np.ndarray, stance_side: str) -> np.ndarray:

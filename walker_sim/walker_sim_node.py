@@ -34,10 +34,12 @@ __all__ = ['WalkerSim', 'default_params_file', 'main']
 
 MODES = ('lockstep', 'free')
 ON_FALL = ('stop', 'reset')
+EXECUTORS = ('events', 'single_threaded')
 REPUBLISH_PERIOD_S = 0.5     # wall s between repeats of the first state while waiting
 POLL_PERIOD_S = 0.01         # wall s: lockstep timeouts, waiting, free running
 MARKER_PERIOD_S = 1.0 / 30.0  # sim s
 MAX_FREE_STEPS_PER_TICK = 50
+UNTHROTTLED_REJECTIONS = 10  # then at most one log line per second
 LINGER_S = 0.3               # wall s of spinning after the last step, to deliver it
 ERROR_EVENTS = ('fall', 'scuff', 'bent_knee_landing')
 SIDE_COLOURS = {'body': (0.5, 0.5, 0.5), 'left': (0.1, 0.3, 0.9), 'right': (0.9, 0.2, 0.1)}
@@ -233,14 +235,17 @@ class WalkerSim(Node):
             "'stop': stop stepping, keep publishing diagnostics; 'reset': start again"))
         self.declare_parameter('initial_state', 'orbit', _descriptor(
             f'one of {INITIAL_STATES}'))
+        self.declare_parameter('executor', 'events', _descriptor(
+            "'events' (rclpy.experimental.EventsExecutor, about 4x faster lockstep round trips) "
+            "or 'single_threaded'"))
 
     def _settings(self) -> dict:
         """The node parameters, checked; ParameterError names the bad one."""
         values = {name: self.get_parameter(name).value for name in (
             'params_file', 'mode', 'real_time_factor', 'lockstep_timeout', 'max_sim_time',
-            'on_fall', 'initial_state')}
+            'on_fall', 'initial_state', 'executor')}
         for name, allowed in (('mode', MODES), ('on_fall', ON_FALL),
-                              ('initial_state', INITIAL_STATES)):
+                              ('initial_state', INITIAL_STATES), ('executor', EXECUTORS)):
             if values[name] not in allowed:
                 raise ParameterError(f'parameter {name} = {values[name]!r} is not one of '
                                      f'{allowed}')
@@ -287,8 +292,11 @@ class WalkerSim(Node):
             command = mg.command_from_joint_state(msg.name, msg.position, msg.effort, self.sim)
         except CommandError as err:
             self.count.rejected += 1
-            self.get_logger().error(f'joint_commands rejected (keeping the last valid '
-                                    f'command): {err}', throttle_duration_sec=1.0)
+            text = f'joint_commands rejected (keeping the last valid command): {err}'
+            if self.count.rejected <= UNTHROTTLED_REJECTIONS:
+                self.get_logger().error(text)
+            else:
+                self.get_logger().error(text, throttle_duration_sec=1.0)
             return
         self.count.commands += 1
         self.command = command
@@ -326,6 +334,7 @@ class WalkerSim(Node):
             self.phase = 'finished'
             self.get_logger().info(f'max_sim_time {self.settings["max_sim_time"]} s reached '
                                    f'after {self.count.steps} steps; stopping')
+            self._publish_diagnostics()
 
     def _failed(self, reason: str) -> None:
         """The core failed: report it as a fall at the last valid state, which is kept."""
@@ -422,6 +431,18 @@ class WalkerSim(Node):
         self.out.diag_pub.publish(msg)
 
 
+def make_executor(kind: str):
+    """The executor that spins the node: 'events' (C++ event queue, lowest latency per
+    lockstep round trip) or 'single_threaded' (the classic Python wait-set loop)."""
+    if kind == 'events':
+        try:
+            from rclpy.experimental import EventsExecutor
+            return EventsExecutor()
+        except ImportError:
+            pass
+    return SingleThreadedExecutor()
+
+
 def main(args=None) -> int:
     """Run walker_sim until SIGINT/SIGTERM or max_sim_time; 1 on invalid parameters."""
     rclpy.init(args=args)
@@ -431,7 +452,7 @@ def main(args=None) -> int:
         rclpy.logging.get_logger('walker_sim').fatal(f'cannot start: {err}')
         rclpy.try_shutdown()
         return 1
-    executor = SingleThreadedExecutor()
+    executor = make_executor(node.settings['executor'])
     executor.add_node(node)
     try:
         while rclpy.ok() and not node.finished:
