@@ -15,9 +15,9 @@ from walker_sim.params import SimParams
 from walker_sim.simulator import JOINT_NAMES, SIDES, Event, JointCommands, WalkerState
 
 __all__ = ['CONTACT_NAMES', 'SEGMENT_NAMES', 'EventRecord', 'Odometry', 'Wrench',
-           'command_from_joint_state', 'contact_values', 'coordinates_from_topics', 'event_records', 'foot_wrenches',
-           'joint_state_values', 'leg_arrays', 'leg_to_sides', 'odometry_values',
-           'stick_segments', 'ground_segment']
+           'command_from_joint_state', 'contact_values', 'coordinates_from_topics',
+           'event_records', 'foot_wrenches', 'ground_segment', 'joint_state_values',
+           'leg_arrays', 'leg_to_sides', 'odometry_values', 'stick_segments']
 
 CONTACT_NAMES = ('left_heel', 'left_toe', 'right_heel', 'right_toe')
 
@@ -29,6 +29,7 @@ SEGMENT_NAMES = ('body', 'left_thigh', 'left_shank', 'left_foot', 'right_thigh',
 # Leg-label slots (hip1, knee1, ankle1, hip2, knee2, ankle2) of JOINT_NAMES, per stance side.
 _LEG_SLOTS = {'left': np.array([0, 1, 2, 3, 4, 5]), 'right': np.array([3, 4, 5, 0, 1, 2])}
 
+_ZERO_RATES = np.zeros(8)
 _HEEL_CONTACT = (Foot.HEEL, Foot.FLAT, Foot.HEEL_SLIDE)
 _TOE_CONTACT = (Foot.TOE, Foot.FLAT, Foot.TOE_SLIDE)
 _ON_GROUND = (Foot.HEEL, Foot.TOE, Foot.FLAT)
@@ -140,21 +141,25 @@ def foot_wrenches(model: Model, q: np.ndarray, forces: np.ndarray,
     Returns:
         {'left': Wrench, 'right': Wrench}.
     """
+    # Plain floats: for a dozen numbers this is several times faster than numpy.
     g = model.params.slope
-    along = np.array([math.cos(g), -math.sin(g)])
-    up = np.array([math.sin(g), math.cos(g)])
-    pts = model.points(q)
+    cg, sg = math.cos(g), math.sin(g)
+    pts = kn.kinematics(model.arms, np.asarray(q, dtype=np.float64), _ZERO_RATES)[0].tolist()
+    nf = np.asarray(forces, dtype=np.float64).tolist()
     out = {}
     for foot, ankle in ((1, kn.PT_ANKLE1), (2, kn.PT_ANKLE2)):
         base, heel = 1 + 4 * (foot - 1), kn.PT_HEEL1 + 2 * (foot - 1)
-        total, torque = np.zeros(2), 0.0
+        fx_total = fy_total = torque = 0.0
         for offset, point in ((0, heel), (1, heel + 1)):
-            f = forces[base + 2 * offset] * along + forces[base + 2 * offset + 1] * up
-            arm = pts[point] - pts[ankle]
-            total += f
-            torque += arm[0] * f[1] - arm[1] * f[0]
+            tangential, normal = nf[base + 2 * offset], nf[base + 2 * offset + 1]
+            fx = tangential * cg + normal * sg
+            fy = normal * cg - tangential * sg
+            fx_total += fx
+            fy_total += fy
+            torque += ((pts[point][0] - pts[ankle][0]) * fy
+                       - (pts[point][1] - pts[ankle][1]) * fx)
         side = stance_side if foot == 1 else SIDES[1 - SIDES.index(stance_side)]
-        out[side] = Wrench(float(total[0]), float(total[1]), float(torque))
+        out[side] = Wrench(fx_total, fy_total, torque)
     return out
 
 

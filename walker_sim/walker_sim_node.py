@@ -319,8 +319,10 @@ class WalkerSim(Node):
         step_before = self.walker.step_index
         try:
             result = self.walker.step(self.command)
-            if not (np.all(np.isfinite(result.state.q)) and np.all(np.isfinite(result.state.qd))
-                    and np.all(np.isfinite(result.forces))):
+            # A sum is finite only when every term is.
+            total = float(np.sum(result.state.q) + np.sum(result.state.qd)
+                          + np.sum(result.forces))
+            if not math.isfinite(total):
                 raise WalkerError(f'non-finite state at t = {result.state.t} s')
         except (WalkerError, np.linalg.LinAlgError, FloatingPointError) as err:
             self._failed(f'simulation error: {err}')
