@@ -26,6 +26,7 @@ START_TIMEOUT_S = 30.0     # wall s from the start of walker_sim to its first cl
 STALL_TIMEOUT_S = 10.0     # wall s without sim time advancing before the run is abandoned
 DISCOVERY_TIMEOUT_S = 15.0   # wall s to see the other nodes before walker_sim starts
 STOP_TIMEOUT_S = 5.0       # wall s after SIGINT before SIGKILL, per stage
+DRAIN_S = 0.5              # wall s the recorder gets for its queue once the others ended
 PROGRESS_PERIOD_S = 1.0    # wall s between progress lines
 ON_FALL = ('stop', 'reset')   # walker_sim's on_fall choices
 RECORDER = 'bag_recorder'

@@ -87,7 +87,7 @@ def _wait(processes: Sequence[NodeProcess], timeout_s: float) -> None:
 
 
 def stop_all(processes: Sequence[NodeProcess], timeout_s: float = 5.0,
-             last: Sequence[str] = ()) -> tuple[dict[str, int], list[str]]:
+             last: Sequence[str] = (), drain_s: float = 0.0) -> tuple[dict[str, int], list[str]]:
     """Interrupt every process group, then kill what is still there after timeout_s.
 
     Args:
@@ -95,6 +95,8 @@ def stop_all(processes: Sequence[NodeProcess], timeout_s: float = 5.0,
         timeout_s: Wall seconds each stage may take after SIGINT before SIGKILL.
         last: Names of processes interrupted only once the others have ended (the bag
             recorder, so that it writes what the others sent last).
+        drain_s: Wall seconds between the end of the others and interrupting the last ones,
+            for them to take what is still queued.
 
     Returns:
         Exit code of each process by name (negative: the signal that ended it), and the
@@ -102,7 +104,9 @@ def stop_all(processes: Sequence[NodeProcess], timeout_s: float = 5.0,
     """
     stages = [[p for p in processes if p.name not in last],
               [p for p in processes if p.name in last]]
-    for stage in stages:
+    for index, stage in enumerate(stages):
+        if index and stage and drain_s > 0.0:
+            time.sleep(drain_s)
         for process in stage:
             if process.running():
                 process.signal_group(signal.SIGINT)

@@ -173,7 +173,8 @@ def _run_nodes(processes: Sequence[NodeProcess], env: Mapping[str, str], limits:
                 outcome = _walk(processes, env, monitor, limits, signals, say)
             finally:
                 say('stopping the nodes')
-                _, killed = stop_all(processes, cfg.STOP_TIMEOUT_S, last=(cfg.RECORDER,))
+                _, killed = stop_all(processes, cfg.STOP_TIMEOUT_S, last=(cfg.RECORDER,),
+                                     drain_s=cfg.DRAIN_S)
     finally:
         executor.shutdown(timeout_sec=1.0)
         monitor.destroy_node()

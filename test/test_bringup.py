@@ -225,7 +225,7 @@ def test_default_run_ends_after_a_fall_or_at_the_duration_and_stops_every_node(
 def test_sigint_stops_every_node_and_keeps_a_readable_bag(run_command, tmp_path):
     popen, log = run_command('--duration', '60', '--on-fall', 'reset')
     deadline = time.monotonic() + 60.0
-    while not re.search(r't = +[1-9]\.\d+ s sim', log.read_text()):
+    while not re.search(r't = +[2-9]\.\d+ s sim', log.read_text()):
         assert popen.poll() is None and time.monotonic() < deadline, log.read_text()
         time.sleep(0.1)
     popen.send_signal(signal.SIGINT)
@@ -234,4 +234,6 @@ def test_sigint_stops_every_node_and_keeps_a_readable_bag(run_command, tmp_path)
     assert 'run ended: interrupted by signal 2' in output
     assert_no_node_left(output)
     first, last, count = bag_spans(tmp_path, tmp_path)['/clock']
-    assert last >= 1.0 and count > 400, (first, last, count)
+    # The progress line lags sim time by up to a second of wall time, and the recorder
+    # lags the walker a little: ask for less than the 2 s seen.
+    assert last >= 1.5 and count >= 0.95 * (last - first) / 0.002, (first, last, count)
