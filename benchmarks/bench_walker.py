@@ -24,14 +24,14 @@ from walker_sim.standin import StandInController, orbit_state  # noqa: E402
 
 
 def rhs_cost(walker, repeats=20000):
-    """Seconds per compiled right-hand side (KKT solve), timed inside one compiled loop."""
+    """Seconds per compiled right-hand side (the KKT solve of eq. 9)."""
     eq, k, c = walker._leg_arrays(walker._cmd)
     m, anchors = walker.mode.arrays()
     P, arms, q, qd = walker.model.P, walker.model.arms, walker.q, walker.qd
-    kn.rk4_step(P, arms, q, qd, 1e-4, eq, k, c, m, anchors)
+    kn.accelerations(P, arms, q, qd, eq, k, c, m, anchors)
     t0 = time.perf_counter()
-    for _ in range(repeats // 4):
-        kn.rk4_step(P, arms, q, qd, 1e-4, eq, k, c, m, anchors)
+    for _ in range(repeats):
+        kn.accelerations(P, arms, q, qd, eq, k, c, m, anchors)
     return (time.perf_counter() - t0) / repeats
 
 
@@ -60,8 +60,9 @@ def main() -> None:
     wall = time.perf_counter() - t0
     per_rhs = rhs_cost(walker)
     rk4 = n_steps * sim.substeps
-    # Each RK4 step costs 4 stages plus one evaluation for the guards' contact forces.
-    rhs = 5 * rk4
+    # Each RK4 step costs 3 new stages plus one at its end (guards' contact forces, reused
+    # as the next step's first stage).
+    rhs = 4 * rk4
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     print(f'simulated time       {walker.t:9.2f} s ({strikes} heel strikes, '
           f'fallen: {walker.fallen or "no"})')
@@ -69,8 +70,8 @@ def main() -> None:
     print(f'real-time factor     {walker.t / wall:9.1f}')
     print(f'control steps/s      {n_steps / wall:9.0f} (period {sim.control_period * 1e3:g} ms, '
           f'{sim.substeps} RK4 substeps)')
-    print(f'RHS evaluations/s    {rhs / wall:9.0f} (about 5 per RK4 step, event location extra)')
-    print(f'one RHS (compiled)   {per_rhs * 1e6:9.2f} us')
+    print(f'RHS evaluations/s    {rhs / wall:9.0f} (4 per RK4 step, event location extra)')
+    print(f'one RHS from Python  {per_rhs * 1e6:9.2f} us (call overhead included)')
     print(f'events/s (sim time)  {events / max(walker.t, 1e-9):9.1f}')
     print(f'peak memory (RSS)    {peak:9.1f} MiB')
     print(f'lowest heel/toe      {walker.min_clearance:9.2e} m')

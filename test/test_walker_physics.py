@@ -8,6 +8,7 @@ from walker_cases import (MODEL, PARAMS, angular_momentum, consistent, hold, lif
 from walker_sim import contacts as ct
 from walker_sim import kernels as kn
 from walker_sim.dynamics import Foot, Mode
+from walker_sim.errors import StateError
 from walker_sim.params import SimParams
 from walker_sim.simulator import Walker, WalkerState
 
@@ -276,3 +277,12 @@ def test_ground_penetration_beyond_the_limit_is_reported_as_a_fall():
     kinds = _run(w, STIFF, 0.2)
     assert kinds[-1][0] == 'fall' and 'penetration' in kinds[-1][1][0]
     assert w.min_clearance < -1e-6
+
+
+def test_redundant_contacts_are_an_error_not_a_crash():
+    """Both feet flat under parallel legs with knee 2 locked fix the hip twice."""
+    q = lift_to(np.zeros(8), kn.PT_HEEL1, 0.0)
+    heel = MODEL.along_ground(MODEL.points(q)[kn.PT_HEEL1])
+    mode = Mode(True, Foot.FLAT, Foot.FLAT, (heel, 0.0, heel, 0.0))
+    with pytest.raises(StateError, match='singular'):
+        Walker(PARAMS, SimParams(), WalkerState(0.0, q, np.zeros(8), mode))

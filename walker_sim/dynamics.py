@@ -41,9 +41,16 @@ class Mode:
     anchors: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
 
     def arrays(self) -> tuple[np.ndarray, np.ndarray]:
-        """The (mode, anchors) arrays the kernels take."""
-        return (np.array([int(self.knee_locked), int(self.foot1), int(self.foot2)],
-                         dtype=np.int64), np.array(self.anchors, dtype=np.float64))
+        """The (mode, anchors) arrays the kernels take (built once per Mode, read-only)."""
+        cached = self.__dict__.get('_arrays')
+        if cached is None:
+            m = np.array([int(self.knee_locked), int(self.foot1), int(self.foot2)],
+                         dtype=np.int64)
+            anchors = np.array(self.anchors, dtype=np.float64)
+            m.flags.writeable = anchors.flags.writeable = False
+            cached = (m, anchors)
+            object.__setattr__(self, '_arrays', cached)
+        return cached
 
     def foot(self, index: int) -> Foot:
         """Contact state of foot 1 or 2."""
@@ -195,6 +202,12 @@ class Model:
         """Constraint residual xi(q) of a mode (rad or m)."""
         m, anchors = mode.arrays()
         return kn.residual(self.P, self.arms, _check(q, 'q'), m, anchors)[0]
+
+    def constraints_independent(self, q: np.ndarray, mode: Mode) -> bool:
+        """Whether the mode's constraint rows are independent at q (smallest singular value
+        of Phi above 1e-6 of the largest), so that q'' and the contact forces are unique."""
+        sv = np.linalg.svd(self.constraint_jacobian(q, mode), compute_uv=False)
+        return bool(sv[-1] > 1e-6 * sv[0])
 
     def constraint_jacobian(self, q: np.ndarray, mode: Mode) -> np.ndarray:
         """Phi = d xi / dq of a mode."""

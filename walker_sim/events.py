@@ -15,6 +15,13 @@ _SETTLE_ROUNDS = 12
 
 def handle(w, gi: int) -> None:
     """Apply the event of guard `gi` to walker `w`, then settle the new phase."""
+    try:
+        _handle(w, gi)
+    except np.linalg.LinAlgError:
+        w._fall('singular constraint set (redundant contacts)')
+
+
+def _handle(w, gi: int) -> None:
     if gi == kn.G_KNEE_STRIKE:
         knee_strike(w)
     elif gi == kn.G_KNEE_UNLOCK:
@@ -64,6 +71,9 @@ def _report_drop(w, name: str, when: str) -> None:
 
 
 def _project(w) -> None:
+    if not w.model.constraints_independent(w.q, w.mode):
+        w._fall('singular constraint set (redundant contacts)')
+        return
     m, anchors = w.mode.arrays()
     w.q, w.qd = kn.project(w.model.P, w.model.arms, w.q, w.qd, m, anchors)
 

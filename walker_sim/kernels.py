@@ -144,20 +144,26 @@ def mass_and_forces(P, a, q, qd, eq, k, c):
     F = np.zeros(NQ)
     g = P[P_G]
     for b in range(6):
-        # Full 2x8 Jacobian of the CoM: hip translation plus angle columns.
-        Jb = np.zeros((2, NQ))
-        Jb[0, XH] = 1.0
-        Jb[1, YH] = 1.0
-        for j in range(6):
-            Jb[0, 2 + j] = jac[b, 0, j]
-            Jb[1, 2 + j] = jac[b, 1, j]
-        fx = -m[b] * conv[b, 0]
-        fy = -m[b] * (g + conv[b, 1])
-        for r in range(NQ):
-            F[r] += Jb[0, r] * fx + Jb[1, r] * fy
-            for s in range(NQ):
-                M[r, s] += m[b] * (Jb[0, r] * Jb[0, s] + Jb[1, r] * Jb[1, s])
+        mb = m[b]
+        fx = -mb * conv[b, 0]
+        fy = -mb * (g + conv[b, 1])
+        M[XH, XH] += mb
+        M[YH, YH] += mb
+        F[XH] += fx
+        F[YH] += fy
+        for i in range(6):
+            jx, jy = jac[b, 0, i], jac[b, 1, i]
+            if jx == 0.0 and jy == 0.0:
+                continue
+            M[XH, 2 + i] += mb * jx
+            M[YH, 2 + i] += mb * jy
+            F[2 + i] += jx * fx + jy * fy
+            for j in range(i, 6):
+                M[2 + i, 2 + j] += mb * (jx * jac[b, 0, j] + jy * jac[b, 1, j])
         M[2 + b, 2 + b] += inertia[b]
+    for r in range(NQ):  # symmetric fill
+        for s_ in range(r):
+            M[r, s_] = M[s_, r]
     tau = joint_torques(q, qd, eq, k, c)
     # Generalized joint forces (dphi/dq)' tau for the linear joint angles.
     F[TH1] += tau[0] - tau[2]
@@ -300,13 +306,19 @@ def residual(P, a, q, mode, anchors):
 
 @njit(cache=True)
 def project(P, a, q, qd, mode, anchors):
-    """Drift control: Gauss-Newton onto xi(q) = 0, then qdot onto Phi qdot = 0."""
+    """Drift control: Gauss-Newton onto xi(q) = 0, then qdot onto Phi qdot = 0.
+
+    Skipped when the residuals are already below 1e-12 (the usual case after one RK4 step).
+    """
+    xi, Phi = residual(P, a, q, mode, anchors)
+    if np.max(np.abs(xi)) < 1e-12 and np.max(np.abs(Phi @ qd)) < 1e-12:
+        return q, qd
     q = q.copy()
     for _ in range(3):
-        xi, Phi = residual(P, a, q, mode, anchors)
         if np.max(np.abs(xi)) < 1e-13:
             break
         q -= Phi.T @ np.linalg.solve(Phi @ Phi.T, xi)
+        xi, Phi = residual(P, a, q, mode, anchors)
     qd_new, _ = impact(P, a, q, qd, mode, anchors)
     return q, qd_new
 
@@ -344,6 +356,12 @@ def guards(P, q, pos, nf, mode, offsets):
 def rk4_step(P, a, q, qd, h, eq, k, c, mode, anchors):
     """One classical RK4 step of size h followed by projection onto the constraints."""
     a1, _, _ = accelerations(P, a, q, qd, eq, k, c, mode, anchors)
+    return rk4_step_from(P, a, q, qd, a1, h, eq, k, c, mode, anchors)
+
+
+@njit(cache=True)
+def rk4_step_from(P, a, q, qd, a1, h, eq, k, c, mode, anchors):
+    """RK4 step given the first stage's accelerations a1 = qdd(q, qd)."""
     q2, v2 = q + 0.5 * h * qd, qd + 0.5 * h * a1
     a2, _, _ = accelerations(P, a, q2, v2, eq, k, c, mode, anchors)
     q3, v3 = q + 0.5 * h * v2, qd + 0.5 * h * a2
@@ -357,14 +375,14 @@ def rk4_step(P, a, q, qd, h, eq, k, c, mode, anchors):
 
 @njit(cache=True)
 def guards_at(P, a, q, qd, eq, k, c, mode, anchors, offsets):
-    """Guard values, named forces and the lowest heel/toe height at a state."""
-    _, nf, _ = accelerations(P, a, q, qd, eq, k, c, mode, anchors)
+    """Guard values, named forces, the lowest heel/toe height and qdd at a state."""
+    qdd, nf, _ = accelerations(P, a, q, qd, eq, k, c, mode, anchors)
     pos, _, _ = kinematics(a, q, qd)
     sg, cg = np.sin(P[P_SLOPE]), np.cos(P[P_SLOPE])
     low = INACTIVE
     for pt in (PT_HEEL1, PT_TOE1, PT_HEEL2, PT_TOE2):
         low = min(low, sg * pos[pt, 0] + cg * pos[pt, 1])
-    return guards(P, q, pos, nf, mode, offsets), nf, low
+    return guards(P, q, pos, nf, mode, offsets), nf, low, qdd
 
 
 @njit(cache=True)
@@ -400,14 +418,14 @@ def advance(P, a, q, qd, nsteps, h, eq, k, c, mode, anchors, offsets, tol):
     Returns (q, qd, time advanced, index of the guard that fired or -1, lowest heel/toe
     height seen at any accepted step, named contact forces at the returned state).
     """
-    g0, nf0, low = guards_at(P, a, q, qd, eq, k, c, mode, anchors, offsets)
+    g0, nf0, low, acc0 = guards_at(P, a, q, qd, eq, k, c, mode, anchors, offsets)
     for gi in range(NG):
         if g0[gi] < 0.0:
             return q, qd, 0.0, gi, low, nf0
     elapsed = 0.0
     for _ in range(nsteps):
-        q1, qd1 = rk4_step(P, a, q, qd, h, eq, k, c, mode, anchors)
-        g1, nf1, low1 = guards_at(P, a, q1, qd1, eq, k, c, mode, anchors, offsets)
+        q1, qd1 = rk4_step_from(P, a, q, qd, acc0, h, eq, k, c, mode, anchors)
+        g1, nf1, low1, acc1 = guards_at(P, a, q1, qd1, eq, k, c, mode, anchors, offsets)
         first, t_first = -1, h
         for gi in range(NG):
             if g1[gi] < 0.0:
@@ -416,10 +434,10 @@ def advance(P, a, q, qd, nsteps, h, eq, k, c, mode, anchors, offsets, tol):
                 if tau < t_first or first < 0:
                     first, t_first = gi, tau
         if first >= 0:
-            qe, qde = rk4_step(P, a, q, qd, t_first, eq, k, c, mode, anchors)
-            _, nfe, lowe = guards_at(P, a, qe, qde, eq, k, c, mode, anchors, offsets)
+            qe, qde = rk4_step_from(P, a, q, qd, acc0, t_first, eq, k, c, mode, anchors)
+            _, nfe, lowe, _ = guards_at(P, a, qe, qde, eq, k, c, mode, anchors, offsets)
             return qe, qde, elapsed + t_first, first, min(low, lowe), nfe
-        q, qd, g0, nf0 = q1, qd1, g1, nf1
+        q, qd, g0, nf0, acc0 = q1, qd1, g1, nf1, acc1
         low = min(low, low1)
         elapsed += h
     return q, qd, elapsed, -1, low, nf0

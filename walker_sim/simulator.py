@@ -81,6 +81,7 @@ class Walker:
         self.params, self.sim = params, sim
         self.model = Model(params)
         self.fallen: Optional[str] = None
+        self._layouts: dict = {}
         self.min_clearance = np.inf
         self.events_in_step = 0
         self._pending: list[Event] = []
@@ -97,7 +98,14 @@ class Walker:
         self.t = float(state.t)
         q, qd = np.array(state.q, float), np.array(state.qd, float)
         m, anchors = state.mode.arrays()
-        self.q, self.qd = kn.project(self.model.P, self.model.arms, q, qd, m, anchors)
+        if not self.model.constraints_independent(q, state.mode):
+            raise StateError(f'the constraint set of {state.mode} is singular at this state '
+                             '(redundant contacts)')
+        try:
+            self.q, self.qd = kn.project(self.model.P, self.model.arms, q, qd, m, anchors)
+        except np.linalg.LinAlgError:
+            raise StateError(f'the constraint set of {state.mode} is singular at this state '
+                             '(redundant contacts)') from None
         self.mode, self.stance = state.mode, state.stance_side
         self.step_index, self.swing_started = state.step_index, state.swing_started
 
@@ -109,16 +117,24 @@ class Walker:
 
     def _leg_arrays(self, cmd: JointCommands, mode: Optional[Mode] = None):
         """Commands and damping in leg labels (hip1, knee1, ankle1, hip2, knee2, ankle2)."""
-        s = self.sim
-        mode = mode or self.mode
-        first = 0 if self.stance == 'left' else 3
-        idx = [first, first + 1, first + 2, 3 - first, 4 - first, 5 - first]
-        damp = np.array([s.damping_hip, s.damping_knee, 0.0, s.damping_hip, s.damping_knee,
-                         0.0])
-        for leg, slot in ((1, 2), (2, 5)):
-            on = mode.foot(leg) in (Foot.HEEL, Foot.TOE, Foot.FLAT)  # sliding counts as air
-            damp[slot] = s.damping_ankle_contact if on else s.damping_ankle_air
+        idx, damp = self._leg_layout(mode or self.mode, self.stance)
         return cmd.equilibrium[idx], cmd.stiffness[idx], damp
+
+    def _leg_layout(self, mode: Mode, stance: str):
+        """Side-to-leg index map and joint damping for a mode (cached: modes change rarely)."""
+        key = (mode.knee_locked, mode.foot1, mode.foot2, stance)
+        cached = self._layouts.get(key)
+        if cached is None:
+            s = self.sim
+            first = 0 if stance == 'left' else 3
+            idx = np.array([first, first + 1, first + 2, 3 - first, 4 - first, 5 - first])
+            damp = np.array([s.damping_hip, s.damping_knee, 0.0, s.damping_hip,
+                             s.damping_knee, 0.0])
+            for leg, slot in ((1, 2), (2, 5)):
+                planted = mode.foot(leg) in (Foot.HEEL, Foot.TOE, Foot.FLAT)  # sliding: air
+                damp[slot] = s.damping_ankle_contact if planted else s.damping_ankle_air
+            cached = self._layouts[key] = (idx, damp)
+        return cached
 
     def forces(self) -> np.ndarray:
         """Named contact forces (kernels.NF_*) at the current state, N or N m."""
@@ -140,9 +156,15 @@ class Walker:
             n = max(1, int(np.ceil(rem / self.sim.dt - 1e-9)))
             eq, k, c = self._leg_arrays(commands)
             m, anchors = self.mode.arrays()
-            q, qd, dt, gi, low, nf = kn.advance(self.model.P, self.model.arms, self.q, self.qd,
-                                            n, rem / n, eq, k, c, m, anchors, self._offsets,
-                                            self.sim.event_time_tol)
+            try:
+                q, qd, dt, gi, low, nf = kn.advance(
+                    self.model.P, self.model.arms, self.q, self.qd, n, rem / n, eq, k, c, m,
+                    anchors, self._offsets, self.sim.event_time_tol)
+            except np.linalg.LinAlgError:
+                # Redundant contacts (e.g. both feet flat under parallel legs with knee 2
+                # locked) leave the contact forces undetermined.
+                self._fall('singular constraint set (redundant contacts)')
+                break
             self.q, self.qd = q, qd
             self.t = t_end if gi < 0 else self.t + dt
             self.min_clearance = min(self.min_clearance, low)

@@ -454,6 +454,13 @@ def main(args=None) -> int:
         rclpy.logging.get_logger('walker_sim').fatal(f'cannot start: {err}')
         rclpy.try_shutdown()
         return 1
+    except (KeyboardInterrupt, ExternalShutdownException):
+        rclpy.try_shutdown()
+        return 0
+    except Exception:  # noqa: B902 - a signal during start invalidates the context
+        if rclpy.ok():
+            raise
+        return 0
     executor = make_executor(node.settings['executor'])
     executor.add_node(node)
     try:
