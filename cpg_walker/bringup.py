@@ -22,15 +22,16 @@ DEFAULT_SCENARIO = 'transition_method2'
 DEFAULT_WALL_LIMIT_S = 80.0
 FALL_GRACE_S = 1.0         # wall s between a fall event and the end of the run
 MAX_SIM_TIME_MARGIN_S = 1.0   # walker_sim's own limit lies this far past the run's end
-START_TIMEOUT_S = 30.0     # wall s from the start of walker_sim to its first clock
+START_TIMEOUT_S = 30.0     # wall s from the last node's start to the first sim time
 STALL_TIMEOUT_S = 10.0     # wall s without sim time advancing before the run is abandoned
-DISCOVERY_TIMEOUT_S = 15.0   # wall s to see the other nodes before walker_sim starts
+DISCOVERY_TIMEOUT_S = 15.0   # wall s to see the other nodes before the controller starts
 STOP_TIMEOUT_S = 5.0       # wall s after SIGINT before SIGKILL, per stage
 DRAIN_S = 0.5              # wall s the recorder gets for its queue once the others ended
 PROGRESS_PERIOD_S = 1.0    # wall s between progress lines
 ON_FALL = ('stop', 'reset')   # walker_sim's on_fall choices
 RECORDER = 'bag_recorder'
 SIMULATOR = 'walker_sim'
+CONTROLLER = 'cpg_controller'
 EXIT_ON_SIGNAL = {2: 130, 15: 143}   # SIGINT, SIGTERM: the shells' convention
 
 
@@ -58,7 +59,7 @@ class NodeSpec:
 def share_directories() -> list[Path]:
     """Directories laid out like share/cpg_walker: the source tree first, then installs."""
     found = [Path(__file__).resolve().parents[1]]
-    prefixes = [sys.prefix, *os.environ.get('AMENT_PREFIX_PATH', '').split(os.pathsep)]
+    prefixes = [*os.environ.get('AMENT_PREFIX_PATH', '').split(os.pathsep), sys.prefix]
     found += [Path(p) / 'share' / 'cpg_walker' for p in prefixes if p]
     return [d for d in found if (d / 'config').is_dir()]
 
@@ -81,7 +82,12 @@ def load_scenario(name: str):
 
 def node_specs(scenario: Path, duration_s: float, bag: Path,
                on_fall: str = 'stop') -> list[NodeSpec]:
-    """The nodes of a run, in start order (walker_sim last, the recorder first)."""
+    """The nodes of a run, in start order.
+
+    The recorder comes first and cpg_controller last: walker_sim in lockstep does not step
+    before the controller's first command, so once everything else has found everything
+    else the recorder misses nothing of the walk.
+    """
     cpg_config = [d / 'config' / 'cpg.yaml' for d in share_directories()]
     cpg = [('config', str(p)) for p in cpg_config if p.is_file()][:1]
     return [
@@ -89,10 +95,10 @@ def node_specs(scenario: Path, duration_s: float, bag: Path,
         NodeSpec('gait_supervisor', 'gait_supervisor.gait_supervisor_node'),
         NodeSpec('scenario_player', 'gait_supervisor.scenario_player_node',
                  (('scenario', str(scenario)), ('on_end', 'idle'))),
-        NodeSpec('cpg_controller', 'cpg_controller.cpg_controller_node', tuple(cpg)),
         NodeSpec(SIMULATOR, 'walker_sim.walker_sim_node',
                  (('max_sim_time', duration_s + MAX_SIM_TIME_MARGIN_S), ('on_fall', on_fall)),
                  sim_time=False),
+        NodeSpec(CONTROLLER, 'cpg_controller.cpg_controller_node', tuple(cpg)),
     ]
 
 
@@ -123,7 +129,8 @@ def ros_environment(environ: Mapping[str, str], pid: int, log_dir: Path) -> dict
     """Variables the run adds to the environment (a user's own settings win).
 
     ROS_DOMAIN_ID from the pid, discovery on this host only, a log directory when there is
-    no HOME/ROS_HOME/ROS_LOG_DIR, this prefix on AMENT_PREFIX_PATH when installed there.
+    no HOME/ROS_HOME/ROS_LOG_DIR, this prefix at the end of AMENT_PREFIX_PATH when installed
+    there.
     """
     extra = {'PYTHONUNBUFFERED': '1'}
     if not environ.get('ROS_DOMAIN_ID'):
@@ -135,7 +142,7 @@ def ros_environment(environ: Mapping[str, str], pid: int, log_dir: Path) -> dict
     marker = Path(sys.prefix) / 'share' / 'ament_index' / 'resource_index' / 'packages'
     prefixes = [p for p in environ.get('AMENT_PREFIX_PATH', '').split(os.pathsep) if p]
     if (marker / 'cpg_walker').is_file() and sys.prefix not in prefixes:
-        extra['AMENT_PREFIX_PATH'] = os.pathsep.join([sys.prefix, *prefixes])
+        extra['AMENT_PREFIX_PATH'] = os.pathsep.join([*prefixes, sys.prefix])
     return extra
 
 

@@ -82,17 +82,22 @@ def _failure(process: NodeProcess) -> str:
 
 
 def _wait_for_nodes(monitor: RunMonitor, started: Sequence[NodeProcess],
-                    signals: _Signals) -> Outcome | None:
-    """Wait until the started nodes are on the graph, so they miss nothing of walker_sim."""
+                    signals: _Signals, say: Say) -> Outcome | None:
+    """Wait until the started nodes are on the graph, so they miss nothing of the walk."""
     deadline = time.monotonic() + cfg.DISCOVERY_TIMEOUT_S
-    wanted = {p.name for p in started}
-    while time.monotonic() < deadline and not wanted <= monitor.visible_nodes():
+    missing = {p.name for p in started}
+    while missing:
         if signals.received:
             return Outcome('interrupted before the walker started', signum=signals.received)
         for process in started:
             if not process.running():
                 return Outcome('a node did not start', error=_failure(process))
+        if time.monotonic() > deadline:
+            say(f'not seen after {cfg.DISCOVERY_TIMEOUT_S:g} s: {", ".join(sorted(missing))}; '
+                'starting the last node anyway')
+            return None
         time.sleep(_TICK_S)
+        missing -= monitor.visible_nodes()
     time.sleep(0.5)   # nodes are listed before all their endpoints are matched
     return None
 
@@ -117,7 +122,7 @@ def _check(processes: Sequence[NodeProcess], progress: Progress, started: float,
         return Outcome('the walker fell')
     if sim is None and now - started > cfg.START_TIMEOUT_S:
         return Outcome('no sim time', error=f'no odom from walker_sim within '
-                                            f'{cfg.START_TIMEOUT_S:g} s of its start')
+                                            f'{cfg.START_TIMEOUT_S:g} s of the last start')
     if sim is not None and now - progress.clock_wall > cfg.STALL_TIMEOUT_S:
         return Outcome('sim time stalled', error=f'sim time has stayed at {sim:.3f} s for '
                                                  f'{cfg.STALL_TIMEOUT_S:g} s')
@@ -137,15 +142,15 @@ def _progress_line(progress: Progress, started: float) -> str:
 
 def _walk(processes: Sequence[NodeProcess], env: Mapping[str, str], monitor: RunMonitor,
           limits: Limits, signals: _Signals, say: Say) -> Outcome:
-    *others, simulator = processes
+    *others, last = processes
     for process in others:
         process.start(env)
         say(f'started {process.name} (pid {process.pid})')
-    waited = _wait_for_nodes(monitor, others, signals)
+    waited = _wait_for_nodes(monitor, others, signals, say)
     if waited is not None:
         return waited
-    simulator.start(env)
-    say(f'started {simulator.name} (pid {simulator.pid})')
+    last.start(env)
+    say(f'started {last.name} (pid {last.pid})')
     started = next_line = time.monotonic()
     while True:
         outcome = _check(processes, monitor.progress, started, limits, signals)
@@ -213,7 +218,7 @@ def _summary(progress: Progress) -> str:
 
 def execute(processes: Sequence[NodeProcess], env: Mapping[str, str], run_dir: Path,
             limits: Limits, steady_steps: int, say: Say) -> int:
-    """Run the nodes (walker_sim last in processes), then analyse the bag.
+    """Run the nodes (started in the order of processes), then analyse the bag.
 
     Returns:
         0 when the run worked (also when the walker fell or the analysis had too little to

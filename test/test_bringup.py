@@ -17,7 +17,7 @@ from cpg_walker.bags import open_for_reading
 from cpg_walker.bringup_processes import child_environment, NodeProcess, stop_all
 from cpg_walker.cli import build_parser
 
-NODES = ('bag_recorder', 'gait_supervisor', 'scenario_player', 'cpg_controller', 'walker_sim')
+NODES = ('bag_recorder', 'gait_supervisor', 'scenario_player', 'walker_sim', 'cpg_controller')
 RUN_TIMEOUT_S = 150.0   # the command is meant to finish within 120 s
 
 
@@ -31,7 +31,7 @@ def test_node_command_lines_pass_sim_time_and_doubles_with_a_decimal_point(tmp_p
     assert 'use_sim_time:=true' not in sim
     assert sim[sim.index('--ros-args') + 1:] == [
         '-p', 'max_sim_time:=6.0', '-p', 'on_fall:=reset']
-    for name in NODES[:-1]:
+    for name in ('bag_recorder', 'gait_supervisor', 'scenario_player', 'cpg_controller'):
         assert argv[name][argv[name].index('--ros-args') + 1:][:2] == ['-p',
                                                                        'use_sim_time:=true']
     assert f'output:={tmp_path / "bag"}' in argv['bag_recorder']
