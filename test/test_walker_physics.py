@@ -225,8 +225,9 @@ STIFF = hold([0.0, 0.0, 0.05, 0.0, -0.1, 0.05], [200.0, 0.0, 800.0, 200.0, 20.0,
 
 
 @pytest.mark.xfail(strict=True, reason=(
-    'known defect: both heels land and both feet strike flat together, but then one toe '
-    'unloads and lifts off instead of the walker settling on two flat feet'))
+    'known defect: both heels land and both feet strike flat together, but then a toe '
+    'unloads and the feet bounce instead of the walker settling on two flat feet; with '
+    'parallel legs two flat feet and a locked knee are a redundant (singular) contact set'))
 def test_dropped_walker_lands_on_its_heels_and_stands_on_flat_feet():
     q = np.zeros(8)
     q[kn.TH1F] = q[kn.TH2F] = 0.05  # toes slightly up: the heels land first

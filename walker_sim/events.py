@@ -144,6 +144,7 @@ def heel_strike(w) -> None:
     w.step_index += 1
     w.events_in_step = 0
     w.swing_started = False
+    w._foot2_was_down = True  # the old stance foot
     anchors = list(mode.anchors)
     anchors[0] = heel_s
     mode = ct.with_foot(mode, 1, Foot.HEEL, anchors)
@@ -208,8 +209,6 @@ def _after_unload(w, foot: int, new_state: Foot) -> None:
             w._emit('knee_release', 2, 'at heel off' if new_state == Foot.TOE else 'at toe off')
     if new_state == Foot.AIR and w.mode.foot1 == Foot.AIR and w.mode.foot2 == Foot.AIR:
         w._fall('both feet left the ground')
-    elif foot == 1 and new_state == Foot.AIR:
-        w._fall('the stance foot left the ground')
 
 
 def settle(w) -> None:

@@ -108,6 +108,7 @@ class Walker:
                              '(redundant contacts)') from None
         self.mode, self.stance = state.mode, state.stance_side
         self.step_index, self.swing_started = state.step_index, state.swing_started
+        self._foot2_was_down = state.swing_started or state.mode.foot2 != Foot.AIR
 
     @property
     def state(self) -> WalkerState:
@@ -175,7 +176,10 @@ class Walker:
             else:
                 self._forces = nf
                 break
-        if not self.fallen and not self.swing_started and self.mode.foot2 == Foot.AIR:
+        if self.mode.foot2 != Foot.AIR:
+            self._foot2_was_down = True
+        elif not self.fallen and not self.swing_started and self._foot2_was_down:
+            # A swing is a lift of a foot that was on the ground (not a drop from the air).
             heights = self.model.heights(self.q)
             self.swing_started = bool(min(heights[2], heights[3]) > self.sim.swing_clearance)
         forces = self._forces if self._forces is not None else self.forces()
