@@ -1,0 +1,366 @@
+"""The walker core and the CPG core in one process, exchanging what the ROS nodes exchange.
+
+Each control period goes as in a lockstep run over DDS (docs/topics.md):
+
+1. walker_sim's state at t_k becomes the plain values of joint_states, odom and
+   foot_contacts (walker_sim.messages), stamped with t_k rounded to integer nanoseconds;
+2. the CPG builds its sensors from them (cpg_controller.assembly, heel strikes from
+   gait_events) and steps by the stamp difference, as the cpg_controller node does; its
+   first answer is Cpg.output, without a step;
+3. the command goes through the same checks and clamps as a joint_commands message
+   (messages.command_from_joint_state), and the walker advances one period holding it;
+4. the period's events go to the CPG's assembler (heel strikes) and, with a supervisor, in
+   the gait_supervisor node's order: gait_events, then odom (the supervisor polls here),
+   then foot_contacts. A drive the supervisor produces is used from the next CPG step on.
+
+With a scenario, the scenario player's targets reach the supervisor at the player's ticks
+(every 10 ms of sim time by default). Nothing here imports rclpy.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Optional
+
+import numpy as np
+
+from cpg_controller.assembly import CONTACT_NAMES, parse_contacts, parse_odometry
+from cpg_controller.assembly import SensorAssembler
+from cpg_controller.errors import CpgError
+from cpg_controller.network import Cpg, CpgState
+from cpg_controller.params import CpgParams
+from cpg_controller.signals import JOINT_NAMES
+from walker_sim import messages
+from walker_sim.errors import WalkerError
+from walker_sim.params import SimParams, WalkerParams
+from walker_sim.simulator import JointCommands, Walker, WalkerState
+from walker_sim.standin import orbit_state
+
+__all__ = ['ClosedLoop', 'LoopState', 'RunResult', 'run', 'steady_metrics']
+
+NS = 1_000_000_000
+TICK_PERIOD = 0.01  # s of sim time between the scenario player's ticks (its default)
+
+
+def stamp_ns(t: float) -> int:
+    """Integer nanoseconds of a sim time (s), rounded as walker_sim stamps its messages."""
+    return int(round(t * 1e9))
+
+
+def stamp_seconds(ns: int) -> float:
+    """Float seconds of a stamp, as the supervisor converts builtin_interfaces/Time."""
+    return ns // NS + (ns % NS) * 1e-9
+
+
+@dataclasses.dataclass(frozen=True)
+class LoopState:
+    """Everything the loop carries between control periods (for resuming a run).
+
+    Attributes:
+        walker: the simulator's state at the end of the last period.
+        cpg: the CPG's state (a copy).
+        forces: named contact forces at `walker` (kernels.NF_*), N.
+        command: the command held over the last period.
+        last_strike_ns: stamp of the CPG's latest consumed heel strike, ns (or None).
+        pending: heel strikes (stamp ns, side) not yet seen by the CPG.
+        last_ns: stamp of the CPG's last step, ns (None before its first answer).
+        drive: (u_e, u_s) for the next CPG step (-).
+    """
+
+    walker: WalkerState
+    cpg: CpgState
+    forces: np.ndarray
+    command: JointCommands
+    last_strike_ns: Optional[int]
+    pending: tuple
+    last_ns: Optional[int]
+    drive: tuple
+
+
+class ClosedLoop:
+    """Walker, CPG and (optionally) supervisor and scenario, stepped one period at a time."""
+
+    def __init__(self, start=None, drive=(0.5, 1.0), cpg_params: CpgParams | None = None,
+                 walker_params: WalkerParams | None = None, sim: SimParams | None = None,
+                 supervisor=None, scenario=None, strike_at_start: bool = True) -> None:
+        """Build the loop.
+
+        Args:
+            start: a WalkerState, a LoopState (resume) or None (the stand-in orbit state).
+            drive: fixed (u_e, u_s) when there is no supervisor (-).
+            cpg_params: CPG parameters (defaults as the cpg_controller node).
+            walker_params, sim: model and integrator settings (defaults as config/).
+            supervisor: a gait_supervisor.supervisor.GaitSupervisor, or None.
+            scenario: a gait_supervisor.scenarios.Scenario played into the supervisor.
+            strike_at_start: treat a fresh start as just after a heel strike at its time
+                (the orbit state is); otherwise the CPG has seen no heel strike yet.
+
+        Raises:
+            ValueError: a scenario without a supervisor, or a bad drive.
+            WalkerError, CpgError: bad states or parameters.
+        """
+        if scenario is not None and supervisor is None:
+            raise ValueError('a scenario needs a supervisor to play into')
+        self.params = walker_params if walker_params is not None else WalkerParams()
+        self.sim = sim if sim is not None else SimParams(control_period=0.002)
+        self.cpg = Cpg(cpg_params)
+        self.supervisor = supervisor
+        self.player = None
+        if scenario is not None:
+            from gait_supervisor.scenarios import ScenarioPlayer
+            self.player = ScenarioPlayer(scenario)
+        self._tick_every = max(1, int(round(TICK_PERIOD / self.sim.control_period)))
+        self._periods = 0
+        start = orbit_state() if start is None else start
+        if isinstance(start, LoopState):
+            self._resume(start)
+        else:
+            self._fresh(start, drive, strike_at_start)
+
+    def _fresh(self, state: WalkerState, drive, strike_at_start: bool) -> None:
+        self.walker = Walker(self.params, self.sim, state)
+        side = self.walker.stance
+        self.cpg.reset(side)
+        self.assembler = SensorAssembler(stance_leg=side, slope=self.params.slope)
+        if strike_at_start:
+            self.assembler.last_strike_ns = stamp_ns(self.walker.t)
+        self.command = JointCommands(np.zeros(6), np.zeros(6))
+        self.forces = self.walker.forces()
+        self.last_ns = None
+        if self.supervisor is not None:
+            drive = (self.supervisor.drive.u_e, self.supervisor.drive.u_s)
+        self.drive = self._checked_drive(drive)
+
+    def _resume(self, s: LoopState) -> None:
+        self.walker = Walker(self.params, self.sim, s.walker)
+        self.cpg.state = s.cpg.copy()
+        self.assembler = SensorAssembler(stance_leg=('left', 'right')[s.cpg.stance_leg],
+                                         slope=self.params.slope)
+        self.assembler.last_strike_ns = s.last_strike_ns
+        for stamp, side in s.pending:
+            self.assembler.add_heel_strike(stamp, side)
+        self.command, self.forces, self.last_ns = s.command, s.forces.copy(), s.last_ns
+        self.drive = self._checked_drive(s.drive)
+
+    def _checked_drive(self, drive) -> tuple:
+        u_e, u_s = (float(v) for v in drive)
+        self.cpg.check_drive(u_e, u_s)
+        return u_e, u_s
+
+    def snapshot(self) -> LoopState:
+        """The loop's state now; ClosedLoop(snapshot) continues the same run."""
+        return LoopState(self.walker.state, self.cpg.state.copy(), self.forces.copy(),
+                         self.command, self.assembler.last_strike_ns,
+                         tuple((ns, ('left', 'right')[leg])
+                               for ns, leg in self.assembler._pending),
+                         self.last_ns, self.drive)
+
+    def _control(self, state: WalkerState) -> JointCommands:
+        """The CPG's answer to the topics of `state` (steps 1-3 of the module docstring)."""
+        ns = stamp_ns(state.t)
+        position, velocity, _ = messages.joint_state_values(state, self.sim, self.command)
+        flags, _, normal = messages.contact_values(state.mode, self.forces, state.stance_side)
+        odom = messages.odometry_values(state.q, state.qd)
+        sensors = self.assembler.build(
+            ns, JOINT_NAMES, position, velocity,
+            parse_odometry(ns, odom.x, odom.y, *odom.quaternion_zw, odom.pitch_rate),
+            parse_contacts(ns, CONTACT_NAMES, flags, normal))
+        if self.last_ns is None:
+            cmd = self.cpg.output(sensors, self.drive[1])
+        else:
+            dt = min((ns - self.last_ns) * 1e-9, self.cpg.params.timing.max_step)
+            cmd = self.cpg.step(sensors, self.drive[0], self.drive[1], dt)
+        self.last_ns = ns
+        return messages.command_from_joint_state(JOINT_NAMES, cmd.equilibrium.tolist(),
+                                                 cmd.stiffness.tolist(), self.sim)
+
+    def step(self):
+        """One control period; returns the walker's StepResult.
+
+        Raises:
+            CpgError, WalkerError: a core rejected its input (the loop is then unchanged
+                apart from the CPG's frozen step).
+        """
+        if self.player is not None and self._periods % self._tick_every == 0:
+            self._play(self.walker.t)
+        command = self._control(self.walker.state)
+        result = self.walker.step(command)
+        self.command, self.forces = command, result.forces
+        self._periods += 1
+        for event in result.events:
+            if event.kind == 'heel_strike':
+                self.assembler.add_heel_strike(stamp_ns(event.time), event.side)
+        if self.supervisor is not None:
+            self._supervise(result)
+        return result
+
+    def _play(self, t: float) -> None:
+        waypoint = self.player.tick(stamp_seconds(stamp_ns(t)))
+        if waypoint is not None:
+            self.supervisor.set_desired_speed(waypoint.speed)
+            self.supervisor.set_desired_step_frequency(waypoint.step_frequency)
+
+    def _supervise(self, result) -> None:
+        from gait_supervisor.steps import parse_foot
+        sup = self.supervisor
+        for event in result.events:
+            if event.kind == 'heel_strike':
+                sup.add_heel_strike(float(event.time), parse_foot(event.side))
+            elif event.kind == 'fall':
+                sup.fall()
+        self._apply(sup.poll())
+        seconds = stamp_seconds(stamp_ns(result.state.t))
+        sup.add_hip_sample(seconds, float(result.state.q[0]))
+        self._apply(sup.poll())
+        flags = messages.contact_values(result.state.mode, result.forces,
+                                        result.state.stance_side)[0]
+        sup.add_contacts(seconds, flags[0] > 0.5 or flags[1] > 0.5,
+                         flags[2] > 0.5 or flags[3] > 0.5)
+
+    def _apply(self, updates) -> None:
+        for update in updates:
+            self.drive = self._checked_drive((update.drive.u_e, update.drive.u_s))
+
+
+@dataclasses.dataclass
+class RunResult:
+    """A closed-loop run: per-step metrics, the sampled trajectory, events and the outcome.
+
+    Attributes:
+        strike_time: heel-strike times, s.
+        strike_side: 'left' / 'right' per heel strike.
+        strike_hip_x: hip x at each heel strike, m (linear between the two period ends
+            around it, as the supervisor measures it).
+        strike_heel_x: the striking heel's position along the ground, m.
+        step_length, step_period, step_frequency, speed: per step (heel strike i to
+            i + 1), m, s, Hz, m/s; the first strike of a run starts the first step.
+        step_drive: (u_e, u_s) in effect at the end of each step.
+        t, q, qd: trajectory sampled every `record_every` periods, s, (n, 8), (n, 8).
+        events: (time s, kind, side) of every event.
+        fell: True when the walker fell (or a core failed); reason says why.
+        snapshots: LoopState at the end of each period containing a heel strike.
+        final: LoopState at the end of the run.
+    """
+
+    strike_time: np.ndarray
+    strike_side: list
+    strike_hip_x: np.ndarray
+    strike_heel_x: np.ndarray
+    step_drive: np.ndarray
+    t: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    events: list
+    fell: bool
+    reason: str
+    snapshots: list
+    final: LoopState
+
+    @property
+    def step_period(self) -> np.ndarray:
+        """s per step."""
+        return np.diff(self.strike_time)
+
+    @property
+    def step_length(self) -> np.ndarray:
+        """m of hip travel per step."""
+        return np.diff(self.strike_hip_x)
+
+    @property
+    def step_frequency(self) -> np.ndarray:
+        """Hz per step."""
+        return 1.0 / self.step_period
+
+    @property
+    def speed(self) -> np.ndarray:
+        """m/s per step."""
+        return self.step_length / self.step_period
+
+
+def run(duration: float | None, record_every: int = 1, keep_snapshots: bool = False,
+        **loop_args) -> RunResult:
+    """Run the closed loop for `duration` s of sim time (or to the scenario's end).
+
+    Args:
+        duration: sim seconds; None with a scenario runs to its end_time.
+        record_every: keep the trajectory every this many control periods (0 = never).
+        keep_snapshots: keep a LoopState after every period that holds a heel strike.
+        **loop_args: ClosedLoop's arguments (start, drive, cpg_params, walker_params, sim,
+            supervisor, scenario, strike_at_start).
+
+    Returns:
+        A RunResult; it ends early when the walker falls or a core rejects its input.
+    """
+    loop = ClosedLoop(**loop_args)
+    if duration is None:
+        duration = loop.player.scenario.end_time - loop.walker.t
+    periods = int(round(duration / loop.sim.control_period))
+    every = record_every if record_every > 0 else periods + 1
+    n_rec = periods // every + 1
+    t_rec, q_rec, qd_rec = np.empty(n_rec), np.empty((n_rec, 8)), np.empty((n_rec, 8))
+    t_rec[0], q_rec[0], qd_rec[0] = loop.walker.t, loop.walker.q, loop.walker.qd
+    rec = 1
+    strikes, events, snapshots, reason = [], [], [], ''
+    for k in range(1, periods + 1):
+        t0, x0 = loop.walker.t, float(loop.walker.q[0])
+        try:
+            result = loop.step()
+        except (CpgError, WalkerError) as err:
+            reason = f'{type(err).__name__}: {err}'
+            break
+        x1, t1 = float(result.state.q[0]), result.state.t
+        struck = False
+        for event in result.events:
+            events.append((event.time, event.kind, event.side))
+            if event.kind == 'heel_strike':
+                w = (event.time - t0) / (t1 - t0) if t1 > t0 else 1.0
+                strikes.append((event.time, event.side, x0 + w * (x1 - x0),
+                                float(event.data[0]), loop.drive))
+                struck = True
+        if k % every == 0:
+            t_rec[rec], q_rec[rec], qd_rec[rec] = t1, result.state.q, result.state.qd
+            rec += 1
+        if keep_snapshots and struck:
+            snapshots.append(loop.snapshot())
+        if result.fallen:
+            reason = loop.walker.fallen
+            break
+    return _result(strikes, t_rec[:rec], q_rec[:rec], qd_rec[:rec], events, reason,
+                   snapshots, loop.snapshot())
+
+
+def _result(strikes, t, q, qd, events, reason, snapshots, final) -> RunResult:
+    cols = list(zip(*strikes)) if strikes else [(), (), (), (), ()]
+    return RunResult(
+        strike_time=np.array(cols[0], dtype=float), strike_side=list(cols[1]),
+        strike_hip_x=np.array(cols[2], dtype=float),
+        strike_heel_x=np.array(cols[3], dtype=float),
+        step_drive=np.array(cols[4], dtype=float).reshape(-1, 2)[1:],
+        t=t, q=q, qd=qd, events=events, fell=bool(reason), reason=reason,
+        snapshots=snapshots, final=final)
+
+
+def steady_metrics(result: RunResult, steps: int = 10) -> dict:
+    """Means over the last `steps` steps and how much they still change.
+
+    Returns:
+        dict with 'speed' m/s, 'step_length' m, 'step_period' s, 'step_frequency' Hz
+        (frequency = 1 / mean period), 'speed_change' (largest |V(n) - V(n-1)| m/s over
+        them), 'period_change' (largest |T(n) - T(n-1)| s), 'steps' (steps walked); NaN
+        values when fewer than steps + 1 steps were walked.
+    """
+    period, length = result.step_period, result.step_length
+    out = {'steps': len(period)}
+    if len(period) < steps + 1:
+        nan = math.nan
+        out.update(speed=nan, step_length=nan, step_period=nan, step_frequency=nan,
+                   speed_change=nan, period_change=nan)
+        return out
+    p, L = period[-steps:], length[-steps:]
+    v = L / p
+    out.update(speed=float(L.sum() / p.sum()), step_length=float(L.mean()),
+               step_period=float(p.mean()), step_frequency=float(1.0 / p.mean()),
+               speed_change=float(np.max(np.abs(np.diff(v)))),
+               period_change=float(np.max(np.abs(np.diff(p)))))
+    return out
