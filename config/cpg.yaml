@@ -62,6 +62,8 @@ ankle:
   offset_stance: 0.0212156              # rad, [-0.5, 0.5], a_mid, SI
   offset_trailing: -0.0613977           # rad, [-0.5, 0.5], trailing push, SI
   offset_swing: 0.0                     # rad, [-0.5, 0.7], overridden by level_gain = 1
+  drive_gain_stance: 0.0                # rad, [-1, 1], d offset_stance / d u_e (speed)
+  drive_gain_trailing: 0.0              # rad, [-1, 1], d offset_trailing / d u_e (speed)
   stiffness_stance: 244.585             # N m/rad, [0, 2000], SI
   stiffness_trailing: 143.2335          # N m/rad, [0, 2000], SI
   stiffness_swing: 23.3515              # N m/rad, [0, 500], SI

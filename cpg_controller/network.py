@@ -148,7 +148,10 @@ class NetworkConstants:
                                                                 k.extension_inter_leg_angle)
         self.knee_clearance_gain, self.ankle_clearance_gain = k.clearance_gain, a.clearance_gain
         self.clearance_reference = k.clearance_reference
-        self.ankle_offset = (a.offset_stance, a.offset_trailing, a.offset_swing)
+        self._ankle_offset_nominal = (a.offset_stance, a.offset_trailing, a.offset_swing)
+        self._ankle_drive_gain = (a.drive_gain_stance, a.drive_gain_trailing, 0.0)
+        self._u_e_nominal = d.u_e_nominal
+        self.set_drive(d.u_e_nominal)
         self.ankle_stiffness = (a.stiffness_stance, a.stiffness_trailing, a.stiffness_swing)
         self.hip_stiffness, self.knee_stiffness = h.stiffness, k.stiffness
         self.level_gain, self.level_angle = a.level_gain, a.level_angle
@@ -156,6 +159,12 @@ class NetworkConstants:
         self.dorsiflexion_rate_stiffness = a.dorsiflexion_rate_stiffness
         self.stiffness_exponent, self.rhythm_exponent = (d.stiffness_exponent,
                                                          d.rhythm_exponent)
+
+    def set_drive(self, u_e: float) -> None:
+        """Set the drive-dependent ankle offsets (rad) for the equilibrium drive u_e (-)."""
+        self.drive_u_e = u_e
+        self.ankle_offset = tuple(o + g * (u_e - self._u_e_nominal) for o, g in
+                                  zip(self._ankle_offset_nominal, self._ankle_drive_gain))
 
     @staticmethod
     def _e_coupling(p: CpgParams) -> np.ndarray:
@@ -225,6 +234,25 @@ class Cpg:
         self._work = new_work(30, N_NEURONS)
         self.reset(stance_leg)
 
+    def set_params(self, params: CpgParams) -> None:
+        """Replace the parameters and keep the state (for continuation in a running walk).
+
+        Args:
+            params: the new parameters.
+
+        Raises:
+            CpgSetupError: params is not a CpgParams or its hip units do not oscillate; the
+                controller is then unchanged.
+        """
+        if not isinstance(params, CpgParams):
+            raise CpgSetupError(f'params must be a CpgParams, got {type(params).__name__}')
+        h = params.hip
+        cycle = _cached_cycle(h.tau_rise, h.tau_adapt, h.adaptation, h.mutual_inhibition,
+                              h.left_right_inhibition)
+        self.params, self.cycle = params, cycle
+        self.constants = NetworkConstants(params)
+        self._drive_key = None
+
     def reset(self, stance_leg: str = 'left', u_e: float | None = None) -> None:
         """Put the hips on the limit cycle at the reset phase, everything else at rest."""
         u_e = self.params.drive.u_e_nominal if u_e is None else u_e
@@ -281,6 +309,8 @@ class Cpg:
         self._check_drive(u_e, u_s, dt)
         sensors.check()
         st = self.state
+        if u_e != self.constants.drive_u_e:
+            self.constants.set_drive(u_e)
         if sensors.heel_strike:
             self._on_heel_strike(sensors, u_e)
         st.stance_leg = leg_index(sensors.stance_leg)

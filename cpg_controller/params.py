@@ -128,6 +128,10 @@ class AnkleParams:
     offset_stance: float = _field(0.0212156, 'rad', -0.5, 0.5, 'a_mid, SI')
     offset_trailing: float = _field(-0.0613977, 'rad', -0.5, 0.5, 'trailing push, SI')
     offset_swing: float = _field(0.0, 'rad', -0.5, 0.7, 'overridden by level_gain = 1')
+    drive_gain_stance: float = _field(0.0, 'rad', -1.0, 1.0,
+                                      'd offset_stance / d u_e; 0: SI (speed_envelope.md)')
+    drive_gain_trailing: float = _field(0.0, 'rad', -1.0, 1.0,
+                                        'd offset_trailing / d u_e; 0: SI')
     stiffness_stance: float = _field(244.585, 'N m/rad', 0.0, 2000.0, 'SI')
     stiffness_trailing: float = _field(143.2335, 'N m/rad', 0.0, 2000.0, 'SI')
     stiffness_swing: float = _field(23.3515, 'N m/rad', 0.0, 500.0, 'SI')

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from cpg_controller.errors import CpgInputError
+from cpg_controller.errors import CpgInputError, CpgSetupError
 from cpg_controller.network import Cpg
 from cpg_controller.oscillators import matsuoka_frequency
 from cpg_controller.params import CpgParams
@@ -234,3 +234,41 @@ def test_compiled_kernel_equals_the_numpy_rk4_of_the_same_system():
     x = x0.copy()
     rk4_substeps(system, b, x, 0.001, 3, new_work(30, 12))
     np.testing.assert_allclose(x, expected, rtol=1e-13, atol=1e-13)
+
+
+def test_set_params_keeps_the_state_and_changes_the_commands():
+    sensors = Sensors()
+    same, changed, reference = Cpg(), Cpg(), Cpg()
+    for cpg in (same, changed, reference):
+        for _ in range(50):
+            cpg.step(sensors, 0.5, 1.0, DT)
+    x_before = changed.state.x.copy()
+    same.set_params(CpgParams())
+    changed.set_params(CpgParams().with_values(hip={'stiffness': 150.0}))
+    np.testing.assert_array_equal(changed.state.x, x_before)
+    a, b, c = (cpg.step(sensors, 0.5, 1.0, DT) for cpg in (same, changed, reference))
+    np.testing.assert_array_equal(a.equilibrium, c.equilibrium)
+    np.testing.assert_array_equal(a.stiffness, c.stiffness)
+    assert b.stiffness[LEFT_HIP] == pytest.approx(c.stiffness[LEFT_HIP] * 150.0 / 195.83)
+
+
+def test_set_params_rejects_a_non_parameter_object_and_keeps_the_old():
+    cpg = Cpg()
+    with pytest.raises(CpgSetupError):
+        cpg.set_params({'hip': {}})
+    assert cpg.params == CpgParams()
+
+
+def test_ankle_drive_gain_moves_the_stance_offset_with_u_e():
+    sensors = Sensors()  # left in stance, right foot in the air
+    sensors.left.heel_contact = True
+    left_ankle = JOINT_NAMES.index('left_ankle')
+    params = CpgParams().with_values(ankle={'drive_gain_stance': 0.1})
+    eq = {}
+    for name, p in (('plain', CpgParams()), ('gain', params)):
+        for u_e in (0.5, 0.7):
+            cpg = Cpg(p)
+            eq[name, u_e] = cpg.step(sensors, u_e, 1.0, DT).equilibrium[left_ankle]
+    assert eq['plain', 0.7] == pytest.approx(eq['plain', 0.5], abs=1e-12)
+    assert eq['gain', 0.5] == pytest.approx(eq['plain', 0.5], abs=1e-12)
+    assert eq['gain', 0.7] - eq['gain', 0.5] == pytest.approx(0.02, abs=1e-12)
