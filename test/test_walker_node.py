@@ -20,7 +20,7 @@ from walker_sim import kernels as kn
 from walker_sim import messages as mg
 from walker_sim.dynamics import Foot, Mode
 from walker_sim.params import SimParams, WalkerParams
-from walker_sim.simulator import JOINT_NAMES, WalkerState, Walker
+from walker_sim.simulator import JOINT_NAMES, JointCommands, Walker, WalkerState
 from walker_sim.standin import StandInController, orbit_state
 
 PERIOD_NS = 2_000_000
@@ -55,7 +55,7 @@ def reference_run(duration_s):
     params, sim = WalkerParams(), SimParams()
     walker, answer = Walker(params, sim, orbit_state()), StandInAnswer()
     state, strikes = walker.state, []
-    zero = mg.JointCommands(np.zeros(6), np.zeros(6))
+    zero = JointCommands(np.zeros(6), np.zeros(6))
     forces = walker.forces()
     while state.t < duration_s - 1e-9:
         position, velocity, _ = mg.joint_state_values(state, sim, zero)
@@ -230,7 +230,9 @@ def test_walks_in_lockstep_like_the_same_run_in_one_process(start_process, drive
     assert np.all(np.diff(driver.clock_ns) >= 0)
     final = driver.diagnostics[-1]
     assert final['state'] == 'finished' and final['steps'] == '2500'
-    assert final['commands_received'] == '2500' and final['commands_stale'] == '0'
+    # The answer to the last state may be counted by a diagnostics message after the stop.
+    assert final['commands_received'] in ('2500', '2501')
+    assert final['commands_stale'] == '0'
     assert final['lockstep_timeouts'] == '0' and final['commands_rejected'] == '0'
     strikes = [(int(v['step']), float(v['time']), side)
                for _, _, side, v in driver.kinds('heel_strike')]
@@ -292,7 +294,7 @@ def test_free_mode_runs_at_the_real_time_factor(start_process, driver_factory):
     # The stand-in gait needs commands within one period, so stand still for this one.
     node = start_walker(start_process, 'mode:=free', 'real_time_factor:=0.5',
                         'initial_state:=standing')
-    hold = mg.JointCommands(np.array([0.05, 0.0, -0.05, -0.05, 0.0, 0.05]), np.full(6, 300.0))
+    hold = JointCommands(np.array([0.05, 0.0, -0.05, -0.05, 0.0, 0.05]), np.full(6, 300.0))
     driver, executor = driver_factory(lambda *a: hold, full_state=False)
     spin_until(executor, lambda: driver.first_answer_wall is not None, 30.0)
     spin_until(executor, lambda: max(driver.clock_ns) > 0, 5.0)
@@ -307,7 +309,7 @@ def test_free_mode_runs_at_the_real_time_factor(start_process, driver_factory):
 
 def test_a_fall_stops_stepping_and_diagnostics_go_on(start_process, driver_factory):
     node = start_walker(start_process)
-    limp = mg.JointCommands(np.zeros(6), np.zeros(6))
+    limp = JointCommands(np.zeros(6), np.zeros(6))
     driver, executor = driver_factory(lambda *a: limp, full_state=False)
     spin_until(executor, lambda: driver.kinds('fall'), 60.0)
     fall_stamp = driver.kinds('fall')[0][0]
@@ -320,7 +322,7 @@ def test_a_fall_stops_stepping_and_diagnostics_go_on(start_process, driver_facto
 
 def test_a_fall_with_on_fall_reset_starts_again_where_it_fell(start_process, driver_factory):
     node = start_walker(start_process, 'on_fall:=reset', 'max_sim_time:=1.5')
-    limp = mg.JointCommands(np.zeros(6), np.zeros(6))
+    limp = JointCommands(np.zeros(6), np.zeros(6))
     driver, executor = driver_factory(lambda *a: limp)
     spin_until(executor, lambda: node.popen.poll() is not None, 60.0)
     assert node.stop() == 0
