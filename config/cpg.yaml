@@ -42,6 +42,7 @@ knee:
   extension_drive: 0.4809               # -, [0, 10], equilibrium 0 after the gate
   extension_delay: 0.1410496            # s, [0, 2], t_ke, SI
   extension_inter_leg_angle: 0.3921589  # rad, [-1, 1.5], alpha_ke, SI
+  extension_rate_to_equilibrium: 0.0    # s, [0, 0.5], extension damping k g; 0 = SI
   clearance_gain: 0.0                   # 1/m, [0, 100], SP: 10; SI walks without
   clearance_reference: 0.03             # m, [0, 0.3], SP
   stiffness: 21.461                     # N m/rad, [0, 500], SI
@@ -74,6 +75,10 @@ ankle:
   rate_to_neuron: 0.05                  # s/rad, [0, 5], SP (0 effect if gain 0)
   touchdown_match_gain: 1.0             # -, [0, 1], SI: a_0 = ankle at strike
   touchdown_match_tau: 0.034            # s, [0.001, 1], SI smoothstep, 0.1135 s
+  push_off_offset: 0.0                  # rad, [-1, 0], stance plantarflexion burst; 0 = off
+  push_off_stiffness: 0.0               # N m/rad, [0, 1000], added during the burst
+  push_off_height: 0.02                 # m, [0, 0.3], swing heel below this: burst on
+  push_off_knee_angle: 0.01             # rad, [0, 0.5], and the swing knee this straight
   dorsiflexion_stiffness: 0.0           # N m/rad^2, [0, 5000], SP: 1000
   dorsiflexion_rate_stiffness: 0.0      # N m s/rad^2, [0, 500], SP: 50
   equilibrium_min: -0.3                 # rad, [-1, 1], SP, SI clip

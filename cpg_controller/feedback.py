@@ -16,7 +16,8 @@ Inputs to the twelve neurons (dimensionless; leg roles from signals.py):
 Outputs (rad for equilibria, N m/rad for stiffnesses), then clipped to the joint's range:
 
     hip:    phi_eq = offset + g (1 + eps) (y_f - y_e) - g_rate phi_dot_hip
-    knee:   phi_eq = offset + g (y_f - y_e)
+    knee:   phi_eq = offset + g (y_f - y_e) + g_ext max(0, -phi_dot_knee)  (extension
+            damping of k g_ext N m s/rad, softening the knee strike)
     ankle:  base = offset[role] + g (y_f - y_e) + z_touchdown (stance role only)
             swing role: base + lambda (delta_f - theta_shank - base)
             phi_eq = base - g_rate phi_dot_ankle
@@ -24,6 +25,7 @@ Outputs (rad for equilibria, N m/rad for stiffnesses), then clipped to the joint
             and trailing roles (a descending drive of ankle push, docs/speed_envelope.md)
     k_j = kappa_j[role] u_s^q (1 + rho_j s_j)
           + stance ankle on the ground: K_phi max(0, phi_a) + K_rate max(0, phi_dot_a)
+    push-off burst (push_off_active): stance ankle phi_eq + a_push, k + k_push
 
 eps is the hip washout factor set at heel strike, z_touchdown the decaying offset that makes
 the new stance ankle's equilibrium match the foot at touchdown (network.py).
@@ -96,18 +98,37 @@ def neuron_inputs(c, sensors: Sensors, roles, extending, u_e: float,
     return out
 
 
+def push_off_active(c, sensors: Sensors, roles) -> bool:
+    """True while the swing knee is straight and the swing heel near the ground.
+
+    The event-triggered push-off burst: the stance ankle then plantarflexes by
+    push_off_offset (rad) with push_off_stiffness (N m/rad) added, until heel strike hands
+    the leg to the trailing program. Off when push_off_offset is 0.
+    """
+    offset, _, height, knee = c.push_off
+    if offset == 0.0 or SWING not in roles:
+        return False
+    data = sensors.legs()[roles.index(SWING)]
+    return data.knee_angle <= knee and data.heel_height < height
+
+
 def equilibria(c, unit_out: list, sensors: Sensors, roles, touchdown: list,
                hip_factor: float) -> np.ndarray:
     """Joint equilibria (6, rad) from the E-unit outputs (6, a list of floats)."""
     out = [g * y + o for g, y, o in zip(c.output_gain_list, unit_out, c.offset_list)]
+    push = push_off_active(c, sensors, roles)
     for leg, data in enumerate(sensors.legs()):
         hip, ankle = 3 * leg + HIP, 3 * leg + ANKLE
+        if data.knee_rate < 0.0:
+            out[3 * leg + KNEE] -= c.knee_extension_rate * data.knee_rate
         out[hip] += ((hip_factor - 1.0) * c.output_gain_list[hip] * unit_out[hip]
                      - c.hip_rate_to_equilibrium * data.hip_rate)
         role = roles[leg]
         base = out[ankle] + c.ankle_offset[role]
         if role == STANCE:
             base += touchdown[leg][1]
+            if push:
+                base += c.push_off[0]
         elif role == SWING:
             base += c.level_gain * (c.level_angle - data.shank_angle - base)
         out[ankle] = base - c.ankle_rate_to_equilibrium * data.ankle_rate
@@ -119,6 +140,7 @@ def stiffnesses(c, activation: list, sensors: Sensors, roles, u_s: float) -> np.
     """Joint stiffnesses (6, N m/rad) from the S-unit states (6, a list of floats)."""
     level = u_s ** c.stiffness_exponent
     out = [1.0 + rho * s for rho, s in zip(c.modulation_list, activation)]
+    push = push_off_active(c, sensors, roles)
     for leg, data in enumerate(sensors.legs()):
         role = roles[leg]
         ankle = 3 * leg + ANKLE
@@ -128,9 +150,11 @@ def stiffnesses(c, activation: list, sensors: Sensors, roles, u_s: float) -> np.
         if role == STANCE and data.in_contact:
             out[ankle] += (c.dorsiflexion_stiffness * max(0.0, data.ankle_angle)
                            + c.dorsiflexion_rate_stiffness * max(0.0, data.ankle_rate))
+            if push:
+                out[ankle] += c.push_off[1]
     return np.array([min(max(v, lo), hi) for v, lo, hi in
                      zip(out, c.stiffness_min_list, c.stiffness_max_list)])
 
 
-__all__ = ['neuron', 'leg_roles', 'update_knee_gates', 'neuron_inputs', 'equilibria',
+__all__ = ['neuron', 'leg_roles', 'push_off_active', 'update_knee_gates', 'neuron_inputs', 'equilibria',
            'stiffnesses', 'TRAILING']

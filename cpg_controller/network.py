@@ -146,6 +146,7 @@ class NetworkConstants:
         self.knee_extension_drive = k.extension_drive * k.tonic_weight
         self.knee_extension_delay, self.knee_extension_angle = (k.extension_delay,
                                                                 k.extension_inter_leg_angle)
+        self.knee_extension_rate = k.extension_rate_to_equilibrium
         self.knee_clearance_gain, self.ankle_clearance_gain = k.clearance_gain, a.clearance_gain
         self.clearance_reference = k.clearance_reference
         self._ankle_offset_nominal = (a.offset_stance, a.offset_trailing, a.offset_swing)
@@ -156,6 +157,8 @@ class NetworkConstants:
         self.hip_stiffness, self.knee_stiffness = h.stiffness, k.stiffness
         self.level_gain, self.level_angle = a.level_gain, a.level_angle
         self.dorsiflexion_stiffness = a.dorsiflexion_stiffness
+        self.push_off = (a.push_off_offset, a.push_off_stiffness, a.push_off_height,
+                         a.push_off_knee_angle)
         self.dorsiflexion_rate_stiffness = a.dorsiflexion_rate_stiffness
         self.stiffness_exponent, self.rhythm_exponent = (d.stiffness_exponent,
                                                          d.rhythm_exponent)

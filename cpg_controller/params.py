@@ -100,6 +100,8 @@ class KneeParams:
     extension_drive: float = _field(0.4809, '-', 0.0, 10.0, 'equilibrium 0 after the gate')
     extension_delay: float = _field(0.1410496, 's', 0.0, 2.0, 't_ke, SI')
     extension_inter_leg_angle: float = _field(0.3921589, 'rad', -1.0, 1.5, 'alpha_ke, SI')
+    extension_rate_to_equilibrium: float = _field(
+        0.0, 's', 0.0, 0.5, 'extension damping k g (N m s/rad); 0: SI (speed_envelope.md)')
     clearance_gain: float = _field(0.0, '1/m', 0.0, 100.0, 'SP: 10; SI walks without')
     clearance_reference: float = _field(0.03, 'm', 0.0, 0.3, 'SP')
     stiffness: float = _field(21.461, 'N m/rad', 0.0, 500.0, 'SI')
@@ -142,6 +144,11 @@ class AnkleParams:
     rate_to_neuron: float = _field(0.05, 's/rad', 0.0, 5.0, 'SP (0 effect if gain 0)')
     touchdown_match_gain: float = _field(1.0, '-', 0.0, 1.0, 'SI: a_0 = ankle at strike')
     touchdown_match_tau: float = _field(0.034, 's', 0.001, 1.0, 'SI smoothstep, 0.1135 s')
+    push_off_offset: float = _field(0.0, 'rad', -1.0, 0.0,
+                                    'stance plantarflexion burst; 0 = off (speed_envelope.md)')
+    push_off_stiffness: float = _field(0.0, 'N m/rad', 0.0, 1000.0, 'added during the burst')
+    push_off_height: float = _field(0.02, 'm', 0.0, 0.3, 'swing heel below this: burst on')
+    push_off_knee_angle: float = _field(0.01, 'rad', 0.0, 0.5, 'swing knee this straight')
     dorsiflexion_stiffness: float = _field(0.0, 'N m/rad^2', 0.0, 5000.0, 'SP: 1000')
     dorsiflexion_rate_stiffness: float = _field(0.0, 'N m s/rad^2', 0.0, 500.0, 'SP: 50')
     equilibrium_min: float = _field(-0.3, 'rad', -1.0, 1.0, 'SP, SI clip')

@@ -272,3 +272,22 @@ def test_ankle_drive_gain_moves_the_stance_offset_with_u_e():
     assert eq['plain', 0.7] == pytest.approx(eq['plain', 0.5], abs=1e-12)
     assert eq['gain', 0.5] == pytest.approx(eq['plain', 0.5], abs=1e-12)
     assert eq['gain', 0.7] - eq['gain', 0.5] == pytest.approx(0.02, abs=1e-12)
+
+
+@pytest.mark.parametrize('heel_height, knee_angle, burst', [
+    (0.01, 0.0, True), (0.05, 0.0, False), (0.01, 0.2, False)])
+def test_push_off_burst_fires_only_with_the_swing_knee_straight_and_heel_low(
+        heel_height, knee_angle, burst):
+    sensors = Sensors()  # left in stance, right foot in the air
+    sensors.left.heel_contact = True
+    sensors.right.heel_height, sensors.right.knee_angle = heel_height, knee_angle
+    left_ankle = JOINT_NAMES.index('left_ankle')
+    params = CpgParams().with_values(ankle={'push_off_offset': -0.25,
+                                            'push_off_stiffness': 100.0})
+    plain = Cpg().step(sensors, 0.5, 1.0, DT)
+    pushed = Cpg(params).step(sensors, 0.5, 1.0, DT)
+    shift = -0.25 if burst else 0.0
+    assert pushed.equilibrium[left_ankle] - plain.equilibrium[left_ankle] == pytest.approx(
+        shift, abs=1e-12)
+    assert pushed.stiffness[left_ankle] - plain.stiffness[left_ankle] == pytest.approx(
+        100.0 if burst else 0.0, abs=1e-9)
