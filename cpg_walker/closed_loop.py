@@ -37,7 +37,7 @@ from walker_sim.params import SimParams, WalkerParams
 from walker_sim.simulator import JointCommands, Walker, WalkerState
 from walker_sim.standin import orbit_state
 
-__all__ = ['ClosedLoop', 'LoopState', 'RunResult', 'run', 'steady_metrics']
+__all__ = ['ClosedLoop', 'LoopState', 'RunResult', 'rebased', 'run', 'steady_metrics']
 
 NS = 1_000_000_000
 TICK_PERIOD = 0.01  # s of sim time between the scenario player's ticks (its default)
@@ -76,6 +76,30 @@ class LoopState:
     pending: tuple
     last_ns: Optional[int]
     drive: tuple
+
+
+def rebased(state: LoopState, params: WalkerParams | None = None,
+            drive=None) -> LoopState:
+    """The same loop state moved to sim time 0 and to stance heel 1 at 0 along the ground.
+
+    Time moves by the whole nanoseconds of the walker's time, so every stamp difference the
+    CPG sees is kept; the walker moves along the ground line (anchors included).
+
+    Args:
+        state: a LoopState.
+        params: walker parameters (the slope), defaults when None.
+        drive: a new (u_e, u_s) to continue with, or None to keep the state's.
+    """
+    from walker_sim.initial_states import shifted_along_ground
+    params = params if params is not None else WalkerParams()
+    offset = stamp_ns(state.walker.t)
+    w = shifted_along_ground(state.walker, params, -state.walker.mode.anchors[0])
+    w = dataclasses.replace(w, t=state.walker.t - offset * 1e-9)
+    shift = (lambda ns: None if ns is None else ns - offset)  # noqa: E731
+    return dataclasses.replace(
+        state, walker=w, last_strike_ns=shift(state.last_strike_ns),
+        pending=tuple((ns - offset, side) for ns, side in state.pending),
+        last_ns=shift(state.last_ns), drive=state.drive if drive is None else tuple(drive))
 
 
 class ClosedLoop:

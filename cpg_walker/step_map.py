@@ -1,0 +1,134 @@
+"""The closed loop's step-to-step map on a section just after heel strike, and its multipliers.
+
+Section (DESIGN.md section 3): the loop's state at the end of the control period that holds a
+heel strike, before the CPG has seen that strike. Its coordinates are the walker's
+q without the hip's x (y_h, theta_1, theta_2, theta_b, theta_2s, theta_1f, theta_2f), all
+eight rates q-dot (the trailing knee's rate among them), the CPG's 30 states and the stance
+thigh rate it remembers for the washout: 46 numbers. The contact set, the stance side, the
+sub-period time since the strike and the drive are held as they are at the base point.
+
+One step swaps the legs, so the map compares the next section with this one mirrored: the
+walker's coordinates are in leg labels already (leg 1 = stance) and only the CPG's left and
+right halves swap. For a left-right symmetric gait the multipliers of that map are the
+step-to-step Floquet multipliers (a flip shows as a negative one). The walker's own
+projection onto its constraints removes the dependent coordinates, which gives the
+structural zero multipliers; a heel-strike reset of the hip oscillators gives more.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from cpg_controller.errors import CpgError
+from cpg_walker.closed_loop import ClosedLoop, LoopState
+from walker_sim.errors import WalkerError
+
+__all__ = ['SECTION_NAMES', 'StepMapError', 'jacobian', 'mirror', 'next_section',
+           'section_vector', 'with_section']
+
+_Q_NAMES = ('y_hip', 'theta_stance', 'theta_swing', 'theta_body', 'theta_swing_shank',
+            'theta_stance_foot', 'theta_swing_foot')
+_QD_NAMES = tuple(f'rate_{n}' for n in ('x_hip',) + _Q_NAMES)
+_JOINTS = ('left_hip', 'left_knee', 'left_ankle', 'right_hip', 'right_knee', 'right_ankle')
+_CPG_NAMES = (tuple(f'cpg_u_{j}_{k}' for j in _JOINTS for k in ('flexor', 'extensor'))
+              + tuple(f'cpg_v_{j}_{k}' for j in _JOINTS for k in ('flexor', 'extensor'))
+              + tuple(f'cpg_s_{j}' for j in _JOINTS))
+SECTION_NAMES = _Q_NAMES + _QD_NAMES + _CPG_NAMES + ('cpg_last_stance_rate',)
+N_WALKER = len(_Q_NAMES) + len(_QD_NAMES)  # 15
+
+# The CPG's left/right swap: neurons 2 j + k (j = joint), then adaptation, then s units.
+_NEURONS = np.r_[6:12, 0:6]
+_MIRROR = np.r_[np.arange(N_WALKER), N_WALKER + _NEURONS, N_WALKER + 12 + _NEURONS,
+                N_WALKER + 24 + np.r_[3:6, 0:3], len(SECTION_NAMES) - 1]
+
+
+class StepMapError(Exception):
+    """The map cannot be evaluated here (a fall, no heel strike in time, a core error)."""
+
+
+def section_vector(state: LoopState) -> np.ndarray:
+    """The 46 section coordinates of a loop state (SECTION_NAMES order)."""
+    w, c = state.walker, state.cpg
+    return np.concatenate((w.q[1:], w.qd, c.x, [c.last_stance_rate]))
+
+
+def with_section(base: LoopState, z: np.ndarray) -> LoopState:
+    """`base` with its section coordinates replaced by z (the hip's x is kept)."""
+    z = np.asarray(z, dtype=float)
+    if z.shape != (len(SECTION_NAMES),) or not np.all(np.isfinite(z)):
+        raise StepMapError(f'a section vector needs {len(SECTION_NAMES)} finite numbers, '
+                           f'got shape {z.shape}')
+    q = np.concatenate(([base.walker.q[0]], z[:7]))
+    walker = dataclasses.replace(base.walker, q=q, qd=z[7:N_WALKER].copy())
+    cpg = base.cpg.copy()
+    cpg.x[:] = z[N_WALKER:N_WALKER + 30]
+    cpg.last_stance_rate = float(z[-1])
+    return dataclasses.replace(base, walker=walker, cpg=cpg)
+
+
+def mirror(z: np.ndarray) -> np.ndarray:
+    """Section coordinates with the CPG's left and right halves swapped."""
+    return np.asarray(z)[_MIRROR]
+
+
+def next_section(start: LoopState, max_time: float = 1.5, **loop_args) -> LoopState:
+    """Run from `start` to the end of the next control period that holds a heel strike.
+
+    Raises:
+        StepMapError: the walker fell, a core failed, or no heel strike within max_time s.
+    """
+    try:
+        loop = ClosedLoop(start, **loop_args)
+        t_end = loop.walker.t + max_time
+        while loop.walker.t < t_end:
+            result = loop.step()
+            if result.fallen:
+                raise StepMapError(f'fell: {loop.walker.fallen}')
+            if any(e.kind == 'heel_strike' for e in result.events):
+                return loop.snapshot()
+    except (CpgError, WalkerError) as err:
+        raise StepMapError(f'{type(err).__name__}: {err}') from None
+    raise StepMapError(f'no heel strike within {max_time} s')
+
+
+def _image(base: LoopState, z: np.ndarray, **loop_args) -> tuple[np.ndarray, float]:
+    nxt = next_section(with_section(base, z), **loop_args)
+    return mirror(section_vector(nxt)), nxt.walker.t
+
+
+def jacobian(base: LoopState, h: float = 1e-6, **loop_args) -> dict:
+    """Central-difference Jacobian of the mirrored step map at `base`, and its multipliers.
+
+    Args:
+        base: a section state (a LoopState just after a heel strike).
+        h: perturbation of every coordinate (rad, m, rad/s, m/s or CPG units).
+        **loop_args: ClosedLoop arguments other than start (e.g. cpg_params).
+
+    Returns:
+        dict: 'jacobian' (46 x 46), 'multipliers' (eigenvalues by decreasing modulus),
+        'residual' (|P(z) - z|_inf of the base point, a measure of how periodic it is),
+        'shifted_columns' (coordinates whose perturbed step ended in another control
+        period than the base's: their column crosses a sampling instant).
+    """
+    z0 = section_vector(base)
+    image0, t0 = _image(base, z0, **loop_args)
+    n = len(z0)
+    jac = np.empty((n, n))
+    shifted = []
+    for i in range(n):
+        dz = np.zeros(n)
+        dz[i] = h
+        plus, t_plus = _image(base, z0 + dz, **loop_args)
+        minus, t_minus = _image(base, z0 - dz, **loop_args)
+        jac[:, i] = (plus - minus) / (2.0 * h)
+        if not math.isclose(t_plus, t0, abs_tol=1e-9) or not math.isclose(t_minus, t0,
+                                                                           abs_tol=1e-9):
+            shifted.append(SECTION_NAMES[i])
+    eig = np.linalg.eigvals(jac)
+    order = np.argsort(-np.abs(eig))
+    return {'jacobian': jac, 'multipliers': eig[order],
+            'residual': float(np.max(np.abs(image0 - z0))), 'shifted_columns': shifted,
+            'step_time': t0 - base.walker.t}

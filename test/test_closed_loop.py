@@ -1,0 +1,131 @@
+"""The in-process closed loop: repeatable, equal to the benchmark's loop, walks at a map point."""
+
+import dataclasses
+from pathlib import Path
+import sys
+
+import numpy as np
+import pytest
+
+from cpg_walker.closed_loop import ClosedLoop, rebased, run, steady_metrics
+from cpg_walker.step_map import mirror, section_vector, SECTION_NAMES, StepMapError
+from cpg_walker.step_map import next_section, with_section
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'benchmarks'))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'scripts'))
+
+
+@pytest.fixture(scope='module')
+def short_run():
+    return run(6.0, keep_snapshots=True)
+
+
+def test_two_runs_are_bit_identical(short_run):
+    again = run(6.0, keep_snapshots=True)
+    assert len(short_run.strike_time) >= 6
+    assert np.array_equal(short_run.strike_time, again.strike_time)
+    assert np.array_equal(short_run.q, again.q)
+    assert np.array_equal(short_run.qd, again.qd)
+    assert short_run.events == again.events
+    assert np.array_equal(short_run.final.cpg.x, again.final.cpg.x)
+
+
+def test_short_run_matches_the_benchmark_walk(short_run):
+    from bench_cpg import walk
+    bench = walk(6.0)
+    strikes = np.array(bench['strikes'])
+    assert not bench['fell'] and not short_run.fell
+    assert len(strikes) == len(short_run.strike_time)
+    # Same exchange of values, so the same heel strikes to the last bit.
+    assert np.array_equal(strikes[:, 0], short_run.strike_time)
+    # bench_cpg takes the hip x at the end of the strike's period, the loop interpolates it
+    # to the strike: step lengths agree to a hip speed times one period.
+    np.testing.assert_allclose(np.diff(strikes[:, 1]), short_run.step_length, atol=2e-3)
+
+
+def test_trajectory_is_sampled_as_asked():
+    result = run(0.2, record_every=5)
+    assert len(result.t) == 0.2 / 0.002 / 5 + 1
+    np.testing.assert_allclose(np.diff(result.t), 0.01, atol=1e-12)
+    assert result.q.shape == (21, 8) and np.all(np.isfinite(result.qd))
+
+
+def test_resuming_a_snapshot_continues_the_same_walk(short_run):
+    snap = short_run.snapshots[2]
+    resumed = run(6.0 - snap.walker.t, start=snap)
+    later = short_run.strike_time[short_run.strike_time > snap.walker.t]
+    assert len(resumed.strike_time) == len(later)
+    # The walker re-projects its state onto the constraints at construction (~1e-12).
+    np.testing.assert_allclose(resumed.strike_time, later, atol=1e-6)
+
+
+def test_rebased_state_walks_the_same_steps(short_run):
+    snap = short_run.snapshots[2]
+    moved = rebased(snap)
+    assert moved.walker.t == pytest.approx(0.0, abs=1e-9)
+    assert moved.walker.mode.anchors[0] == pytest.approx(0.0, abs=1e-12)
+    a = run(3.0, start=snap)
+    b = run(3.0, start=moved)
+    np.testing.assert_allclose(a.step_period, b.step_period, atol=1e-6)
+    np.testing.assert_allclose(a.step_length, b.step_length, atol=1e-6)
+
+
+def test_bad_drive_is_rejected_before_anything_runs():
+    from cpg_controller.errors import CpgInputError
+    with pytest.raises(CpgInputError, match='u_e'):
+        ClosedLoop(drive=(float('nan'), 1.0))
+    with pytest.raises(CpgInputError, match='u_s'):
+        ClosedLoop(drive=(0.5, 99.0))
+    with pytest.raises(ValueError, match='supervisor'):
+        ClosedLoop(scenario=object())
+
+
+def test_a_fall_ends_the_run_with_its_reason():
+    # A drive far too weak to swing the leg: the walker stops and falls.
+    result = run(10.0, drive=(0.2, 0.5))
+    assert result.fell
+    assert result.reason
+    assert result.final.walker.t < 10.0
+
+
+def test_section_vector_round_trips_and_mirrors(short_run):
+    snap = short_run.snapshots[-1]
+    z = section_vector(snap)
+    assert len(z) == len(SECTION_NAMES) == 46
+    np.testing.assert_array_equal(section_vector(with_section(snap, z)), z)
+    np.testing.assert_array_equal(mirror(mirror(z)), z)
+    left_hip = SECTION_NAMES.index('cpg_u_left_hip_flexor')
+    right_hip = SECTION_NAMES.index('cpg_u_right_hip_flexor')
+    assert mirror(z)[left_hip] == z[right_hip]
+    with pytest.raises(StepMapError, match='46'):
+        with_section(snap, z[:-1])
+
+
+def test_next_section_is_one_step_later(short_run):
+    snap = short_run.snapshots[-2]
+    nxt = next_section(snap)
+    assert nxt.walker.stance_side != snap.walker.stance_side
+    assert nxt.walker.t == pytest.approx(short_run.snapshots[-1].walker.t, abs=1e-9)
+
+
+def test_nominal_map_point_walks_steadily():
+    from gait_map import walk_point
+    metrics, final = walk_point((0.5, 1.0, None, 24.0))
+    assert metrics['stable'] and not metrics['fell']
+    assert final is not None
+    assert 0.54 < metrics['speed'] < 0.61  # m/s
+    assert 1.15 < metrics['step_frequency'] < 1.25  # Hz
+    assert 0.45 < metrics['step_length'] < 0.50  # m
+
+
+def test_supervised_run_changes_the_drive_at_heel_strikes():
+    from gait_supervisor.params import SupervisorParams
+    from gait_supervisor.supervisor import GaitSupervisor
+    supervisor = GaitSupervisor(SupervisorParams())
+    result = run(5.0, supervisor=supervisor, record_every=0)
+    assert len(result.step_drive) >= 3
+    # The initial target (0.56 m/s, 1.06 Hz) is below the nominal gait's 1.2 Hz, so the
+    # law lowers u_s after the first measured step.
+    assert result.step_drive[-1][1] < 1.0
+    assert dataclasses.asdict(supervisor.drive)['u_s'] == pytest.approx(
+        result.final.drive[1])
