@@ -18,7 +18,7 @@ from cpg_controller.assembly import SensorAssembler
 from cpg_controller.errors import CpgError
 from cpg_controller.network import Cpg
 from cpg_controller.params import CpgParams, load_cpg_params
-from cpg_controller.signals import JOINT_NAMES, LEGS, UNIT_NAMES
+from cpg_controller.signals import JOINT_NAMES, LEGS, Sensors, UNIT_NAMES
 
 
 def stamp_ns(header) -> int:
@@ -41,6 +41,8 @@ class CpgController(Node):
         path = self.get_parameter('config').value
         params = load_cpg_params(path) if path else CpgParams()
         self.cpg = Cpg(params)
+        # Compile the kernels now (numba, cached after the first run), not on the first step.
+        Cpg(params).step(Sensors(), params.drive.u_e_nominal, params.drive.u_s_nominal)
         self.u_e, self.u_s = params.drive.u_e_nominal, params.drive.u_s_nominal
         self.assembler = SensorAssembler()
         self.stale_timeout = float(self.get_parameter('stale_timeout').value)
@@ -82,13 +84,23 @@ class CpgController(Node):
             try:
                 if status.name == 'heel_strike':
                     self.assembler.add_heel_strike(stamp_ns(msg.header), status.hardware_id)
-                elif status.name == 'reset':
-                    side = status.hardware_id if status.hardware_id in LEGS else 'left'
-                    self.cpg.reset(side, self.u_e)
-                    self.assembler = SensorAssembler(stance_leg=side)
-                    self.last_ns = None
+                elif status.name in ('start', 'reset'):
+                    self.on_start(status, stamp_ns(msg.header))
             except CpgError as err:
                 self.problem('rejected_input', f'gait_events entry ignored: {err}')
+
+    def on_start(self, status, stamp: int) -> None:
+        """The walker (re)starts: reset the oscillators for its stance side and, when its
+        initial state is just after a heel strike, start the step clock there."""
+        values = {kv.key: kv.value for kv in status.values}
+        at_strike = values.get('at_heel_strike', '0.0') not in ('0', '0.0')
+        side = status.hardware_id if status.hardware_id in LEGS else 'left'
+        if status.name == 'reset' or self.last_ns is None:
+            self.cpg.reset(side, self.u_e)
+            self.assembler = SensorAssembler(stance_leg=side)
+            self.last_ns = None
+        if at_strike and self.assembler.last_strike_ns is None:
+            self.assembler.last_strike_ns = stamp
 
     def on_odom(self, msg: OdometryMsg) -> None:
         pose, twist = msg.pose.pose, msg.twist.twist

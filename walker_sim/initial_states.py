@@ -86,6 +86,12 @@ def shifted_along_ground(state: WalkerState, params: WalkerParams,
                        state.step_index, state.swing_started)
 
 
+def starts_at_heel_strike(name: str) -> bool:
+    """Whether an initial state is the instant just after a heel strike (the orbit state),
+    so a controller starts its step clock there."""
+    return name == 'orbit'
+
+
 def initial_state(name: str, params: WalkerParams, t: float = 0.0,
                   step_index: int = 0) -> WalkerState:
     """One of INITIAL_STATES at sim time t (s).

@@ -37,6 +37,8 @@ _ON_GROUND = (Foot.HEEL, Foot.TOE, Foot.FLAT)
 # Names of the numbers an event carries in Event.data, by kind (text goes to the message).
 _EVENT_NUMBERS = {
     'heel_strike': ('heel_position', 'heel_velocity_x', 'heel_velocity_y'),
+    'start': ('at_heel_strike',),
+    'reset': ('at_heel_strike',),
 }
 
 

@@ -27,6 +27,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 from walker_sim import messages as mg
 from walker_sim.errors import CommandError, ParameterError, WalkerError
 from walker_sim.initial_states import INITIAL_STATES, initial_state, shifted_along_ground
+from walker_sim.initial_states import starts_at_heel_strike
 from walker_sim.params import load_walker_config
 from walker_sim.simulator import JOINT_NAMES, Event, JointCommands, Walker
 
@@ -198,6 +199,8 @@ class WalkerSim(Node):
         self.params, self.sim = load_walker_config(path)
         self.walker = Walker(self.params, self.sim,
                              initial_state(self.settings['initial_state'], self.params))
+        # Compile the kernels now (numba, cached after the first run), not on the first step.
+        Walker(self.params, self.sim, self.walker.state).step(self.command_hold())
         self.out = Outputs(self, self.walker.model)
         self.command = JointCommands(np.zeros(6), np.zeros(6))
         self.count = Counters()
@@ -213,7 +216,7 @@ class WalkerSim(Node):
         self.create_timer(self._poll_period(), self._poll, clock=steady)
         self.create_timer(1.0, self._publish_diagnostics, clock=steady)
         self.add_on_set_parameters_callback(self._on_set_parameters)
-        self._publish(self.walker.state, self.walker.forces())
+        self._publish_start()
         self.get_logger().info(
             f"{self.settings['mode']} mode, initial state {self.settings['initial_state']!r}, "
             f'parameters from {path}; waiting for the first joint_commands')
@@ -366,17 +369,32 @@ class WalkerSim(Node):
         self.get_logger().warning(f'the walker fell at t = {old.t:.4f} s ({reason}); reset '
                                   f'at t = {t:.4f} s')
         state = self.walker.state
-        self.out.publish_events([Event(t, 'reset', state.stance_side, (reason,))],
+        at_strike = float(starts_at_heel_strike(self.settings['initial_state']))
+        self.out.publish_events([Event(t, 'reset', state.stance_side, (reason, at_strike))],
                                 state.step_index)
         self._publish(state, self.walker.forces())
         if self.settings['mode'] == 'free':
             self._free_origin = (time.monotonic(), t)
 
+    @staticmethod
+    def command_hold() -> JointCommands:
+        """All springs slack: the command before any controller has answered."""
+        return JointCommands(np.zeros(6), np.zeros(6))
+
+    def _publish_start(self) -> None:
+        """The initial state, preceded by a `start` event (repeated while waiting, so a
+        controller that starts late still learns the stance side and the step clock)."""
+        state = self.walker.state
+        at_strike = float(starts_at_heel_strike(self.settings['initial_state']))
+        self.out.publish_events([Event(state.t, 'start', state.stance_side, (at_strike,))],
+                                state.step_index)
+        self._publish(state, self.walker.forces())
+
     def _poll(self) -> None:
         now = time.monotonic()
         if self.phase == 'waiting':
             if now - self._published_at >= REPUBLISH_PERIOD_S:
-                self._publish(self.walker.state, self.walker.forces())
+                self._publish_start()
             if now - self._last_log >= 5.0:
                 self._last_log = now
                 self.get_logger().info(f'waiting for the first joint_commands (stamped '
