@@ -34,5 +34,6 @@ simulation:
   fall_body_tilt: 1.0            # rad
   swing_clearance: 0.002         # m
   bent_knee_landing: 2.0e-3      # rad
-  max_events_per_step: 40
+  max_events_in_window: 40       # more events than this within chatter_window is a fall
+  chatter_window: 0.05           # s
   knee_release: 'heel_strike'    # 'heel_strike' or 'heel_off'

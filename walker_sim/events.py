@@ -142,7 +142,6 @@ def heel_strike(w) -> None:
     w.q, w.qd = q, qd
     w.stance = 'right' if w.stance == 'left' else 'left'
     w.step_index += 1
-    w.events_in_step = 0
     w.swing_started = False
     w._foot2_was_down = True  # the old stance foot
     anchors = list(mode.anchors)

@@ -102,7 +102,8 @@ class SimParams:
     fall_body_tilt: float = _field(1.0, 'rad', 0.1, 3.2, '|theta_b| above this is a fall')
     swing_clearance: float = _field(0.002, 'm', 0.0, 0.1, 'lift that starts a swing')
     bent_knee_landing: float = _field(2e-3, 'rad', 0.0, 0.5, 'knee flexion at heel strike')
-    max_events_per_step: int = _field(40, '-', 5, 10000, 'chatter (Zeno) cap')
+    max_events_in_window: int = _field(40, '-', 5, 10000, 'chatter (Zeno) cap')
+    chatter_window: float = _field(0.05, 's', 1e-3, 10.0, 'window of the chatter cap')
     knee_release: str = dataclasses.field(
         default='heel_strike', metadata={'choices': KNEE_RELEASE_POLICIES})
 

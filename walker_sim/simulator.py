@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import collections
 import dataclasses
 from typing import Optional
 
@@ -83,7 +84,7 @@ class Walker:
         self.fallen: Optional[str] = None
         self._layouts: dict = {}
         self.min_clearance = np.inf
-        self.events_in_step = 0
+        self._recent_events: collections.deque = collections.deque()
         self._pending: list[Event] = []
         self._set_state(state)
         self._cmd = JointCommands(np.zeros(6), np.zeros(6))
@@ -189,9 +190,13 @@ class Walker:
     def _emit(self, kind: str, leg: int, *data) -> None:
         side = self.stance if leg == 1 else SIDES[1 - SIDES.index(self.stance)]
         self._pending.append(Event(self.t, kind, side, tuple(data)))
-        self.events_in_step += 1
-        if self.events_in_step > self.sim.max_events_per_step and not self.fallen:
-            self._fall(f'more than {self.sim.max_events_per_step} events in one step')
+        recent = self._recent_events
+        recent.append(self.t)
+        while recent[0] < self.t - self.sim.chatter_window:
+            recent.popleft()
+        if len(recent) > self.sim.max_events_in_window and not self.fallen:
+            self._fall(f'more than {self.sim.max_events_in_window} events within '
+                       f'{self.sim.chatter_window} s (chatter)')
 
     def _fall(self, reason: str) -> None:
         self.fallen = reason
