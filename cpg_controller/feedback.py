@@ -156,5 +156,6 @@ def stiffnesses(c, activation: list, sensors: Sensors, roles, u_s: float) -> np.
                      zip(out, c.stiffness_min_list, c.stiffness_max_list)])
 
 
-__all__ = ['neuron', 'leg_roles', 'push_off_active', 'update_knee_gates', 'neuron_inputs', 'equilibria',
+__all__ = ['neuron', 'leg_roles', 'push_off_active', 'update_knee_gates', 'neuron_inputs',
+           'equilibria',
            'stiffnesses', 'TRAILING']

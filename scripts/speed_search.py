@@ -13,8 +13,8 @@ gaits far from the start are reached by continuation inside one run.
     python scripts/speed_search.py optimize --target 0.83 --keys hip.output_gain,u_e,...
         [--budget 40] [--start k=v,...] [--out data/speed_search/v083.json]
 
-Options common to all: --base FILE (a JSON result file whose 'set' and drive become the
-base's candidate values, applied over config/cpg.yaml).
+Options common to all: --base FILE (a JSON result file whose 'set' is applied first; --set
+values go over it). Runs always ramp from the default set and drive.
 """
 
 from __future__ import annotations
@@ -263,7 +263,7 @@ def optimize(target: float, keys: list[str], start: dict, args) -> dict:
     def objective(z):
         cand = {**start, **dict(zip(keys, (x0 + z * scale).tolist()))}
         t0 = time.perf_counter()
-        out = evaluate(cand, args.duration, args.ramp, args.base_values)
+        out = evaluate(cand, args.duration, args.ramp)
         c = cost(out, target, args.duration, args.freq)
         history.append({'set': cand, 'cost': c, 'summary': out.summary()})
         print(f'{len(history):3d} cost {c:.4f} {time.perf_counter() - t0:.1f}s '
@@ -287,7 +287,7 @@ def main(argv=None) -> None:
     ap.add_argument('--set', action='append', help='section.key=value[,...]')
     ap.add_argument('--duration', type=float, default=20.0, help='simulated s')
     ap.add_argument('--ramp', type=int, default=8, help='heel strikes of ramp')
-    ap.add_argument('--base', help='result JSON whose set is the ramp start')
+    ap.add_argument('--base', help='result JSON whose set the candidate starts from')
     ap.add_argument('--key', help='scan: the key')
     ap.add_argument('--values', help='scan: comma-separated values')
     ap.add_argument('--target', type=float, help='optimize: target speed (m/s)')
@@ -299,7 +299,7 @@ def main(argv=None) -> None:
     args.base_values = load_base(args.base)
     cand = {**args.base_values, **parse_sets(args.set)}
     if args.command == 'eval':
-        out = evaluate(cand, args.duration, args.ramp, args.base_values)
+        out = evaluate(cand, args.duration, args.ramp)
         print(out.summary())
         result = {'set': cand, 'summary': out.summary(), 'speed': out.speed,
                   'frequency': out.frequency, 'length': out.length, 'fell': out.fell,
@@ -307,8 +307,7 @@ def main(argv=None) -> None:
     elif args.command == 'scan':
         result = {'key': args.key, 'rows': []}
         for value in (float(v) for v in args.values.split(',')):
-            out = evaluate({**cand, args.key: value}, args.duration, args.ramp,
-                           args.base_values)
+            out = evaluate({**cand, args.key: value}, args.duration, args.ramp)
             print(f'{args.key}={value:.6g}: {out.summary()}', flush=True)
             result['rows'].append({'value': value, 'summary': out.summary(),
                                    'speed': out.speed, 'fell': out.fell})
