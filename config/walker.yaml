@@ -19,7 +19,7 @@ walker:
 
 simulation:
   control_period: 0.002          # s, commands are held over one period (zero-order hold)
-  substeps: 2                    # RK4 steps per control period
+  substeps: 1                    # RK4 steps per control period (2 changes the reference gait by <0.1 %)
   event_time_tol: 1.0e-7         # s, event location tolerance
   position_guard_offset: 1.0e-7  # m
   force_guard_offset: 1.0e-6     # N

@@ -247,6 +247,40 @@ def constraints(P, mode, anchors, pos, jac, conv):
 
 
 @njit(cache=True)
+def solve_small(A, b):
+    """Solve A x = b in place by Gaussian elimination with partial pivoting (n <= ~20).
+
+    Faster than LAPACK's gesv through numba for the 9-16 unknowns of the KKT systems.
+    Raises np.linalg.LinAlgError for a singular A.
+    """
+    n = A.shape[0]
+    for col in range(n):
+        piv, big = col, abs(A[col, col])
+        for r in range(col + 1, n):
+            if abs(A[r, col]) > big:
+                piv, big = r, abs(A[r, col])
+        if big < 1e-13:
+            raise np.linalg.LinAlgError('singular KKT matrix')
+        if piv != col:
+            for j in range(col, n):
+                A[col, j], A[piv, j] = A[piv, j], A[col, j]
+            b[col], b[piv] = b[piv], b[col]
+        inv = 1.0 / A[col, col]
+        for r in range(col + 1, n):
+            f = A[r, col] * inv
+            if f != 0.0:
+                for j in range(col + 1, n):
+                    A[r, j] -= f * A[col, j]
+                b[r] -= f * b[col]
+    for r in range(n - 1, -1, -1):
+        acc = b[r]
+        for j in range(r + 1, n):
+            acc -= A[r, j] * b[j]
+        b[r] = acc / A[r, r]
+    return b
+
+
+@njit(cache=True)
 def accelerations(P, a, q, qd, eq, k, c, mode, anchors):
     """Solve the KKT system of eq. 9: returns qdd (8) and the named forces (NF_SIZE)."""
     M, F, pos, jac, conv = mass_and_forces(P, a, q, qd, eq, k, c)
@@ -259,7 +293,7 @@ def accelerations(P, a, q, qd, eq, k, c, mode, anchors):
     A[NQ:, :NQ] = Phi
     b[:NQ] = F
     b[NQ:] = crhs
-    sol = np.linalg.solve(A, b)
+    sol = solve_small(A, b)
     nf = np.zeros(NF_SIZE)
     for r in range(n):
         if slot[r] >= 0:
@@ -284,7 +318,7 @@ def impact(P, a, q, qd, mode, anchors):
     A[:NQ, NQ:] = -Phi.T
     A[NQ:, :NQ] = Phi
     b[:NQ] = M @ qd
-    sol = np.linalg.solve(A, b)
+    sol = solve_small(A, b)
     nf = np.zeros(NF_SIZE)
     for r in range(n):
         if slot[r] >= 0:
@@ -308,10 +342,10 @@ def residual(P, a, q, mode, anchors):
 def project(P, a, q, qd, mode, anchors):
     """Drift control: Gauss-Newton onto xi(q) = 0, then qdot onto Phi qdot = 0.
 
-    Skipped when the residuals are already below 1e-12 (the usual case after one RK4 step).
+    Skipped while the residuals stay below 1e-10 (RK4 drifts far less than that per step).
     """
     xi, Phi = residual(P, a, q, mode, anchors)
-    if np.max(np.abs(xi)) < 1e-12 and np.max(np.abs(Phi @ qd)) < 1e-12:
+    if np.max(np.abs(xi)) < 1e-10 and np.max(np.abs(Phi @ qd)) < 1e-10:
         return q, qd
     q = q.copy()
     for _ in range(3):

@@ -87,7 +87,7 @@ class SimParams:
     """Integration, event and joint-damping settings of the simulator."""
 
     control_period: float = _field(0.002, 's', 1e-4, 0.05, 'zero-order hold of commands')
-    substeps: int = _field(2, '-', 1, 100, 'RK4 steps per control period')
+    substeps: int = _field(1, '-', 1, 100, 'RK4 steps per control period')
     event_time_tol: float = _field(1e-7, 's', 1e-12, 1e-6, 'root-finding tolerance')
     position_guard_offset: float = _field(1e-7, 'm', 0.0, 1e-5, 'contact guards fire here')
     force_guard_offset: float = _field(1e-6, 'N', 0.0, 1.0, 'unilateral force guards')
