@@ -1,0 +1,192 @@
+"""Helpers of the system tests: node command lines and an in-process observer of one walker."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+import sys
+import threading
+import time
+
+from diagnostic_msgs.msg import DiagnosticArray
+from nav_msgs.msg import Odometry
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import JointState
+
+REPO = Path(__file__).resolve().parents[1]
+CPG_CONFIG = REPO / 'config' / 'cpg.yaml'
+SUPERVISOR_CONFIG = REPO / 'config' / 'supervisor.yaml'
+MODULES = {
+    'walker_sim': 'walker_sim.walker_sim_node',
+    'cpg_controller': 'cpg_controller.cpg_controller_node',
+    'gait_supervisor': 'gait_supervisor.gait_supervisor_node',
+    'scenario_player': 'gait_supervisor.scenario_player_node',
+    'bag_recorder': 'cpg_walker.bag_recorder_node',
+}
+RELIABLE = QoSProfile(depth=500, reliability=ReliabilityPolicy.RELIABLE)
+LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+
+def node_argv(name, namespace='', params=(), params_file=None):
+    """Command line running one node of the package from the source tree.
+
+    Args:
+        name: executable name (a key of MODULES).
+        namespace: '' or an absolute namespace such as '/w1'.
+        params: (name, value) pairs; values are passed as written.
+        params_file: optional YAML parameter file.
+
+    Returns:
+        argv list.
+    """
+    argv = [sys.executable, '-m', MODULES[name], '--ros-args']
+    if namespace:
+        argv += ['-r', f'__ns:={namespace}']
+    if name != 'walker_sim':
+        argv += ['-p', 'use_sim_time:=true']
+    if name == 'cpg_controller':
+        argv += ['-p', f'config:={CPG_CONFIG}']
+    for key, value in params:
+        argv += ['-p', f'{key}:={value}']
+    if params_file is not None:
+        argv += ['--params-file', str(params_file)]
+    return argv
+
+
+def ns_of(stamp):
+    """Integer nanoseconds of a builtin_interfaces/Time."""
+    return stamp.sec * 1_000_000_000 + stamp.nanosec
+
+
+def all_finite(values):
+    """True when every number of an iterable is finite."""
+    return all(math.isfinite(v) for v in values)
+
+
+class Observer:
+    """A node of its own context, spun in a thread, recording one walker's output.
+
+    Attributes:
+        strikes: (stamp ns, side) of every heel strike, in arrival order.
+        events: (stamp ns, kind, side, values dict) of every gait event.
+        diagnostics: {node status name: [values dict, ...]} in arrival order.
+        non_finite: topic names and stamps of messages carrying a non-finite number.
+        commands: count of joint_commands seen.
+        last_sim_ns: stamp of the latest joint_states.
+    """
+
+    def __init__(self, namespace='', name='system_observer'):
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context)
+        self.node = Node(name, namespace=namespace or '/', context=self.context)
+        self.lock = threading.Lock()
+        self.strikes, self.events, self.non_finite = [], [], []
+        self.diagnostics, self.drives = {}, []
+        self.commands, self.last_sim_ns, self.state_walls = 0, -1, []
+        sub = self.node.create_subscription
+        sub(DiagnosticArray, 'gait_events', self._on_events, RELIABLE)
+        sub(DiagnosticArray, 'diagnostics', self._on_diagnostics, RELIABLE)
+        sub(JointState, 'joint_states', self._on_joint_states, RELIABLE)
+        sub(JointState, 'joint_commands', self._on_commands, RELIABLE)
+        sub(Odometry, 'odom', self._on_odom, RELIABLE)
+        sub(JointState, 'cpg/drive', self._on_drive, LATCHED)
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        self._thread = threading.Thread(target=self._spin, daemon=True)
+        self._thread.start()
+
+    def _spin(self):
+        while self.context.ok():
+            try:
+                self.executor.spin_once(timeout_sec=0.05)
+            except Exception:  # noqa: B902 - the context was shut down under the spin
+                if self.context.ok():
+                    raise
+                return
+
+    def _check(self, topic, stamp, values):
+        if not all_finite(values):
+            self.non_finite.append((topic, ns_of(stamp)))
+
+    def _on_events(self, msg):
+        stamp = ns_of(msg.header.stamp)
+        with self.lock:
+            for status in msg.status:
+                values = {kv.key: kv.value for kv in status.values}
+                self.events.append((stamp, status.name, status.hardware_id, values))
+                if status.name == 'heel_strike':
+                    self.strikes.append((stamp, status.hardware_id))
+
+    def _on_diagnostics(self, msg):
+        with self.lock:
+            for status in msg.status:
+                values = {kv.key: kv.value for kv in status.values}
+                self.diagnostics.setdefault(status.name, []).append(values)
+
+    def _on_joint_states(self, msg):
+        self._check('joint_states', msg.header.stamp,
+                    [*msg.position, *msg.velocity, *msg.effort])
+        with self.lock:
+            self.last_sim_ns = ns_of(msg.header.stamp)
+            self.state_walls.append((time.monotonic(), self.last_sim_ns))
+
+    def _on_commands(self, msg):
+        self._check('joint_commands', msg.header.stamp, [*msg.position, *msg.effort])
+        with self.lock:
+            self.commands += 1
+
+    def _on_odom(self, msg):
+        p, v = msg.pose.pose, msg.twist.twist
+        self._check('odom', msg.header.stamp, [p.position.x, p.position.y, p.orientation.z,
+                                               p.orientation.w, v.linear.x, v.linear.y,
+                                               v.angular.z])
+
+    def _on_drive(self, msg):
+        self._check('cpg/drive', msg.header.stamp, list(msg.position))
+        with self.lock:
+            self.drives.append(list(msg.position))
+
+    def publisher(self, msg_type, topic, depth=100):
+        """A reliable publisher of this observer's node (relative topic name)."""
+        return self.node.create_publisher(msg_type, topic, depth)
+
+    def wait_for(self, condition, timeout_s, what):
+        """Wait until condition() is true; AssertionError naming what after timeout_s."""
+        deadline = time.monotonic() + timeout_s
+        while not condition():
+            if time.monotonic() > deadline:
+                raise AssertionError(f'timed out after {timeout_s} s waiting for {what}')
+            time.sleep(0.02)
+
+    def wait_for_sim_time(self, seconds, timeout_s):
+        """Wait until joint_states reaches seconds of sim time."""
+        target = int(round(seconds * 1e9))
+        self.wait_for(lambda: self.last_sim_ns >= target, timeout_s,
+                      f'sim time {seconds} s (last {self.last_sim_ns * 1e-9:.3f} s)')
+
+    def latest_diagnostics(self, name):
+        """The last diagnostics values dict of status name, or {}."""
+        with self.lock:
+            return dict(self.diagnostics.get(name, [{}])[-1])
+
+    def strikes_until(self, seconds):
+        """Heel strikes up to a sim time, sorted by stamp."""
+        limit = int(round(seconds * 1e9))
+        with self.lock:
+            return sorted(s for s in self.strikes if s[0] <= limit)
+
+    def close(self):
+        """Stop spinning and destroy the node and its context."""
+        rclpy.try_shutdown(context=self.context)
+        self._thread.join(timeout=2.0)
+        self.executor.shutdown(timeout_sec=1.0)
+        self.node.destroy_node()
+
+
+def topic_names(observer):
+    """Every topic name the observer's node sees on the graph."""
+    return {name for name, _ in observer.node.get_topic_names_and_types()}
