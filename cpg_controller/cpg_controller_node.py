@@ -13,17 +13,41 @@ from rclpy.parameter import Parameter
 from rcl_interfaces.msg import ParameterDescriptor
 from sensor_msgs.msg import JointState
 
-from cpg_controller.assembly import parse_contacts, parse_drive, parse_odometry
+from cpg_controller.assembly import by_name, parse_contacts, parse_drive, parse_odometry
 from cpg_controller.assembly import SensorAssembler
-from cpg_controller.errors import CpgError
+from cpg_controller.errors import CpgError, CpgInputError
 from cpg_controller.network import Cpg
 from cpg_controller.params import CpgParams, load_cpg_params
 from cpg_controller.signals import JOINT_NAMES, LEGS, Sensors, UNIT_NAMES
 
 
+#: Sim s a state, sensor or heel strike may lie ahead of the last step (further: rejected).
+PLAUSIBLE_AHEAD_NS = 1_000_000_000
+#: Sim s a heel strike may lie behind the last step (a late event; older: rejected).
+LATE_STRIKE_NS = 50_000_000
+BUFFERED = 20   # stamps of odom and foot_contacts kept while their joint_states is awaited
+KNEES = ('left_knee', 'right_knee')
+
+
 def stamp_ns(header) -> int:
     """Integer nanoseconds of a message header's stamp."""
     return header.stamp.sec * 1_000_000_000 + header.stamp.nanosec
+
+
+def published_stance(msg) -> str | None:
+    """The stance leg walker_sim reports: the one knee published exactly 0, 0, 0 (rigid).
+
+    Returns:
+        'left' or 'right', or None when the message cannot tell (both or neither knee
+        exactly zero, or no efforts).
+    """
+    names = list(msg.name)
+    if not (len(names) == len(msg.position) == len(msg.velocity) == len(msg.effort)):
+        return None
+    rigid = [leg for leg, knee in zip(LEGS, KNEES) if knee in names and all(
+        values[names.index(knee)] == 0.0 for values in (msg.position, msg.velocity,
+                                                         msg.effort))]
+    return rigid[0] if len(rigid) == 1 else None
 
 
 class CpgController(Node):
@@ -38,6 +62,9 @@ class CpgController(Node):
         self.declare_parameter('stale_timeout', 0.5, ParameterDescriptor(
             description='wall s to wait for the odom and foot_contacts of a joint_states '
                         'stamp before answering it with the held command', read_only=True))
+        self.declare_parameter('start_timeout', 1.0, ParameterDescriptor(
+            description='wall s to wait for a start event before resynchronising from the '
+                        'published state (a controller restarted mid-walk)', read_only=True))
         path = self.get_parameter('config').value
         params = load_cpg_params(path) if path else CpgParams()
         self.cpg = Cpg(params)
@@ -46,19 +73,25 @@ class CpgController(Node):
         self.u_e, self.u_s = params.drive.u_e_nominal, params.drive.u_s_nominal
         self.assembler = SensorAssembler()
         self.stale_timeout = float(self.get_parameter('stale_timeout').value)
-        self.odom = self.contacts = self.pending = self.commands = None
-        self.last_ns = None
+        self.start_timeout = float(self.get_parameter('start_timeout').value)
+        self.odom, self.contacts, self.pending = {}, {}, {}
+        self.commands = self.last_ns = self.first_state_wall = None
+        self.started = False   # a start or reset event, or a resynchronisation, was seen
+        self.strike_sides: list[tuple[int, str]] = []   # (stamp ns, leg) of known strikes
+        self.stance = 'left'
         self.counts = {'steps': 0, 'frozen': 0, 'rejected_drive': 0, 'rejected_input': 0,
-                       'clamped_dt': 0}
+                       'clamped_dt': 0, 'strike_waits': 0, 'resyncs': 0}
         self.last_problem = ''
         self.pub_commands = self.create_publisher(JointState, 'joint_commands', 10)
         self.pub_state = self.create_publisher(JointState, 'cpg/state', 10)
         self.pub_diag = self.create_publisher(DiagnosticArray, 'diagnostics', 10)
-        self.create_subscription(JointState, 'joint_states', self.on_joint_states, 10)
-        self.create_subscription(JointState, 'foot_contacts', self.on_contacts, 10)
-        self.create_subscription(OdometryMsg, 'odom', self.on_odom, 10)
-        self.create_subscription(DiagnosticArray, 'gait_events', self.on_events, 10)
+        # Events and drives first: of the messages ready in one wait, their callbacks run
+        # before the state's, so a heel strike is known to the step it belongs to.
+        self.create_subscription(DiagnosticArray, 'gait_events', self.on_events, 100)
         self.create_subscription(JointState, 'cpg/drive', self.on_drive, 10)
+        self.create_subscription(JointState, 'joint_states', self.on_joint_states, 100)
+        self.create_subscription(JointState, 'foot_contacts', self.on_contacts, 100)
+        self.create_subscription(OdometryMsg, 'odom', self.on_odom, 100)
         wall = rclpy.clock.Clock(clock_type=rclpy.clock.ClockType.STEADY_TIME)
         self.create_timer(1.0, self.publish_diagnostics, clock=wall)
         self.create_timer(0.05, self.check_stale, clock=wall)
@@ -79,68 +112,154 @@ class CpgController(Node):
             return
         self.u_e, self.u_s = u_e, u_s
 
+    def plausible(self, ns: int, what: str, behind: int = 0) -> bool:
+        """Whether a stamp can belong to the walk (ahead of the last step by at most
+        PLAUSIBLE_AHEAD_NS, behind it by at most `behind`); counts and logs it if not."""
+        if self.last_ns is None or self.last_ns - behind < ns <= \
+                self.last_ns + PLAUSIBLE_AHEAD_NS:
+            return True
+        self.problem('rejected_input', f'{what} stamped {ns * 1e-9:.6f} s ignored: the last '
+                     f'step was at {self.last_ns * 1e-9:.6f} s')
+        return False
+
     def on_events(self, msg: DiagnosticArray) -> None:
         for status in msg.status:
             try:
                 if status.name == 'heel_strike':
-                    self.assembler.add_heel_strike(stamp_ns(msg.header), status.hardware_id)
+                    self.on_heel_strike(stamp_ns(msg.header), status.hardware_id)
                 elif status.name in ('start', 'reset'):
                     self.on_start(status, stamp_ns(msg.header))
             except CpgError as err:
                 self.problem('rejected_input', f'gait_events entry ignored: {err}')
+        self.try_step()
+
+    def on_heel_strike(self, stamp: int, side: str) -> None:
+        if side not in LEGS:
+            raise CpgInputError(f'heel_strike hardware_id {side!r} is not one of {LEGS}')
+        if self.plausible(stamp, 'heel_strike', behind=LATE_STRIKE_NS):
+            self.assembler.add_heel_strike(stamp, side)
+            self.strike_sides.append((stamp, side))
 
     def on_start(self, status, stamp: int) -> None:
         """The walker (re)starts: reset the oscillators for its stance side and, when its
         initial state is just after a heel strike, start the step clock there."""
+        if status.hardware_id not in LEGS:
+            raise CpgInputError(f'{status.name} hardware_id {status.hardware_id!r} is not '
+                                f'one of {LEGS}')
         values = {kv.key: kv.value for kv in status.values}
         at_strike = values.get('at_heel_strike', '0.0') not in ('0', '0.0')
-        side = status.hardware_id if status.hardware_id in LEGS else 'left'
-        if status.name == 'reset' or self.last_ns is None:
-            self.cpg.reset(side, self.u_e)
-            self.assembler = SensorAssembler(stance_leg=side)
-            self.last_ns = None
+        restarted = self.last_ns is not None and stamp < self.last_ns
+        if status.name == 'reset' and not self.plausible(stamp, 'reset'):
+            return
+        if status.name == 'reset' or self.last_ns is None or restarted:
+            self.restart(status.hardware_id)
+        self.started = True
         if at_strike and self.assembler.last_strike_ns is None:
             self.assembler.last_strike_ns = stamp
 
+    def restart(self, side: str) -> None:
+        """Oscillators reset for stance leg side; no step taken, no heel strike known."""
+        self.cpg.reset(side, self.u_e)
+        self.assembler = SensorAssembler(stance_leg=side)
+        self.stance, self.strike_sides = side, []
+        self.last_ns = None
+
     def on_odom(self, msg: OdometryMsg) -> None:
         pose, twist = msg.pose.pose, msg.twist.twist
+        ns = stamp_ns(msg.header)
         try:
-            self.odom = parse_odometry(stamp_ns(msg.header), pose.position.x, pose.position.y,
-                                       pose.orientation.z, pose.orientation.w, twist.angular.z)
+            odom = parse_odometry(ns, pose.position.x, pose.position.y,
+                                  pose.orientation.z, pose.orientation.w, twist.angular.z)
         except CpgError as err:
             self.problem('rejected_input', f'odom ignored: {err}')
-        self.try_step()
+            return
+        if self.plausible(ns, 'odom'):
+            self.keep(self.odom, ns, odom)
+            self.try_step()
 
     def on_contacts(self, msg: JointState) -> None:
+        ns = stamp_ns(msg.header)
         try:
-            self.contacts = parse_contacts(stamp_ns(msg.header), msg.name, msg.position,
-                                           msg.effort)
+            contacts = parse_contacts(ns, msg.name, msg.position, msg.effort)
         except CpgError as err:
             self.problem('rejected_input', f'foot_contacts ignored: {err}')
-        self.try_step()
+            return
+        if self.plausible(ns, 'foot_contacts'):
+            self.keep(self.contacts, ns, contacts)
+            self.try_step()
+
+    @staticmethod
+    def keep(buffer: dict, ns: int, value) -> None:
+        buffer[ns] = value
+        for old in sorted(buffer)[:-BUFFERED]:
+            del buffer[old]
 
     def on_joint_states(self, msg: JointState) -> None:
-        if self.pending is not None:
-            self.answer_frozen('a newer joint_states arrived first')
-        self.pending = (msg, time.monotonic())
+        ns = stamp_ns(msg.header)
+        try:
+            by_name(msg.name, msg.position, JOINT_NAMES, 'joint_states.position')
+            by_name(msg.name, msg.velocity, JOINT_NAMES, 'joint_states.velocity')
+        except CpgError as err:
+            self.problem('rejected_input', f'joint_states ignored: {err}')
+            return
+        if not self.plausible(ns, 'joint_states'):
+            return
+        for older in [k for k in self.pending if k < ns]:
+            self.answer_frozen(older, 'a newer joint_states arrived first')
+        self.pending[ns] = (msg, time.monotonic())
+        if self.first_state_wall is None:
+            self.first_state_wall = time.monotonic()
         self.try_step()
 
     def check_stale(self) -> None:
-        if self.pending is not None and time.monotonic() - self.pending[1] > self.stale_timeout:
-            self.answer_frozen(f'no odom/foot_contacts with its stamp within '
-                               f'{self.stale_timeout} s')
+        now = time.monotonic()
+        if not self.started and self.pending and \
+                now - self.first_state_wall > self.start_timeout:
+            self.resynchronise(self.pending[max(self.pending)][0])
+        if not self.started:
+            return   # nothing to hold yet: the state waits for the start or the resync
+        for ns, (_, received) in sorted(self.pending.items()):
+            if now - received > self.stale_timeout:
+                self.answer_frozen(ns, f'no odom/foot_contacts/heel strike with its stamp '
+                                       f'within {self.stale_timeout} s')
+
+    def resynchronise(self, msg: JointState) -> None:
+        """No start event came: join a walk in progress, stance leg from the rigid knee;
+        the step clock starts at the next heel strike seen."""
+        side = published_stance(msg)
+        if side is not None:
+            self.restart(side)
+        self.started = True
+        self.counts['resyncs'] += 1
+        self.get_logger().warning(
+            f'no start event within {self.start_timeout} s: joining the walk at '
+            f'{stamp_ns(msg.header) * 1e-9:.4f} s, stance leg {side or self.stance} '
+            f"({'rigid knee' if side else 'default'}); step clock from the next heel strike")
+        self.try_step()
+
+    def expected_stance(self, ns: int) -> str:
+        due = [strike for strike in self.strike_sides if strike[0] <= ns]
+        return max(due)[1] if due else self.stance
 
     def try_step(self) -> None:
-        if self.pending is None or self.odom is None or self.contacts is None:
+        if not self.started:
             return
-        msg = self.pending[0]
-        ns = stamp_ns(msg.header)
-        if self.odom.stamp != ns or self.contacts.stamp != ns:
-            return
-        self.pending = None
+        for ns in sorted(self.pending):
+            if ns not in self.odom or ns not in self.contacts:
+                continue
+            msg = self.pending[ns][0]
+            side = published_stance(msg)
+            if side is not None and side != self.expected_stance(ns):
+                self.counts['strike_waits'] += 1   # its heel_strike event is on its way
+                continue
+            del self.pending[ns]
+            self.step_at(ns, msg)
+
+    def step_at(self, ns: int, msg: JointState) -> None:
+        odom, contacts = self.odom.pop(ns), self.contacts.pop(ns)
         try:
             sensors = self.assembler.build(ns, msg.name, msg.position, msg.velocity,
-                                           self.odom, self.contacts)
+                                           odom, contacts)
             if self.last_ns is None:
                 self.commands = self.cpg.output(sensors, self.u_s)
             else:
@@ -149,7 +268,12 @@ class CpgController(Node):
             self.problem('rejected_input', f'step at {ns} ns frozen: {err}')
             self.publish(msg.header, frozen=True)
             return
+        self.stance = sensors.stance_leg
+        self.strike_sides = [s for s in self.strike_sides if s[0] > ns]
         self.last_ns = ns
+        for old in [k for k in (*self.odom, *self.contacts) if k <= ns]:
+            self.odom.pop(old, None)
+            self.contacts.pop(old, None)
         self.counts['steps'] += 1
         self.publish(msg.header)
 
@@ -163,9 +287,8 @@ class CpgController(Node):
             return max_step
         return dt  # dt <= 0 raises CpgInputError in the core: the step is frozen
 
-    def answer_frozen(self, why: str) -> None:
-        msg, _ = self.pending
-        self.pending = None
+    def answer_frozen(self, ns: int, why: str) -> None:
+        msg, _ = self.pending.pop(ns)
         self.counts['frozen'] += 1
         self.last_problem = f'frozen: {why}'
         self.get_logger().warning(f'oscillators frozen: {why}', throttle_duration_sec=1.0)

@@ -125,6 +125,7 @@ class Observer:
         with self.lock:
             for status in msg.status:
                 values = {kv.key: kv.value for kv in status.values}
+                values['_stamp_ns'] = ns_of(msg.header.stamp)
                 self.diagnostics.setdefault(status.name, []).append(values)
 
     def _on_joint_states(self, msg):
