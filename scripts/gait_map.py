@@ -17,6 +17,7 @@ Writes gait_map.csv, gait_map.json and gait_map.png into --out.
 import argparse
 import csv
 import json
+import subprocess
 import math
 import multiprocessing
 from pathlib import Path
@@ -36,7 +37,7 @@ MAX_PERIOD_CHANGE = 0.02    # s, largest |T(n) - T(n-1)| over the window
 MAX_DRIFT = 0.01            # m/s, mean of the last 5 steps minus the 5 before
 FIELDS = ('u_e', 'u_s', 'start', 'fell', 'reason', 'sim_time', 'steps', 'speed',
           'step_length', 'step_period', 'step_frequency', 'speed_change', 'period_change',
-          'drift', 'stable')
+          'drift', 'stable', 'retry')
 
 
 def judge(result):
@@ -52,18 +53,32 @@ def judge(result):
 
 
 def walk_point(task):
-    """Walk one grid point; task = (u_e, u_s, start LoopState or None, duration s)."""
+    """Walk one grid point; task = (u_e, u_s, start LoopState or None, duration s).
+
+    Returns:
+        (metrics of the run that counts, its final LoopState or None if it fell). When the
+        neighbour's state falls the point is walked again from the orbit state; if that
+        falls too the continuation attempt is reported and the retry noted.
+    """
     u_e, u_s, start, duration = task
     tries = [('neighbour', start), ('orbit', None)] if start is not None else [
         ('orbit', None)]
+    attempts = []
     for label, state in tries:
         loop_start = rebased(state, drive=(u_e, u_s)) if state is not None else None
         result = run(duration, record_every=0, start=loop_start, drive=(u_e, u_s))
         m = judge(result)
-        if not result.fell or label == 'orbit':
+        m.update(u_e=u_e, u_s=u_s, start=label, retry='')
+        attempts.append((m, None if result.fell else result.final))
+        if not result.fell:
             break
-    m.update(u_e=u_e, u_s=u_s, start=label)
-    return m, (result.final if m['stable'] else None)
+    m, final = attempts[-1] if not attempts[-1][0]['fell'] else attempts[0]
+    if len(attempts) == 2:
+        other = attempts[1][0] if m is attempts[0][0] else attempts[0][0]
+        m['retry'] = (f"{other['start']}: " + (f"fell at {other['sim_time']:.2f} s, "
+                                               f"{other['reason']}" if other['fell']
+                                               else 'walked'))
+    return m, final
 
 
 def rings(u_e, u_s, nominal):
@@ -82,10 +97,12 @@ def sweep(u_e, u_s, duration, workers):
     for ring in rings(u_e, u_s, NOMINAL):
         tasks = []
         for i, j in ring:
-            near = [(abs(u_e[a] - u_e[i]) + abs(u_s[b] - u_s[j]), (a, b))
+            # Prefer a stable neighbour, then one that at least kept walking.
+            near = [(not results[(a, b)]['stable'],
+                     abs(u_e[a] - u_e[i]) + abs(u_s[b] - u_s[j]), (a, b))
                     for a, b in ((i - 1, j), (i + 1, j), (i, j - 1), (i, j + 1))
                     if (a, b) in finals]
-            start = finals[min(near)[1]] if near else None
+            start = finals[min(near)[2]] if near else None
             tasks.append((float(u_e[i]), float(u_s[j]), start, duration))
         outs = pool.map(walk_point, tasks) if pool else [walk_point(t) for t in tasks]
         for cell, (m, final) in zip(ring, outs):
@@ -102,10 +119,11 @@ def sweep(u_e, u_s, duration, workers):
 
 
 def jacobian(start, h, duration, steps=30):
-    """d(V, f)/d(u_e, u_s) at NOMINAL by central differences of steady means.
+    """d(V, f, L)/d(u_e, u_s) at NOMINAL by central differences of steady means.
 
     Returns:
-        (2 x 2 list [[dV/du_e, dV/du_s], [df/du_e, df/du_s]], the four runs' metrics).
+        (3 x 2 array [[dV/du_e, dV/du_s], [df/du_e, df/du_s], [dL/du_e, dL/du_s]] in
+        m/s, Hz and m per unit drive, the four runs' metrics).
     """
     cols, runs = [], []
     for axis in (0, 1):
@@ -117,30 +135,36 @@ def jacobian(start, h, duration, steps=30):
             m = steady_metrics(result, steps)
             m.update(u_e=drive[0], u_s=drive[1], fell=result.fell)
             runs.append(m)
-            pair.append(np.array([m['speed'], m['step_frequency']]))
+            pair.append(np.array([m['speed'], m['step_frequency'], m['step_length']]))
         cols.append((pair[0] - pair[1]) / (2.0 * h))
     return np.column_stack(cols), runs
 
 
-def independence(jac, speed, frequency):
-    """Condition numbers and angles that say how separately u_e and u_s act on (V, f).
+def _pair_measures(jac, scale):
+    """Condition numbers and column angles of a 2 x 2 Jacobian, raw and as elasticities."""
+    rel = jac / np.asarray(scale)[:, None] * np.array(NOMINAL)
 
-    The relative versions use elasticities (d ln V / d ln u etc.) at the nominal gait
-    (speed m/s, frequency Hz), so that neither units nor scales decide the answer.
+    def angle(a, b):
+        return float(np.degrees(np.arccos(a @ b / (np.linalg.norm(a) * np.linalg.norm(b)))))
+
+    return {'value': jac.tolist(), 'elasticities': rel.tolist(),
+            'condition_number': float(np.linalg.cond(jac)),
+            'condition_number_relative': float(np.linalg.cond(rel)),
+            'angle_between_input_effects_deg': angle(jac[:, 0], jac[:, 1]),
+            'angle_between_input_effects_relative_deg': angle(rel[:, 0], rel[:, 1]),
+            'angle_between_gradients_deg': angle(jac[0], jac[1])}
+
+
+def independence(jac, nominal):
+    """How separately u_e and u_s act on (V, f) and on (L, f) at the nominal gait.
+
+    Elasticities (d ln y / d ln u) take the nominal gait's V, f, L, so that neither units
+    nor scales decide the answer. The angle between input effects is that between the
+    columns (what u_e and what u_s do to the outputs): 90 degrees is fully independent.
     """
-    scaled = jac / np.array([[speed], [frequency]]) * np.array(NOMINAL)
-    cos_cols = (jac[:, 0] @ jac[:, 1]) / (np.linalg.norm(jac[:, 0]) * np.linalg.norm(jac[:, 1]))
-    cos_scaled = (scaled[:, 0] @ scaled[:, 1]) / (np.linalg.norm(scaled[:, 0])
-                                                   * np.linalg.norm(scaled[:, 1]))
-    cos_rows = (jac[0] @ jac[1]) / (np.linalg.norm(jac[0]) * np.linalg.norm(jac[1]))
-    return {
-        'condition_number': float(np.linalg.cond(jac)),
-        'condition_number_relative': float(np.linalg.cond(scaled)),
-        'elasticities': scaled.tolist(),
-        'angle_between_input_effects_deg': float(np.degrees(np.arccos(cos_cols))),
-        'angle_between_input_effects_relative_deg': float(np.degrees(np.arccos(cos_scaled))),
-        'angle_between_gradients_deg': float(np.degrees(np.arccos(cos_rows))),
-    }
+    v, f, length = nominal['speed'], nominal['step_frequency'], nominal['step_length']
+    return {'speed_frequency': _pair_measures(jac[:2], (v, f)),
+            'length_frequency': _pair_measures(jac[[2, 1]], (length, f))}
 
 
 def write_csv(path, u_e, u_s, results):
@@ -186,6 +210,23 @@ def figure(path, u_e, u_s, results):
     fig.savefig(path, dpi=90)
 
 
+def provenance():
+    """The commit the numbers come from, and whether the cores differ from it."""
+    root = Path(__file__).resolve().parents[1]
+
+    def git(*cmd):
+        try:
+            return subprocess.run(['git', *cmd], cwd=root, capture_output=True, text=True,
+                                  check=True).stdout.strip()
+        except (OSError, subprocess.CalledProcessError):
+            return ''
+
+    changed = git('status', '--porcelain', '--', 'walker_sim', 'cpg_controller',
+                  'gait_supervisor', 'cpg_walker/closed_loop.py', 'cpg_walker/step_map.py',
+                  'config')
+    return {'commit': git('rev-parse', 'HEAD'), 'uncommitted_core_changes': changed}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--workers', type=int, default=1,
@@ -202,12 +243,14 @@ def main():
     out.mkdir(parents=True, exist_ok=True)
     u_e = np.round(np.linspace(args.u_e[0], args.u_e[1], int(args.u_e[2])), 6)
     u_s = np.round(np.linspace(args.u_s[0], args.u_s[1], int(args.u_s[2])), 6)
+    prov = provenance()  # the code as imported, before the long run
     wall = time.perf_counter()
     results, finals = sweep(u_e, u_s, args.duration, args.workers)
     i0 = int(np.argmin(np.abs(u_e - NOMINAL[0])))
     j0 = int(np.argmin(np.abs(u_s - NOMINAL[1])))
     nominal = results[(i0, j0)]
-    summary = {'grid': {'u_e': u_e.tolist(), 'u_s': u_s.tolist()},
+    summary = {'provenance': prov,
+               'grid': {'u_e': u_e.tolist(), 'u_s': u_s.tolist()},
                'duration_s': args.duration,
                'criteria': {'window_steps': WINDOW, 'max_speed_change': MAX_SPEED_CHANGE,
                             'max_period_change': MAX_PERIOD_CHANGE, 'max_drift': MAX_DRIFT},
@@ -217,11 +260,10 @@ def main():
     if (i0, j0) in finals:
         jac, runs = jacobian(finals[(i0, j0)], args.step, args.duration)
         half, _ = jacobian(finals[(i0, j0)], args.step / 2, args.duration)
-        summary['jacobian'] = {'step': args.step, 'rows': ['V m/s', 'f Hz'],
+        summary['jacobian'] = {'step': args.step, 'rows': ['V m/s', 'f Hz', 'L m'],
                                'columns': ['u_e', 'u_s'], 'value': jac.tolist(),
                                'value_half_step': half.tolist(), 'runs': runs,
-                               **independence(jac, nominal['speed'],
-                                               nominal['step_frequency'])}
+                               **independence(jac, nominal)}
     summary['wall_s'] = time.perf_counter() - wall
     write_csv(out / 'gait_map.csv', u_e, u_s, results)
     (out / 'gait_map.json').write_text(json.dumps(summary, indent=1, default=float) + '\n')

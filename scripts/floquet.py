@@ -1,0 +1,192 @@
+"""Floquet multipliers of the closed loop's step-to-step map at a few drives, and how a
+small difference between two walks grows.
+
+For each drive (u_e, u_s): walk 40 s from the stand-in orbit state at the nominal drive,
+move the drive there in steps of at most 0.05 (20 s each), walk 40 s more, and take the
+section state after the last heel strike (cpg_walker.step_map). Then:
+
+- the Jacobian of the mirrored step map by central differences at two step sizes, and its
+  eigenvalues (the multipliers; |m| < 1e-6 counted as structural zeros);
+- the largest Lyapunov exponent per step (two walks 1e-7 apart in section coordinates,
+  renormalised after every step, Benettin's method), which on a periodic orbit is the log
+  of the largest |multiplier| and on an irregular gait is what replaces it;
+- a finite difference along the dominant eigenvector (size 1e-3) followed for 20 steps:
+  how far the two walks' section states and step periods drift apart;
+- kicks: every walker rate at the section scaled by 0.95, 0.97, 1.03, 1.05, and the steps
+  until the speed is back inside the band the unkicked walk wanders in.
+
+    python scripts/floquet.py [--drives 0.5,1.0 0.4,0.9 0.45,1.05] [--control-period 0.002]
+                              [--out data/gait_map/floquet.json]
+"""
+
+import argparse
+import dataclasses
+import json
+import subprocess
+import math
+from pathlib import Path
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from cpg_controller.params import CpgParams  # noqa: E402
+from cpg_walker.closed_loop import rebased, run  # noqa: E402
+from cpg_walker.step_map import jacobian, next_section, section_vector  # noqa: E402
+from cpg_walker.step_map import with_section  # noqa: E402
+from walker_sim.params import SimParams  # noqa: E402
+
+NOMINAL = (0.5, 1.0)
+MOVE = 0.05          # largest drive change per continuation leg
+LEG_S, SETTLE_S = 20.0, 40.0
+
+
+def converge(drive, loop_args):
+    """Section state on the gait at `drive` by continuation from the nominal drive."""
+    result = run(SETTLE_S, record_every=0, **loop_args)
+    state = result.final
+    legs = max(1, math.ceil(max(abs(d - n) for d, n in zip(drive, NOMINAL)) / MOVE - 1e-9))
+    for k in range(1, legs + 1):
+        step = [n + (d - n) * k / legs for d, n in zip(drive, NOMINAL)]
+        last = k == legs
+        result = run(SETTLE_S if last else LEG_S, record_every=0, keep_snapshots=last,
+                     **dict(loop_args, start=rebased(state, drive=step)))
+        if result.fell:
+            raise RuntimeError(f'the walk fell on the way to {drive}: {result.reason}')
+        state = result.final
+    return rebased(result.snapshots[-1]), result
+
+
+def lyapunov(base, loop_args, steps=30, d0=1e-7, seed=1):
+    """Per-step growth factors of a 1e-7 difference, renormalised each step (Benettin)."""
+    rng = np.random.default_rng(seed)
+    ref = base
+    direction = rng.standard_normal(len(section_vector(base)))
+    growth = []
+    for _ in range(steps):
+        z = section_vector(ref)
+        other = with_section(ref, z + d0 * direction / np.linalg.norm(direction))
+        ref, other = next_section(ref, **loop_args), next_section(other, **loop_args)
+        diff = section_vector(other) - section_vector(ref)
+        growth.append(float(np.linalg.norm(diff) / d0))
+        direction = diff
+    return growth
+
+
+def divergence(base, vector, loop_args, size=1e-3, steps=20):
+    """Two walks `size` apart along `vector`: max |dz| and |dT| (s) after each step."""
+    a = base
+    b = with_section(base, section_vector(base) + size * vector / np.max(np.abs(vector)))
+    out = []
+    for _ in range(steps):
+        ta, tb = a.walker.t, b.walker.t
+        a, b = next_section(a, **loop_args), next_section(b, **loop_args)
+        out.append((float(np.max(np.abs(section_vector(a) - section_vector(b)))),
+                    float(abs((a.walker.t - ta) - (b.walker.t - tb)))))
+    return out
+
+
+def kicks(base, loop_args, factors=(0.95, 0.97, 1.03, 1.05), duration=16.0):
+    """Scale every walker rate at the section by a factor and watch the speed come back.
+
+    Returns:
+        dict: the unkicked walk's per-step speeds' mean and largest deviation (the band the
+        gait wanders in, m/s), and per factor whether it fell, its per-step speed minus
+        that mean, and the first step from which it stays inside the band.
+    """
+    ref = run(duration, record_every=0, start=base, **loop_args).speed
+    mean, band = float(ref.mean()), float(np.max(np.abs(ref - ref.mean())))
+    out = {'mean_speed': mean, 'band': band, 'kicks': []}
+    for factor in factors:
+        z = section_vector(base)
+        z[7:15] *= factor
+        result = run(duration, record_every=0, start=with_section(base, z), **loop_args)
+        dev = result.speed - mean
+        outside = np.nonzero(np.abs(dev) > band)[0]
+        back = int(outside[-1] + 1) if len(outside) else 0
+        out['kicks'].append({'factor': factor, 'fell': result.fell, 'reason': result.reason,
+                             'speed_deviation': dev.tolist(),
+                             'inside_band_from_step': None if result.fell else back})
+    return out
+
+
+def analyse(drive, loop_args, h):
+    wall = time.perf_counter()
+    base, walk = converge(drive, loop_args)
+    period = walk.step_period[-10:]
+    point = {'u_e': drive[0], 'u_s': drive[1], 'speed': float(walk.speed[-10:].mean()),
+             'step_period': float(period.mean()), 'step_period_range': float(np.ptp(period))}
+    for label, step in (('h', h), ('h10', 10 * h)):
+        out = jacobian(base, h=step, **loop_args)
+        m = out['multipliers']
+        point[label] = {'step': step, 'residual': out['residual'],
+                        'shifted_columns': out['shifted_columns'],
+                        'structural_zeros': int(np.sum(np.abs(m) < 1e-6)),
+                        'multipliers': [[float(x.real), float(x.imag)] for x in m[:8]],
+                        'largest_modulus': float(np.abs(m[0]))}
+        if label == 'h':
+            w, v = np.linalg.eig(out['jacobian'])
+            dominant = np.real(v[:, np.argmax(np.abs(w))])
+    growth = lyapunov(base, loop_args)
+    point['lyapunov_growth'] = growth
+    point['lyapunov_per_step'] = float(np.mean(np.log(growth)))
+    point['divergence_1e-3'] = divergence(base, dominant, loop_args)
+    point['kicks'] = kicks(base, loop_args)
+    point['wall_s'] = time.perf_counter() - wall
+    return point
+
+
+def provenance():
+    """The commit the numbers come from, and whether the cores differ from it."""
+    root = Path(__file__).resolve().parents[1]
+
+    def git(*cmd):
+        try:
+            return subprocess.run(['git', *cmd], cwd=root, capture_output=True, text=True,
+                                  check=True).stdout.strip()
+        except (OSError, subprocess.CalledProcessError):
+            return ''
+
+    changed = git('status', '--porcelain', '--', 'walker_sim', 'cpg_controller',
+                  'gait_supervisor', 'cpg_walker/closed_loop.py', 'cpg_walker/step_map.py',
+                  'config')
+    return {'commit': git('rev-parse', 'HEAD'), 'uncommitted_core_changes': changed}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument('--drives', nargs='+', default=['0.5,1.0', '0.4,0.9', '0.45,1.05'],
+                    help='u_e,u_s pairs')
+    ap.add_argument('--h', type=float, default=1e-6, help='central-difference step')
+    ap.add_argument('--control-period', type=float, default=0.002,
+                    help='s, walker and CPG alike (one RK4 substep below 2 ms)')
+    ap.add_argument('--out', default='data/gait_map/floquet.json')
+    args = ap.parse_args()
+    cp = args.control_period
+    loop_args = {}
+    if cp != 0.002:
+        base = CpgParams()
+        loop_args = {'sim': SimParams(control_period=cp, substeps=1),
+                     'cpg_params': dataclasses.replace(
+                         base, timing=dataclasses.replace(base.timing, control_period=cp))}
+    points = []
+    prov = provenance()
+    for text in args.drives:
+        drive = tuple(float(v) for v in text.split(','))
+        point = analyse(drive, loop_args, args.h)
+        points.append(point)
+        print(f"u_e {drive[0]} u_s {drive[1]}: V {point['speed']:.4f} m/s, |m|max "
+              f"{point['h']['largest_modulus']:.4f} (h) {point['h10']['largest_modulus']:.4f}"
+              f" (10 h), multipliers {point['h']['multipliers'][:4]}, Lyapunov/step "
+              f"{point['lyapunov_per_step']:.3f} (x{math.exp(point['lyapunov_per_step']):.3f})",
+              flush=True)
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps({'provenance': prov, 'control_period': cp,
+                               'points': points}, indent=1) + '\n')
+
+
+if __name__ == '__main__':
+    main()
