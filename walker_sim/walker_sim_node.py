@@ -43,6 +43,7 @@ MAX_FREE_STEPS_PER_TICK = 50
 UNTHROTTLED_REJECTIONS = 10  # then at most one log line per second
 LINGER_S = 0.3               # wall s of spinning after the last step, to deliver it
 ERROR_EVENTS = ('fall', 'scuff', 'bent_knee_landing')
+WARN_EVENTS = ('reset', 'command_timeout')
 SIDE_COLOURS = {'body': (0.5, 0.5, 0.5), 'left': (0.1, 0.3, 0.9), 'right': (0.9, 0.2, 0.1)}
 
 
@@ -174,7 +175,7 @@ class Outputs:
             msg.header.stamp = stamp_of(group[0].time)
             for record in group:
                 level = DiagnosticStatus.ERROR if record.kind in ERROR_EVENTS else (
-                    DiagnosticStatus.WARN if record.kind == 'reset' else DiagnosticStatus.OK)
+                    DiagnosticStatus.WARN if record.kind in WARN_EVENTS else DiagnosticStatus.OK)
                 msg.status.append(DiagnosticStatus(
                     level=level, name=record.kind, hardware_id=record.side,
                     message=record.message,
@@ -207,6 +208,7 @@ class WalkerSim(Node):
         self.phase = 'waiting'  # waiting, running, fallen, finished
         self._published_at = self._last_log = time.monotonic()
         self._expected_ns = -1
+        self._timed_out_at = None   # wall s of the first timeout of a gap in the commands
         self._next_marker = 0.0
         self._free_origin = (0.0, 0.0)
         self._diag_mark = (time.monotonic(), 0.0, 0)
@@ -302,18 +304,24 @@ class WalkerSim(Node):
                 self.get_logger().error(text, throttle_duration_sec=1.0)
             return
         self.count.commands += 1
-        self.command = command
-        if self.phase not in ('waiting', 'running'):
-            return
         if self.settings['mode'] == 'free':
+            self.command = command
             if self.phase == 'waiting':
                 self.phase = 'running'
                 self._free_origin = (time.monotonic(), self.walker.t)
             return
-        if nanoseconds(msg.header.stamp) != self._expected_ns:
-            self.count.stale += 1
+        if self.phase not in ('waiting', 'running'):
             return
+        if nanoseconds(msg.header.stamp) != self._expected_ns:
+            self.count.stale += 1   # not the awaited answer: neither held nor stepped
+            return
+        self.command = command
         self.phase = 'running'
+        if self._timed_out_at is not None:
+            self.get_logger().info(
+                f'joint_commands again after {time.monotonic() - self._timed_out_at:.2f} s '
+                f'wall without them (at {self.walker.t:.4f} s sim time)')
+            self._timed_out_at = None
         self._advance()
 
     def _advance(self) -> None:
@@ -402,6 +410,8 @@ class WalkerSim(Node):
         elif self.phase == 'running' and self.settings['mode'] == 'lockstep':
             if now - self._published_at > self.settings['lockstep_timeout']:
                 self.count.timeouts += 1
+                if self._timed_out_at is None:
+                    self._announce_timeout(now)
                 self.get_logger().warning(
                     f'no joint_commands stamped {self._expected_ns * 1e-9:.4f} s within '
                     f"{self.settings['lockstep_timeout']} s; holding the last command",
@@ -409,6 +419,14 @@ class WalkerSim(Node):
                 self._advance()
         elif self.phase == 'running':
             self._run_free(now)
+
+    def _announce_timeout(self, now: float) -> None:
+        """First timeout of a gap in the commands: a `command_timeout` event (recorded)."""
+        self._timed_out_at = now
+        state, timeout = self.walker.state, self.settings['lockstep_timeout']
+        self.out.publish_events([Event(state.t, 'command_timeout', state.stance_side, (
+            f'no joint_commands within {timeout} s; holding the last command', timeout))],
+            state.step_index)
 
     def _run_free(self, now: float) -> None:
         wall0, sim0 = self._free_origin
