@@ -216,8 +216,12 @@ def test_scenario_player_publishes_targets_at_their_sim_times(start_process, wal
     assert walker.spin_until(lambda: walker.clock.get_subscription_count() > 0)
     assert walker.spin_until(lambda: walker.node.count_publishers('gait/desired_speed') >= 2)
     assert walker.spin_until(lambda: walker.node.count_subscribers('/clock') >= 1)
-    heard = []
-    for i in range(0, 4101):
+    # Hold sim time at one tick until the first target arrives: discovery can lag the graph.
+    walker.clock.publish(Clock(clock=stamp(0.0)))
+    assert walker.spin_until(lambda: (walker.clock.publish(Clock(clock=stamp(0.01))) or
+                                      bool(walker.received['speed'])), timeout=20.0)
+    heard = [(0.01, m.data) for m in walker.received['speed']]
+    for i in range(2, 4101):
         t = 0.01 * i
         walker.clock.publish(Clock(clock=stamp(t)))
         walker.executor.spin_once(timeout_sec=0.0005)
