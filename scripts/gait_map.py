@@ -178,6 +178,41 @@ def write_csv(path, u_e, u_s, results):
                                  for k in FIELDS})
 
 
+def read_csv(path):
+    """(u_e, u_s, results) back from a gait_map.csv."""
+    with open(path, newline='') as f:
+        rows = list(csv.DictReader(f))
+    u_e = np.array(sorted({float(r['u_e']) for r in rows}))
+    u_s = np.array(sorted({float(r['u_s']) for r in rows}))
+    results = {}
+    for r in rows:
+        m = {k: (v == 'True' if v in ('True', 'False') else v) for k, v in r.items()}
+        for k in ('speed', 'step_length', 'step_frequency'):
+            m[k] = float(r[k])
+        key = (int(np.argmin(np.abs(u_e - float(r['u_e'])))),
+               int(np.argmin(np.abs(u_s - float(r['u_s'])))))
+        results[key] = m
+    return u_e, u_s, results
+
+
+def outline(ax, stable, u_e, u_s):
+    """Draw the cell edges between stable and other grid points (stable[j, i])."""
+    de, ds = (u_e[1] - u_e[0]) / 2, (u_s[1] - u_s[0]) / 2
+    rows, cols = stable.shape
+    inside = lambda j, i: 0 <= j < rows and 0 <= i < cols and stable[j, i]  # noqa: E731
+    for j in range(rows):
+        for i in range(cols):
+            if not stable[j, i]:
+                continue
+            x, y = u_e[i], u_s[j]
+            for dj, di, xs, ys in ((0, -1, (x - de, x - de), (y - ds, y + ds)),
+                                   (0, 1, (x + de, x + de), (y - ds, y + ds)),
+                                   (-1, 0, (x - de, x + de), (y - ds, y - ds)),
+                                   (1, 0, (x - de, x + de), (y + ds, y + ds))):
+                if not inside(j + dj, i + di):
+                    ax.plot(xs, ys, 'k-', lw=1.5)
+
+
 def figure(path, u_e, u_s, results):
     """Three maps (V, L, f) with unstable points marked."""
     import matplotlib
@@ -202,10 +237,10 @@ def figure(path, u_e, u_s, results):
         for (i, j), m in results.items():
             if not m['stable']:
                 ax.plot(u_e[i], u_s[j], 'rx' if m['fell'] else 'k+', ms=8)
-        ax.contour(u_e, u_s, stable.astype(float), levels=[0.5], colors='w', linewidths=1.5)
+        outline(ax, stable, u_e, u_s)
         ax.plot(*NOMINAL, 'w*', ms=10)
         ax.set(title=titles[key], xlabel='u_e (-)', ylabel='u_s (-)')
-    fig.suptitle('closed-loop gait map: white line = edge of the stable region, '
+    fig.suptitle('closed-loop gait map: black line = edge of the stable region, '
                  'x = fell, + = walks but unsteady, * = nominal drive')
     fig.savefig(path, dpi=90)
 
@@ -238,9 +273,14 @@ def main():
                     metavar=('FIRST', 'LAST', 'N'))
     ap.add_argument('--step', type=float, default=0.02, help='central-difference step')
     ap.add_argument('--out', default='data/gait_map')
+    ap.add_argument('--plot-only', action='store_true',
+                    help='redraw gait_map.png from the gait_map.csv in --out')
     args = ap.parse_args()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
+    if args.plot_only:
+        figure(out / 'gait_map.png', *read_csv(out / 'gait_map.csv'))
+        return
     u_e = np.round(np.linspace(args.u_e[0], args.u_e[1], int(args.u_e[2])), 6)
     u_s = np.round(np.linspace(args.u_s[0], args.u_s[1], int(args.u_s[2])), 6)
     prov = provenance()  # the code as imported, before the long run
