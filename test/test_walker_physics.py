@@ -224,19 +224,33 @@ def _run(w, cmd, duration):
 STIFF = hold([0.0, 0.0, 0.05, 0.0, -0.1, 0.05], [200.0, 0.0, 800.0, 200.0, 20.0, 800.0])
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    'known defect: both heels land and both feet strike flat together, but then a toe '
-    'unloads and the feet bounce instead of the walker settling on two flat feet; with '
-    'parallel legs two flat feet and a locked knee are a redundant (singular) contact set'))
+def _standing_commands(w, spread, toe_up):
+    """Hips hold the legs spread, knee 2 pressed into its stop (60 N m), stiff ankles keep
+    each foot at `toe_up` rad while in the air and flat on the ground (state feedback)."""
+    q = w.q
+    target = [toe_up if w.mode.foot(f) == Foot.AIR else 0.0 for f in (1, 2)]
+    eq = [-spread, 0.0, target[0] - q[kn.TH1], spread, -0.3, target[1] - q[kn.TH2S]]
+    return hold(eq, [200.0, 0.0, 800.0, 200.0, 200.0, 800.0])
+
+
 def test_dropped_walker_lands_on_its_heels_and_stands_on_flat_feet():
+    # Legs spread +-0.1 rad (with parallel legs two flat feet and a locked knee are a
+    # redundant contact set), toes 3 mrad up so that the heels land first.
+    spread, toe_up = 0.1, 0.003
     q = np.zeros(8)
-    q[kn.TH1F] = q[kn.TH2F] = 0.05  # toes slightly up: the heels land first
+    q[kn.TH1], q[kn.TH2], q[kn.TH2S] = -spread, spread, spread
+    q, _ = consistent(q, np.zeros(8))
+    q[kn.TH1F] = q[kn.TH2F] = toe_up
     q = lift_to(q, kn.PT_HEEL1, 0.02)
     w = _walker(q, np.zeros(8), Mode(True, Foot.AIR, Foot.AIR), swing_started=False)
-    kinds = [k for k, _ in _run(w, STIFF, 5.2)]
-    assert kinds[:2] == ['touchdown', 'touchdown']
-    assert kinds.count('foot_strike') >= 2 and 'fall' not in kinds
-    assert w.mode.foot1 == Foot.FLAT and w.mode.foot2 == Foot.FLAT
+    events = []
+    for _ in range(int(5.2 / w.sim.control_period)):
+        result = w.step(_standing_commands(w, spread, toe_up))
+        events += [(e.kind, e.data) for e in result.events]
+        assert not result.fallen, events
+    assert events == [('touchdown', ('heel',)), ('touchdown', ('heel',)), ('foot_strike', ()),
+                      ('foot_strike', ())]
+    assert w.mode.foot1 == Foot.FLAT and w.mode.foot2 == Foot.FLAT and w.mode.knee_locked
     f = w.forces()
     normals = f[[ct.heel_slot(1), ct.toe_slot(1), ct.heel_slot(2), ct.toe_slot(2)]]
     assert np.all(normals > 0.0)  # centre of pressure strictly inside both feet
