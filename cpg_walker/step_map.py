@@ -99,12 +99,13 @@ def _image(base: LoopState, z: np.ndarray, **loop_args) -> tuple[np.ndarray, flo
     return mirror(section_vector(nxt)), nxt.walker.t
 
 
-def jacobian(base: LoopState, h: float = 1e-6, **loop_args) -> dict:
+def jacobian(base: LoopState, h=1e-6, **loop_args) -> dict:
     """Central-difference Jacobian of the mirrored step map at `base`, and its multipliers.
 
     Args:
         base: a section state (a LoopState just after a heel strike).
-        h: perturbation of every coordinate (rad, m, rad/s, m/s or CPG units).
+        h: perturbation of every coordinate (rad, m, rad/s, m/s or CPG units), or one
+            per coordinate (SECTION_NAMES order).
         **loop_args: ClosedLoop arguments other than start (e.g. cpg_params).
 
     Returns:
@@ -116,14 +117,17 @@ def jacobian(base: LoopState, h: float = 1e-6, **loop_args) -> dict:
     z0 = section_vector(base)
     image0, t0 = _image(base, z0, **loop_args)
     n = len(z0)
+    steps = np.broadcast_to(np.asarray(h, dtype=float), (n,))
+    if not np.all(steps > 0.0):
+        raise StepMapError(f'difference steps must be > 0, got {h!r}')
     jac = np.empty((n, n))
     shifted = []
     for i in range(n):
         dz = np.zeros(n)
-        dz[i] = h
+        dz[i] = steps[i]
         plus, t_plus = _image(base, z0 + dz, **loop_args)
         minus, t_minus = _image(base, z0 - dz, **loop_args)
-        jac[:, i] = (plus - minus) / (2.0 * h)
+        jac[:, i] = (plus - minus) / (2.0 * steps[i])
         if not math.isclose(t_plus, t0, abs_tol=1e-9) or not math.isclose(t_minus, t0,
                                                                            abs_tol=1e-9):
             shifted.append(SECTION_NAMES[i])

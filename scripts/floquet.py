@@ -16,7 +16,7 @@ section state after the last heel strike (cpg_walker.step_map). Then:
   until the speed is back inside the band the unkicked walk wanders in.
 
     python scripts/floquet.py [--drives 0.5,1.0 0.4,0.9 0.45,1.05] [--control-period 0.002]
-                              [--out data/gait_map/floquet.json]
+        [--set ankle.touchdown_match_gain=0 ...] [--secant] [--out data/gait_map/floquet.json]
 """
 
 import argparse
@@ -34,8 +34,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from cpg_controller.params import CpgParams  # noqa: E402
 from cpg_walker.closed_loop import rebased, run  # noqa: E402
-from cpg_walker.step_map import jacobian, next_section, section_vector  # noqa: E402
-from cpg_walker.step_map import with_section  # noqa: E402
+from cpg_walker.step_map import jacobian, mirror, next_section, SECTION_NAMES  # noqa: E402
+from cpg_walker.step_map import section_vector, with_section  # noqa: E402
 from walker_sim.params import SimParams  # noqa: E402
 
 NOMINAL = (0.5, 1.0)
@@ -75,16 +75,21 @@ def lyapunov(base, loop_args, steps=30, d0=1e-7, seed=1):
     return growth
 
 
+def strike_time(state):
+    """Sim time (s) of the heel strike a section state has just seen."""
+    return max(ns for ns, _ in state.pending) * 1e-9 if state.pending else state.walker.t
+
+
 def divergence(base, vector, loop_args, size=1e-3, steps=20):
     """Two walks `size` apart along `vector`: max |dz| and |dT| (s) after each step."""
     a = base
     b = with_section(base, section_vector(base) + size * vector / np.max(np.abs(vector)))
     out = []
     for _ in range(steps):
-        ta, tb = a.walker.t, b.walker.t
+        ta, tb = strike_time(a), strike_time(b)
         a, b = next_section(a, **loop_args), next_section(b, **loop_args)
         out.append((float(np.max(np.abs(section_vector(a) - section_vector(b)))),
-                    float(abs((a.walker.t - ta) - (b.walker.t - tb)))))
+                    float(abs((strike_time(a) - ta) - (strike_time(b) - tb)))))
     return out
 
 
@@ -112,27 +117,45 @@ def kicks(base, loop_args, factors=(0.95, 0.97, 1.03, 1.05), duration=16.0):
     return out
 
 
-def analyse(drive, loop_args, h):
+def spread(walk):
+    """Per-coordinate standard deviation of the last 10 same-side sections of a walk."""
+    snaps = walk.snapshots[-20:]
+    z = [section_vector(s) if i % 2 == 0 else mirror(section_vector(s))
+         for i, s in enumerate(reversed(snaps))]
+    return np.maximum(np.std(z, axis=0), 1e-6)
+
+
+def dominant(jac, count=6):
+    """The largest components of the dominant eigenvector (max-abs 1), by name."""
+    w, v = np.linalg.eig(jac)
+    vec = np.real(v[:, np.argmax(np.abs(w))])
+    vec = vec / vec[np.argmax(np.abs(vec))]
+    order = np.argsort(-np.abs(vec))[:count]
+    return vec, {SECTION_NAMES[i]: float(vec[i]) for i in order}
+
+
+def analyse(drive, loop_args, h, secant=False):
     wall = time.perf_counter()
     base, walk = converge(drive, loop_args)
     period = walk.step_period[-10:]
     point = {'u_e': drive[0], 'u_s': drive[1], 'speed': float(walk.speed[-10:].mean()),
-             'step_period': float(period.mean()), 'step_period_range': float(np.ptp(period))}
-    for label, step in (('h', h), ('h10', 10 * h)):
+             'step_period': float(period.mean()), 'step_period_range': float(np.ptp(period)),
+             'largest_period_change': float(np.max(np.abs(np.diff(period))))}
+    steps = [('h', h), ('h10', 10 * h)] + ([('secant', spread(walk))] if secant else [])
+    for label, step in steps:
         out = jacobian(base, h=step, **loop_args)
         m = out['multipliers']
-        point[label] = {'step': step, 'residual': out['residual'],
+        point[label] = {'step': np.asarray(step).tolist(), 'residual': out['residual'],
                         'shifted_columns': out['shifted_columns'],
                         'structural_zeros': int(np.sum(np.abs(m) < 1e-6)),
                         'multipliers': [[float(x.real), float(x.imag)] for x in m[:8]],
                         'largest_modulus': float(np.abs(m[0]))}
         if label == 'h':
-            w, v = np.linalg.eig(out['jacobian'])
-            dominant = np.real(v[:, np.argmax(np.abs(w))])
+            vector, point['dominant_eigenvector'] = dominant(out['jacobian'])
     growth = lyapunov(base, loop_args)
     point['lyapunov_growth'] = growth
     point['lyapunov_per_step'] = float(np.mean(np.log(growth)))
-    point['divergence_1e-3'] = divergence(base, dominant, loop_args)
+    point['divergence_1e-3'] = divergence(base, vector, loop_args)
     point['kicks'] = kicks(base, loop_args)
     point['wall_s'] = time.perf_counter() - wall
     return point
@@ -162,20 +185,29 @@ def main():
     ap.add_argument('--h', type=float, default=1e-6, help='central-difference step')
     ap.add_argument('--control-period', type=float, default=0.002,
                     help='s, walker and CPG alike (one RK4 substep below 2 ms)')
+    ap.add_argument('--set', nargs='*', default=[], metavar='GROUP.FIELD=VALUE',
+                    help='CPG parameter overrides, e.g. ankle.touchdown_match_gain=0')
+    ap.add_argument('--secant', action='store_true',
+                    help='also difference with steps the size of the gait\'s own spread')
     ap.add_argument('--out', default='data/gait_map/floquet.json')
     args = ap.parse_args()
     cp = args.control_period
-    loop_args = {}
+    params = CpgParams()
+    params = dataclasses.replace(params, timing=dataclasses.replace(params.timing,
+                                                                     control_period=cp))
+    for item in args.set:
+        key, value = item.split('=')
+        group, field = key.split('.')
+        params = dataclasses.replace(params, **{group: dataclasses.replace(
+            getattr(params, group), **{field: float(value)})})
+    loop_args = {'cpg_params': params}
     if cp != 0.002:
-        base = CpgParams()
-        loop_args = {'sim': SimParams(control_period=cp, substeps=1),
-                     'cpg_params': dataclasses.replace(
-                         base, timing=dataclasses.replace(base.timing, control_period=cp))}
+        loop_args['sim'] = SimParams(control_period=cp, substeps=1)
     points = []
     prov = provenance()
     for text in args.drives:
         drive = tuple(float(v) for v in text.split(','))
-        point = analyse(drive, loop_args, args.h)
+        point = analyse(drive, loop_args, args.h, args.secant)
         points.append(point)
         print(f"u_e {drive[0]} u_s {drive[1]}: V {point['speed']:.4f} m/s, |m|max "
               f"{point['h']['largest_modulus']:.4f} (h) {point['h10']['largest_modulus']:.4f}"
@@ -185,7 +217,7 @@ def main():
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps({'provenance': prov, 'control_period': cp,
-                               'points': points}, indent=1) + '\n')
+                               'cpg_overrides': args.set, 'points': points}, indent=1) + '\n')
 
 
 if __name__ == '__main__':

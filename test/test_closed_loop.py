@@ -129,3 +129,19 @@ def test_supervised_run_changes_the_drive_at_heel_strikes():
     assert result.step_drive[-1][1] < 1.0
     assert dataclasses.asdict(supervisor.drive)['u_s'] == pytest.approx(
         result.final.drive[1])
+
+
+def test_step_map_jacobian_predicts_a_small_difference_one_step_later(short_run):
+    from cpg_walker.step_map import jacobian
+    base = rebased(short_run.snapshots[-1])
+    out = jacobian(base, h=1e-6)
+    jac = out['jacobian']
+    assert jac.shape == (46, 46) and not out['shifted_columns']
+    # The constraints (body, heel, the trailing toe, the knee lock) and the hip oscillators'
+    # full reset at heel strike leave at least 11 + 8 zero multipliers.
+    assert np.sum(np.abs(out['multipliers']) < 1e-6) >= 19
+    dz = 1e-5 * np.random.default_rng(3).standard_normal(46)
+    z0 = section_vector(base)
+    image = [mirror(section_vector(next_section(with_section(base, z)))) for z in (z0, z0 + dz)]
+    predicted = jac @ dz
+    assert np.linalg.norm(image[1] - image[0] - predicted) < 1e-3 * np.linalg.norm(predicted)
