@@ -27,6 +27,10 @@ PLAUSIBLE_AHEAD_NS = 1_000_000_000
 LATE_STRIKE_NS = 50_000_000
 BUFFERED = 20   # stamps of odom and foot_contacts kept while their joint_states is awaited
 KNEES = ('left_knee', 'right_knee')
+#: Subscription depth (messages): deep enough that a burst of garbage does not push the
+#: walker's own messages out of the queue before they are taken.
+DEPTH = 5000
+POLL_S = 0.05   # wall s between checks for states that wait too long
 
 
 def stamp_ns(header) -> int:
@@ -76,6 +80,7 @@ class CpgController(Node):
         self.start_timeout = float(self.get_parameter('start_timeout').value)
         self.odom, self.contacts, self.pending = {}, {}, {}
         self.commands = self.last_ns = self.first_state_wall = None
+        self.sensor_wall = 0.0   # wall s of the last odom or foot_contacts, valid or not
         self.started = False   # a start or reset event, or a resynchronisation, was seen
         self.strike_sides: list[tuple[int, str]] = []   # (stamp ns, leg) of known strikes
         self.stance = 'left'
@@ -87,14 +92,14 @@ class CpgController(Node):
         self.pub_diag = self.create_publisher(DiagnosticArray, 'diagnostics', 10)
         # Events and drives first: of the messages ready in one wait, their callbacks run
         # before the state's, so a heel strike is known to the step it belongs to.
-        self.create_subscription(DiagnosticArray, 'gait_events', self.on_events, 100)
+        self.create_subscription(DiagnosticArray, 'gait_events', self.on_events, DEPTH)
         self.create_subscription(JointState, 'cpg/drive', self.on_drive, 10)
-        self.create_subscription(JointState, 'joint_states', self.on_joint_states, 100)
-        self.create_subscription(JointState, 'foot_contacts', self.on_contacts, 100)
-        self.create_subscription(OdometryMsg, 'odom', self.on_odom, 100)
+        self.create_subscription(JointState, 'joint_states', self.on_joint_states, DEPTH)
+        self.create_subscription(JointState, 'foot_contacts', self.on_contacts, DEPTH)
+        self.create_subscription(OdometryMsg, 'odom', self.on_odom, DEPTH)
         wall = rclpy.clock.Clock(clock_type=rclpy.clock.ClockType.STEADY_TIME)
         self.create_timer(1.0, self.publish_diagnostics, clock=wall)
-        self.create_timer(0.05, self.check_stale, clock=wall)
+        self.create_timer(POLL_S, self.check_stale, clock=wall)
         self.get_logger().info(f'cpg_controller ready (config {path or "defaults"})')
 
     def problem(self, counter: str, message: str) -> None:
@@ -118,7 +123,7 @@ class CpgController(Node):
         if self.last_ns is None or self.last_ns - behind < ns <= \
                 self.last_ns + PLAUSIBLE_AHEAD_NS:
             return True
-        self.problem('rejected_input', f'{what} stamped {ns * 1e-9:.6f} s ignored: the last '
+        self.problem('rejected_input', f'{what} ignored: stamped {ns * 1e-9:.6f} s, the last '
                      f'step was at {self.last_ns * 1e-9:.6f} s')
         return False
 
@@ -126,16 +131,33 @@ class CpgController(Node):
         for status in msg.status:
             try:
                 if status.name == 'heel_strike':
-                    self.on_heel_strike(stamp_ns(msg.header), status.hardware_id)
+                    self.on_heel_strike(stamp_ns(msg.header), status)
                 elif status.name in ('start', 'reset'):
                     self.on_start(status, stamp_ns(msg.header))
             except CpgError as err:
                 self.problem('rejected_input', f'gait_events entry ignored: {err}')
         self.try_step()
 
-    def on_heel_strike(self, stamp: int, side: str) -> None:
+    def on_heel_strike(self, stamp: int, status) -> None:
+        """A heel strike as walker_sim reports it: a leg, a `time` value (if any) equal to
+        the stamp, at most one CPG max_step ahead of the last step (its state comes next)."""
+        side = status.hardware_id
         if side not in LEGS:
             raise CpgInputError(f'heel_strike hardware_id {side!r} is not one of {LEGS}')
+        text = {kv.key: kv.value for kv in status.values}.get('time')
+        if text is None:
+            text = repr(stamp * 1e-9)   # no time value: the stamp alone
+        try:
+            consistent = int(round(float(text) * 1e9)) == stamp
+        except (ValueError, OverflowError):
+            consistent = False
+        if not consistent:
+            raise CpgInputError(f'heel_strike time {text!r} s does not match its stamp '
+                                f'{stamp * 1e-9:.9f} s')
+        ahead = int(self.cpg.params.timing.max_step * 1e9)
+        if self.last_ns is not None and stamp > self.last_ns + ahead:
+            raise CpgInputError(f'heel_strike at {stamp * 1e-9:.6f} s is more than '
+                                f'{ahead * 1e-9} s after the last step')
         if self.plausible(stamp, 'heel_strike', behind=LATE_STRIKE_NS):
             self.assembler.add_heel_strike(stamp, side)
             self.strike_sides.append((stamp, side))
@@ -165,28 +187,32 @@ class CpgController(Node):
         self.last_ns = None
 
     def on_odom(self, msg: OdometryMsg) -> None:
+        self.sensor_wall = time.monotonic()
         pose, twist = msg.pose.pose, msg.twist.twist
         ns = stamp_ns(msg.header)
+        if not self.plausible(ns, 'odom'):
+            return
         try:
             odom = parse_odometry(ns, pose.position.x, pose.position.y,
                                   pose.orientation.z, pose.orientation.w, twist.angular.z)
         except CpgError as err:
             self.problem('rejected_input', f'odom ignored: {err}')
             return
-        if self.plausible(ns, 'odom'):
-            self.keep(self.odom, ns, odom)
-            self.try_step()
+        self.keep(self.odom, ns, odom)
+        self.try_step()
 
     def on_contacts(self, msg: JointState) -> None:
+        self.sensor_wall = time.monotonic()
         ns = stamp_ns(msg.header)
+        if not self.plausible(ns, 'foot_contacts'):
+            return
         try:
             contacts = parse_contacts(ns, msg.name, msg.position, msg.effort)
         except CpgError as err:
             self.problem('rejected_input', f'foot_contacts ignored: {err}')
             return
-        if self.plausible(ns, 'foot_contacts'):
-            self.keep(self.contacts, ns, contacts)
-            self.try_step()
+        self.keep(self.contacts, ns, contacts)
+        self.try_step()
 
     @staticmethod
     def keep(buffer: dict, ns: int, value) -> None:
@@ -196,13 +222,13 @@ class CpgController(Node):
 
     def on_joint_states(self, msg: JointState) -> None:
         ns = stamp_ns(msg.header)
+        if not self.plausible(ns, 'joint_states'):
+            return
         try:
             by_name(msg.name, msg.position, JOINT_NAMES, 'joint_states.position')
             by_name(msg.name, msg.velocity, JOINT_NAMES, 'joint_states.velocity')
         except CpgError as err:
             self.problem('rejected_input', f'joint_states ignored: {err}')
-            return
-        if not self.plausible(ns, 'joint_states'):
             return
         for older in [k for k in self.pending if k < ns]:
             self.answer_frozen(older, 'a newer joint_states arrived first')
@@ -218,6 +244,8 @@ class CpgController(Node):
             self.resynchronise(self.pending[max(self.pending)][0])
         if not self.started:
             return   # nothing to hold yet: the state waits for the start or the resync
+        if now - self.sensor_wall < POLL_S:
+            return   # sensor messages are still coming in: the awaited ones may be queued
         for ns, (_, received) in sorted(self.pending.items()):
             if now - received > self.stale_timeout:
                 self.answer_frozen(ns, f'no odom/foot_contacts/heel strike with its stamp '

@@ -22,6 +22,13 @@ from gait_supervisor.steps import parse_foot
 from gait_supervisor.supervisor import GaitSupervisor
 
 SENSOR_DEPTH = 200   # messages; a few hundred ms of 2 ms samples
+#: Sim s a sample or event may lie behind / ahead of the node's sim clock; others are
+#: rejected (a stamp of 0 in an empty message, a garbage stamp far ahead).
+STAMP_BEHIND_S = 0.25
+STAMP_AHEAD_S = 0.1
+SAMPLE_AHEAD_S = 1.0   # a hip sample may lie this far ahead of the newest one
+FIRST_SAMPLE_S = 1.0   # the first hip sample, and anything before it: this near the clock
+EVENT_SIDES = ('left', 'right')   # of fall and reset (heel strikes: the core checks)
 
 
 def default_config_path():
@@ -48,6 +55,8 @@ class GaitSupervisorNode(Node):
         path = self.get_parameter('config').value or default_config_path()
         self.core = GaitSupervisor(load_supervisor_params(path))
         self._logged_target = None
+        self.rejected = 0   # malformed samples and events, or stamped outside the window
+        self._newest = None   # sim s of the newest accepted hip sample
         latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                              durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self._drive_pub = self.create_publisher(JointState, 'cpg/drive', latched)
@@ -92,13 +101,38 @@ class GaitSupervisorNode(Node):
         else:
             self.get_logger().info(text)
 
+    def _in_window(self, seconds, what, ahead=STAMP_AHEAD_S):
+        """Whether a stamp (s) lies near the newest hip sample (before the first one: near
+        the sim clock); logs and counts it if not."""
+        newest = self._newest
+        if newest is None:
+            newest, ahead = self.get_clock().now().nanoseconds * 1e-9, FIRST_SAMPLE_S
+        if newest - STAMP_BEHIND_S <= seconds <= newest + ahead:
+            return True
+        self.rejected += 1
+        self.get_logger().error(f'{what} stamped {seconds:.6f} s ignored: the newest hip '
+                                f'sample is at {newest:.6f} s (allowed -{STAMP_BEHIND_S} s '
+                                f'to +{ahead} s)', throttle_duration_sec=5.0)
+        return False
+
     def _on_events(self, message):
+        if any(status.name == 'start' for status in message.status):
+            self._newest = None   # a walker (re)started: its time begins again
         try:
             events = messages.gait_events(message)
         except SupervisorError as error:
+            self.rejected += 1
             self.get_logger().error(f'gait_events: {error}', throttle_duration_sec=5.0)
             return
         for kind, foot, time in events:
+            if kind in ('fall', 'reset') and foot not in EVENT_SIDES:
+                self.rejected += 1
+                self.get_logger().error(f'gait_events {kind} ignored: hardware_id {foot!r} '
+                                        f'is not one of {EVENT_SIDES}',
+                                        throttle_duration_sec=5.0)
+                continue
+            if not self._in_window(time, f'gait_events {kind}'):
+                continue
             try:
                 self._handle_event(kind, foot, time)
             except SupervisorError as error:
@@ -119,16 +153,24 @@ class GaitSupervisorNode(Node):
 
     def _on_odom(self, message):
         try:
-            self.core.add_hip_sample(*messages.hip_sample(message))
+            sample = messages.hip_sample(message)
+            if not self._in_window(sample[0], 'odom', SAMPLE_AHEAD_S):
+                return
+            self.core.add_hip_sample(*sample)
+            self._newest = max(sample[0], self._newest or sample[0])
         except SupervisorError as error:
+            self.rejected += 1
             self.get_logger().error(f'odom: {error}', throttle_duration_sec=5.0)
             return
         self._poll()
 
     def _on_contacts(self, message):
         try:
-            self.core.add_contacts(*messages.foot_contacts(message))
+            sample = messages.foot_contacts(message)
+            if self._in_window(sample[0], 'foot_contacts'):
+                self.core.add_contacts(*sample)
         except SupervisorError as error:
+            self.rejected += 1
             self.get_logger().error(f'foot_contacts: {error}', throttle_duration_sec=5.0)
 
     def _poll(self):
@@ -147,6 +189,7 @@ class GaitSupervisorNode(Node):
     def diagnostics(self, stamp):
         """The node's health as a DiagnosticArray stamped ``stamp``."""
         problems, values = self.core.health()
+        values = {**values, 'rejected_inputs': self.rejected}
         level = DiagnosticStatus.WARN if problems else DiagnosticStatus.OK
         status = messages.status_message(
             'gait_supervisor', level, '; '.join(problems) or 'ok', values)

@@ -14,6 +14,7 @@ import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 
 REPO = Path(__file__).resolve().parents[1]
@@ -76,7 +77,7 @@ class Observer:
         diagnostics: {node status name: [values dict, ...]} in arrival order.
         non_finite: topic names and stamps of messages carrying a non-finite number.
         commands: count of joint_commands seen.
-        last_sim_ns: stamp of the latest joint_states.
+        last_sim_ns: sim time of the latest clock message, ns.
     """
 
     def __init__(self, namespace='', name='system_observer'):
@@ -94,6 +95,7 @@ class Observer:
         sub(JointState, 'joint_commands', self._on_commands, RELIABLE)
         sub(Odometry, 'odom', self._on_odom, RELIABLE)
         sub(JointState, 'cpg/drive', self._on_drive, LATCHED)
+        sub(Clock, 'clock', self._on_clock, RELIABLE)
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
         self._thread = threading.Thread(target=self._spin, daemon=True)
@@ -118,7 +120,8 @@ class Observer:
             for status in msg.status:
                 values = {kv.key: kv.value for kv in status.values}
                 self.events.append((stamp, status.name, status.hardware_id, values))
-                if status.name == 'heel_strike':
+                # walker_sim's own carry a time and a step index (garbage sent in tests not)
+                if status.name == 'heel_strike' and {'time', 'step'} <= set(values):
                     self.strikes.append((stamp, status.hardware_id))
 
     def _on_diagnostics(self, msg):
@@ -131,8 +134,10 @@ class Observer:
     def _on_joint_states(self, msg):
         self._check('joint_states', msg.header.stamp,
                     [*msg.position, *msg.velocity, *msg.effort])
+
+    def _on_clock(self, msg):
         with self.lock:
-            self.last_sim_ns = ns_of(msg.header.stamp)
+            self.last_sim_ns = ns_of(msg.clock)
             self.state_walls.append((time.monotonic(), self.last_sim_ns))
 
     def _on_commands(self, msg):
@@ -175,10 +180,10 @@ class Observer:
             return dict(self.diagnostics.get(name, [{}])[-1])
 
     def strikes_until(self, seconds):
-        """Heel strikes up to a sim time, sorted by stamp."""
+        """Heel strikes in (0, seconds] of sim time, sorted by stamp."""
         limit = int(round(seconds * 1e9))
         with self.lock:
-            return sorted(s for s in self.strikes if s[0] <= limit)
+            return sorted(s for s in self.strikes if 0 < s[0] <= limit)
 
     def close(self):
         """Stop spinning and destroy the node and its context."""

@@ -213,7 +213,7 @@ class WalkerSim(Node):
         self._free_origin = (0.0, 0.0)
         self._diag_mark = (time.monotonic(), 0.0, 0)
         self.create_subscription(JointState, 'joint_commands', self._on_command,
-                                 QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+                                 QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE))
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.create_timer(self._poll_period(), self._poll, clock=steady)
         self.create_timer(1.0, self._publish_diagnostics, clock=steady)
