@@ -99,20 +99,39 @@ def _image(base: LoopState, z: np.ndarray, **loop_args) -> tuple[np.ndarray, flo
     return mirror(section_vector(nxt)), nxt.walker.t
 
 
-def jacobian(base: LoopState, h=1e-6, **loop_args) -> dict:
+def _column(base, z0, i, step, shrink, **loop_args):
+    """Central difference of coordinate i; on a fall, retry with step / 4 up to `shrink`."""
+    for _ in range(shrink + 1):
+        dz = np.zeros(len(z0))
+        dz[i] = step
+        try:
+            plus, t_plus = _image(base, z0 + dz, **loop_args)
+            minus, t_minus = _image(base, z0 - dz, **loop_args)
+            return (plus - minus) / (2.0 * step), step, (t_plus, t_minus)
+        except StepMapError:
+            if shrink == 0:
+                raise
+            step /= 4.0
+    raise StepMapError(f'{SECTION_NAMES[i]}: every step down to {step * 4:.3g} falls')
+
+
+def jacobian(base: LoopState, h=1e-6, shrink: int = 0, **loop_args) -> dict:
     """Central-difference Jacobian of the mirrored step map at `base`, and its multipliers.
 
     Args:
         base: a section state (a LoopState just after a heel strike).
         h: perturbation of every coordinate (rad, m, rad/s, m/s or CPG units), or one
             per coordinate (SECTION_NAMES order).
+        shrink: how many times a column whose perturbed step falls is retried with a
+            quarter of its step (0: a fall raises StepMapError).
         **loop_args: ClosedLoop arguments other than start (e.g. cpg_params).
 
     Returns:
         dict: 'jacobian' (46 x 46), 'multipliers' (eigenvalues by decreasing modulus),
         'residual' (|P(z) - z|_inf of the base point, a measure of how periodic it is),
         'shifted_columns' (coordinates whose perturbed step ended in another control
-        period than the base's: their column crosses a sampling instant).
+        period than the base's: their column crosses a sampling instant), 'steps' (the
+        steps used, after any shrinking).
     """
     z0 = section_vector(base)
     image0, t0 = _image(base, z0, **loop_args)
@@ -121,18 +140,14 @@ def jacobian(base: LoopState, h=1e-6, **loop_args) -> dict:
     if not np.all(steps > 0.0):
         raise StepMapError(f'difference steps must be > 0, got {h!r}')
     jac = np.empty((n, n))
-    shifted = []
+    shifted, used = [], np.empty(n)
     for i in range(n):
-        dz = np.zeros(n)
-        dz[i] = steps[i]
-        plus, t_plus = _image(base, z0 + dz, **loop_args)
-        minus, t_minus = _image(base, z0 - dz, **loop_args)
-        jac[:, i] = (plus - minus) / (2.0 * steps[i])
-        if not math.isclose(t_plus, t0, abs_tol=1e-9) or not math.isclose(t_minus, t0,
-                                                                           abs_tol=1e-9):
+        jac[:, i], used[i], times = _column(base, z0, i, steps[i], shrink, **loop_args)
+        if not all(math.isclose(t, t0, abs_tol=1e-9) for t in times):
             shifted.append(SECTION_NAMES[i])
     eig = np.linalg.eigvals(jac)
     order = np.argsort(-np.abs(eig))
     return {'jacobian': jac, 'multipliers': eig[order],
             'residual': float(np.max(np.abs(image0 - z0))), 'shifted_columns': shifted,
+            'steps': used,
             'step_time': t0 - base.walker.t}

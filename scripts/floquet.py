@@ -143,9 +143,9 @@ def analyse(drive, loop_args, h, secant=False):
              'largest_period_change': float(np.max(np.abs(np.diff(period))))}
     steps = [('h', h), ('h10', 10 * h)] + ([('secant', spread(walk))] if secant else [])
     for label, step in steps:
-        out = jacobian(base, h=step, **loop_args)
+        out = jacobian(base, h=step, shrink=5 if label == 'secant' else 0, **loop_args)
         m = out['multipliers']
-        point[label] = {'step': np.asarray(step).tolist(), 'residual': out['residual'],
+        point[label] = {'step': out['steps'].tolist(), 'residual': out['residual'],
                         'shifted_columns': out['shifted_columns'],
                         'structural_zeros': int(np.sum(np.abs(m) < 1e-6)),
                         'multipliers': [[float(x.real), float(x.imag)] for x in m[:8]],
