@@ -1,0 +1,112 @@
+"""Faults: cpg_controller and gait_supervisor killed (SIGKILL) mid-walk and restarted, all
+recorded by bag_recorder; the bag holds the gap as an event and never a non-finite number."""
+
+import math
+import os
+import signal
+import time
+
+import pytest
+from rosbags.highlevel import AnyReader
+
+from system_harness import node_argv, Observer, SUPERVISOR_CONFIG
+
+MAX_SIM_S = 4.0
+LOCKSTEP_TIMEOUT_S = 0.2
+FLOAT_FIELDS = {
+    'sensor_msgs/msg/JointState': lambda m: [*m.position, *m.velocity, *m.effort],
+    'nav_msgs/msg/Odometry': lambda m: [m.pose.pose.position.x, m.pose.pose.position.y,
+                                        m.pose.pose.orientation.z, m.pose.pose.orientation.w,
+                                        m.twist.twist.linear.x, m.twist.twist.angular.z],
+    'geometry_msgs/msg/WrenchStamped': lambda m: [m.wrench.force.x, m.wrench.force.y,
+                                                  m.wrench.torque.z],
+}
+
+
+def bag_contents(path):
+    """(gait event kinds with their times, topics holding non-finite numbers, counts)."""
+    events, bad, counts = [], set(), {}
+    with AnyReader([path]) as reader:
+        for connection, _, raw in reader.messages():
+            counts[connection.topic] = counts.get(connection.topic, 0) + 1
+            fields = FLOAT_FIELDS.get(connection.msgtype)
+            if fields is None and not connection.topic.endswith('gait_events'):
+                continue
+            msg = reader.deserialize(raw, connection.msgtype)
+            if connection.topic.endswith('gait_events'):
+                events += [(s.name, msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9)
+                           for s in msg.status]
+            elif not all(math.isfinite(v) for v in fields(msg)):
+                bad.add(connection.topic)
+    return events, bad, counts
+
+
+def kill(process):
+    os.killpg(process.pgid, signal.SIGKILL)
+    process.popen.wait(timeout=5.0)
+
+
+@pytest.mark.slow
+def test_killed_nodes_restart_and_the_walk_resynchronises(start_process, ros_env, tmp_path):
+    observer = Observer()
+    bag = tmp_path / 'bag'
+    recorder = start_process(node_argv('bag_recorder', params=[('output', bag)]))
+    supervisor = start_process(node_argv('gait_supervisor',
+                                         params=[('config', SUPERVISOR_CONFIG)]))
+    walker = start_process(node_argv('walker_sim', params=[
+        ('max_sim_time', MAX_SIM_S), ('lockstep_timeout', LOCKSTEP_TIMEOUT_S),
+        ('on_fall', 'stop')]))
+    recorder.wait_for_output('recording', 30.0)
+    supervisor.wait_for_output('nominal drive', 30.0)
+    walker.wait_for_output('waiting for the first', 30.0)
+    time.sleep(1.0)
+    controller = start_process(node_argv('cpg_controller'))
+    try:
+        observer.wait_for_sim_time(1.0, 60.0)
+        kill(controller)
+        killed_at = observer.last_sim_ns
+        time.sleep(1.5)
+        diag = observer.latest_diagnostics('walker_sim')
+        # walker_sim waited, then held the last command once per timeout and warned.
+        assert int(diag['lockstep_timeouts']) >= 2
+        assert observer.last_sim_ns - killed_at <= 8 * 2_000_000 * 1.5 / LOCKSTEP_TIMEOUT_S
+        assert 'holding the last command' in walker.output()
+        restarted = start_process(node_argv('cpg_controller'))
+        match = restarted.wait_for_output(r'joining the walk at [0-9.]+ s, stance leg (\w+)',
+                                          30.0)
+        assert match.group(1) in ('left', 'right')
+        assert 'rigid knee' in restarted.output()
+        resumed = observer.last_sim_ns
+        before = observer.latest_diagnostics('walker_sim')
+        timeouts, commands = int(before['lockstep_timeouts']), int(before['commands_received'])
+        observer.wait_for(lambda: observer.last_sim_ns > resumed + 200_000_000, 30.0,
+                          'the walk after the restart')
+        kill(supervisor)
+        supervisor = start_process(node_argv('gait_supervisor',
+                                             params=[('config', SUPERVISOR_CONFIG)]))
+        supervisor.wait_for_output('nominal drive', 30.0)
+        # The restarted supervisor's latched drive reaches the running controller.
+        observer.wait_for(lambda: len(observer.drives) >= 2, 10.0, 'the new drive')
+        # The end: max_sim_time (walker_sim exits) or a fall (it stops stepping).
+        observer.wait_for(lambda: walker.popen.poll() is not None or any(
+            kind == 'fall' for _, kind, _, _ in observer.events), 60.0, 'the walk to end')
+        time.sleep(1.5)   # the fall's diagnostics
+        # Lockstep again after the restart: at most a few more timeouts (its start).
+        final = observer.latest_diagnostics('walker_sim')
+        assert int(final['lockstep_timeouts']) <= timeouts + 10
+        assert int(final['commands_received']) >= commands + 100, (before, final)
+    finally:
+        observer.close()
+    kinds = [kind for _, kind, _, _ in observer.events]
+    fell = 'fall' in kinds
+    recorder.stop()
+    events, bad, counts = bag_contents(bag)
+    assert not bad, f'non-finite numbers on {bad}'
+    assert not observer.non_finite
+    names = [name for name, _ in events]
+    assert names.count('command_timeout') == 1   # one gap in the commands: one event
+    gap = [t for name, t in events if name == 'command_timeout'][0]
+    assert abs(gap - killed_at * 1e-9) < 0.01
+    assert ('fall' in names) == fell   # a fall, if any, is in the bag
+    # The recorder subscribes volatile: it has the drives published while it listened.
+    assert counts['/joint_commands'] >= commands + 100 and counts['/cpg/drive'] >= 1
