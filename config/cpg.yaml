@@ -6,6 +6,9 @@
 # not have start at 0 (clearance, stance-ankle stiffening, co-activation) with the
 # starting-point value named in the comment. The hip washout is on: it removes the
 # left/right step alternation the open-loop gait shows with walker_sim.
+# The two ankle drive gains (docs/speed_envelope.md, "One set") make u_e move the stance and
+# trailing ankle offsets, so that u_e sets speed through step length (0.47-0.63 m/s) and u_s
+# sets cadence; at u_e = u_e_nominal the offsets, hence the stand-in gait, are unchanged.
 
 # Hip equilibrium units: the rhythm generator, reset at heel strike; hip stiffness.
 hip:
@@ -63,8 +66,8 @@ ankle:
   offset_stance: 0.0212156              # rad, [-0.5, 0.5], a_mid, SI
   offset_trailing: -0.0613977           # rad, [-0.5, 0.5], trailing push, SI
   offset_swing: 0.0                     # rad, [-0.5, 0.7], overridden by level_gain = 1
-  drive_gain_stance: 0.0                # rad, [-1, 1], d offset_stance / d u_e (speed)
-  drive_gain_trailing: 0.0              # rad, [-1, 1], d offset_trailing / d u_e (speed)
+  drive_gain_stance: 0.424              # rad, [-1, 1], d offset_stance / d u_e; speed_envelope.md
+  drive_gain_trailing: -0.168           # rad, [-1, 1], d offset_trailing / d u_e; one set
   stiffness_stance: 244.585             # N m/rad, [0, 2000], SI
   stiffness_trailing: 143.2335          # N m/rad, [0, 2000], SI
   stiffness_swing: 23.3515              # N m/rad, [0, 500], SI

@@ -36,6 +36,9 @@ class NeuralSignalController:
         c_s(n+1) = c_s(n) + G_ps (f* - f(n)) + G_ds (f(n-1) - f(n))
         u = sat(u_ff(V*, f*) + c + w),  w = washout gains * (x(n) - x(n-1))
 
+    u_ff + c also moves at most drive_limits.u_*_max_change from the drive in effect, per
+    heel strike (a ramp instead of a jump when the target changes).
+
     c is the accumulated correction to the feed-forward u_ff, kept so that u_ff + c stays
     inside the limits (no wind-up); w is not accumulated. Derivative and washout terms
     need the previous step to be contiguous with this one.
@@ -99,6 +102,7 @@ class NeuralSignalController:
         """Drop the accumulated correction and step history; drive becomes the nominal one."""
         self._correction = np.zeros(2)
         self._last_step = None
+        self._drive = None   # a restarted walker takes the nominal drive at once
         self._drive = self._compose(np.zeros(2))
         return self._drive
 
@@ -140,12 +144,22 @@ class NeuralSignalController:
             return np.zeros(2)
         return np.array([washout.speed_gain, washout.frequency_gain]) * change
 
+    def _rate_limited(self, drive):
+        """`drive` moved at most the per-step limits away from the drive now in effect."""
+        previous = getattr(self, '_drive', None)
+        if previous is None:
+            return drive
+        limits = self._params.drive_limits
+        step = np.array([limits.u_e_max_change, limits.u_s_max_change])
+        now = np.array([previous.u_e, previous.u_s])
+        return np.clip(drive, now - step, now + step)
+
     def _compose(self, washout):
         limits = self._params.drive_limits
         low = np.array([limits.u_e_min, limits.u_s_min])
         high = np.array([limits.u_e_max, limits.u_s_max])
         nominal = np.array(self.nominal())
-        held = np.clip(nominal + self._correction, low, high)
+        held = self._rate_limited(np.clip(nominal + self._correction, low, high))
         self._correction = held - nominal
         raw = held + washout
         command = np.clip(raw, low, high)

@@ -74,12 +74,17 @@ class PdGains:
 
 @dataclass(frozen=True)
 class DriveLimits:
-    """Saturation of the drive signals u_e and u_s (dimensionless)."""
+    """Saturation of the drive signals u_e and u_s (dimensionless), and the largest change
+    of each from one heel strike to the next (10 = no limit)."""
 
     u_e_min: float = _number(0.2, '', 0.0, 10.0, STARTING_POINT)
     u_e_max: float = _number(1.0, '', 0.0, 10.0, STARTING_POINT)
     u_s_min: float = _number(0.5, '', 0.0, 10.0, STARTING_POINT)
     u_s_max: float = _number(2.5, '', 0.0, 10.0, STARTING_POINT)
+    u_e_max_change: float = _number(10.0, 'per step', 0.0, 10.0,
+                                    'docs/experiments.md: a jump of 0.04 falls')
+    u_s_max_change: float = _number(10.0, 'per step', 0.0, 10.0,
+                                    'docs/experiments.md: a jump of 0.07 falls')
 
     def __post_init__(self):
         validate_fields(self)

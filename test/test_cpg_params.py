@@ -14,7 +14,14 @@ CONFIG = Path(__file__).resolve().parents[1] / 'config' / 'cpg.yaml'
 
 
 def test_shipped_yaml_loads_to_the_documented_defaults():
-    assert load_cpg_params(CONFIG) == CpgParams()
+    # The shipped file departs from the defaults only by the one-set ankle drive gains of
+    # docs/speed_envelope.md (u_e moves the ankle offsets; nothing changes at u_e nominal).
+    shipped, defaults = load_cpg_params(CONFIG), CpgParams()
+    assert (shipped.ankle.drive_gain_stance, shipped.ankle.drive_gain_trailing) == (
+        0.424, -0.168)
+    ankle = dataclasses.replace(defaults.ankle, drive_gain_stance=0.424,
+                                drive_gain_trailing=-0.168)
+    assert shipped == dataclasses.replace(defaults, ankle=ankle)
 
 
 def test_every_field_has_unit_bounds_and_origin():

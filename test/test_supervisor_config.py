@@ -1,5 +1,6 @@
 """Loading config/supervisor.yaml: the shipped file, and clear errors for bad ones."""
 
+import csv
 from pathlib import Path
 
 import pytest
@@ -8,38 +9,73 @@ import yaml
 from gait_supervisor.config import load_supervisor_params
 from gait_supervisor.control_law import NeuralSignalController
 from gait_supervisor.errors import ConfigError
+from gait_supervisor.scenarios import load_scenario
 
-CONFIG = Path(__file__).resolve().parents[1] / 'config' / 'supervisor.yaml'
+REPO = Path(__file__).resolve().parents[1]
+CONFIG = REPO / 'config' / 'supervisor.yaml'
+SCENARIOS = REPO / 'config' / 'scenarios'
+GAIT_MAP = REPO / 'data' / 'experiments' / 'gait_map' / 'gait_map.csv'
 
 
-def test_shipped_config_loads_with_the_starting_point_gains():
+def test_shipped_config_loads_with_the_checked_gains():
+    # The starting point's G_pe 0.3 overshoots and falls in closed loop with the one-set
+    # CPG; 0.15 settles (docs/experiments.md). The other three are the starting point's.
     params = load_supervisor_params(CONFIG)
     gains = params.gains
     assert (gains.speed_p, gains.speed_d, gains.frequency_p, gains.frequency_d) == (
-        0.3, 0.1, 0.8, 0.2)
-    limits = params.drive_limits
-    assert (limits.u_e_min, limits.u_e_max, limits.u_s_min, limits.u_s_max) == (
-        0.2, 1.0, 0.5, 2.5)
-    table = params.feed_forward
-    assert (len(table.speeds), len(table.step_frequencies)) == (11, 9)
-    assert (params.initial_target.speed, params.initial_target.step_frequency) == (0.56, 1.06)
+        0.15, 0.1, 0.8, 0.2)
+    start = params.initial_target
+    controller = NeuralSignalController(params)
+    assert not controller.clipped   # the initial target is a reachable gait
+    assert (controller.target.speed, controller.target.step_frequency) == (
+        start.speed, start.step_frequency)
+
+
+def _gait_map():
+    rows = list(csv.DictReader(open(GAIT_MAP)))
+    return {(float(r['u_e']), float(r['u_s'])): r for r in rows}
+
+
+def test_shipped_drive_limits_are_a_rectangle_of_stable_gait_map_points():
+    # scripts/experiments.py configure writes them from data/experiments/gait_map.
+    limits = load_supervisor_params(CONFIG).drive_limits
+    points = _gait_map()
+    inside = [r for (u_e, u_s), r in points.items()
+              if limits.u_e_min <= u_e <= limits.u_e_max
+              and limits.u_s_min <= u_s <= limits.u_s_max]
+    assert len(inside) >= 6
+    assert all(r['stable'] == 'True' for r in inside)
+    assert 0.0 < limits.u_e_max_change <= 0.02 and 0.0 < limits.u_s_max_change <= 0.04
+
+
+def test_shipped_region_vertices_are_measured_gaits():
+    measured = [(float(r['speed']), float(r['step_frequency']))
+                for r in _gait_map().values() if r['stable'] == 'True']
+    for v, f in load_supervisor_params(CONFIG).reachable_region.vertices:
+        assert min(abs(v - a) + abs(f - b) for a, b in measured) < 2e-4
+
+
+@pytest.mark.parametrize('name', ['steady_slow', 'steady_medium', 'steady_fast',
+                                  'transition_analogue_method1', 'transition_analogue_method2',
+                                  'transition_analogue_method3'])
+def test_shipped_region_contains_every_analogue_scenario_target(name):
+    controller = NeuralSignalController(load_supervisor_params(CONFIG))
+    for waypoint in load_scenario(SCENARIOS / f'{name}.yaml').waypoints:
+        controller.set_desired_step_frequency(waypoint.step_frequency)
+        assert not controller.set_desired_speed(waypoint.speed).clipped
 
 
 @pytest.mark.parametrize('speed, frequency', [
     (0.46, 0.96), (0.83, 1.29), (1.15, 1.52), (0.56, 1.06), (1.0, 1.12), (1.0, 1.20),
     (1.0, 1.26)])
-def test_shipped_region_contains_every_shipped_scenario_target(speed, frequency):
-    controller = NeuralSignalController(load_supervisor_params(CONFIG))
+def test_the_papers_targets_are_clipped_into_the_measured_region(speed, frequency):
+    params = load_supervisor_params(CONFIG)
+    controller = NeuralSignalController(params)
     controller.set_desired_step_frequency(frequency)
-    assert not controller.set_desired_speed(speed).clipped
-
-
-def test_shipped_region_clips_steps_longer_than_0_95_m():
-    controller = NeuralSignalController(load_supervisor_params(CONFIG))
-    update = controller.set_desired_speed(1.2)   # at 1.06 Hz: a 1.13 m step
+    update = controller.set_desired_speed(speed)
     assert update.clipped
-    applied = update.applied
-    assert applied.speed / applied.step_frequency == pytest.approx(0.95, abs=1e-5)
+    speeds = [v for v, _ in params.reachable_region.vertices]
+    assert min(speeds) - 1e-9 <= update.applied.speed <= max(speeds) + 1e-9
 
 
 def write(tmp_path, data):

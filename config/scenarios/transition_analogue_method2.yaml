@@ -1,0 +1,10 @@
+# Nearest reachable analogue of the paper's method-2 transition (section 3.2).
+# Paper: 0.56 -> 1.0 m/s, 1.06 -> 1.2 Hz: step frequency carries 21.4% of ln(V1/V0).
+# Here the same share over the largest speed ratio whose four targets lie in the
+# reachable region of config/supervisor.yaml (scripts/experiments.py configure).
+name: transition_analogue_method2
+description: 0.489 m/s at 1.190 Hz, at 20 s to 0.576 m/s at 1.232 Hz (paper method 2, scaled)
+end_time: 40.0        # s, sim time
+timeline:
+  - {time: 0.0, speed: 0.4888, step_frequency: 1.1896}   # s, m/s, Hz
+  - {time: 20.0, speed: 0.5761, step_frequency: 1.2322}

@@ -1,0 +1,149 @@
+"""scripts/experiments.py: results table, transition metrics, analogues, the drive rate limit."""
+
+import math
+from pathlib import Path
+import sys
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'scripts'))
+
+import experiment_tables as tables  # noqa: E402
+from gait_supervisor.control_law import NeuralSignalController  # noqa: E402
+from gait_supervisor.errors import ConfigError  # noqa: E402
+from gait_supervisor.params import DriveLimits, SupervisorParams  # noqa: E402
+from gait_supervisor.steps import StepMetrics  # noqa: E402
+
+
+def synthetic_rows():
+    steady = {'speed': 0.5412, 'step_frequency': 1.2031, 'step_length': 0.4498}
+    ramp = {'speed': 0.5745, 'step_frequency': 1.2318, 'step_length': 0.4664,
+            'rise_time': 2.46, 'overshoot': 0.031, 'steps_to_target': 11.0}
+    return [
+        {'experiment': 'steady_medium', 'paper': '0.83 m/s', 'target': (0.542, 1.2027),
+         'dds': steady, 'in_process': steady, 'outcome': 'walks'},
+        {'experiment': 'transition_method2', 'paper': '0.56→1.0 m/s',
+         'target': (0.5919, 1.2563),
+         'dds': None, 'in_process': ramp, 'outcome': 'clipped'},
+    ]
+
+
+def test_results_table_has_one_row_per_experiment_with_its_numbers():
+    text = tables.results_table(synthetic_rows())
+    lines = text.strip().splitlines()
+    assert len(lines) == 4
+    assert lines[2] == ('| steady_medium | 0.83 m/s | 0.542 m/s, 1.203 Hz | 0.541, 1.203, 0.450 '
+                        '| 0.541, 1.203, 0.450 | — / — / — | walks |')
+    assert lines[3] == ('| transition_method2 | 0.56→1.0 m/s | 0.592 m/s, 1.256 Hz '
+                        '| —, —, — | 0.575, 1.232, 0.466 | 2.5 / 3% / 11 | clipped |')
+
+
+def test_results_block_is_replaced_between_the_markers_only():
+    readme = f'# x\n\n## Results\n{tables.RESULTS_BEGIN}\nold\n{tables.RESULTS_END}\ntail\n'
+    out = tables.replace_block(readme, 'new table\n')
+    assert out == (f'# x\n\n## Results\n{tables.RESULTS_BEGIN}\nnew table\n'
+                   f'{tables.RESULTS_END}\ntail\n')
+    assert tables.replace_block(out, 'new table\n') == out
+    with pytest.raises(ValueError, match='markers'):
+        tables.replace_block('# no markers\n', 'x')
+
+
+def test_transition_metrics_of_a_first_order_rise():
+    # 0.49 m/s until 20 s, then 0.49 + 0.09 (1 - 0.6^k) at the k-th step after it.
+    period = 0.84
+    time = period * np.arange(1, 48)
+    k = np.maximum(0, np.floor((time - 20.0) / period) + 1)
+    speed = 0.49 + 0.09 * (1 - 0.6 ** k) * (time > 20.0)
+    m = tables.transition_metrics(time, speed, 0.58, tolerance=0.01)
+    assert m['initial'] == pytest.approx(0.49)
+    assert m['final'] == pytest.approx(0.58, abs=1e-4)
+    assert m['overshoot'] == pytest.approx(0.0, abs=1e-3)
+    # Stride means, 1 - 0.8 * 0.6^(k-1) of the change, pass 10 % at k = 1 and 90 % at
+    # k = 6 (5 periods), and stay within 0.01 m/s of the target from k = 5 on.
+    assert m['rise_time'] == pytest.approx(5 * period, abs=1e-9)
+    assert m['steps_to_target'] == 4
+
+
+def test_transition_that_never_settles_has_no_steps_to_target():
+    time = 0.84 * np.arange(1, 48)
+    speed = np.where(time > 20.0, 0.6 + 0.03 * (-1) ** np.arange(47), 0.49)
+    assert math.isnan(tables.transition_metrics(time, speed, 0.55)['steps_to_target'])
+
+
+def test_frequency_shares_match_the_papers_targets():
+    shares = [tables.frequency_share(m) for m in (1, 2, 3)]
+    assert shares == pytest.approx([0.0950, 0.2140, 0.2981], abs=1e-4)
+    for m, share in zip((1, 2, 3), shares):
+        assert 1.06 * (1.0 / 0.56) ** share == pytest.approx(tables.PAPER_END_FREQUENCY[m])
+
+
+def test_transition_analogue_keeps_the_shares_inside_the_region():
+    square = [(0.5, 1.1), (0.6, 1.1), (0.6, 1.3), (0.5, 1.3)]
+    out = tables.transition_analogue(square)
+    (v0, f0), ends = out['start'], out['end']
+    assert ends[1][0] / v0 > 1.15          # nearly the whole 0.5-0.6 m/s span is used
+    for m, (v1, f1) in ends.items():
+        assert math.log(f1 / f0) / math.log(v1 / v0) == pytest.approx(
+            tables.frequency_share(m), rel=1e-9)
+        assert tables.inside([(v1, f1)], square)[0]
+    assert ends[1][1] < ends[2][1] < ends[3][1]
+
+
+def test_region_helpers_on_a_gait_map_grid():
+    stable = np.array([[1, 1, 0, 0], [1, 1, 1, 0], [1, 1, 1, 0], [0, 0, 0, 1]], bool)
+    component = tables.stable_component(stable)
+    assert not component[3, 3] and component[:3, :2].all()
+    assert tables.largest_rectangle(component) == (0, 2, 0, 1)
+    assert tables.rectangle_boundary((0, 2, 0, 1)) == [(0, 0), (1, 0), (2, 0), (2, 1),
+                                                        (1, 1), (0, 1)]
+    assert tables.frequency_span([(0.5, 1.1), (0.6, 1.1), (0.6, 1.3), (0.5, 1.3)],
+                                 0.55) == pytest.approx((1.1, 1.3))
+
+
+def step(n, speed, frequency):
+    period = 1.0 / frequency
+    return StepMetrics(index=n, foot=None, t_start=n * period, t_end=(n + 1) * period,
+                       step_length=speed * period, step_period=period,
+                       step_frequency=frequency, speed=speed, froude=0.0,
+                       double_support_fraction=0.3, stance_fraction=math.nan,
+                       swing_fraction=math.nan)
+
+
+def limited_controller(max_change):
+    params = SupervisorParams(drive_limits=DriveLimits(u_e_max_change=max_change[0],
+                                                       u_s_max_change=max_change[1]))
+    return NeuralSignalController(params)
+
+
+def test_drive_moves_at_most_the_rate_limit_per_heel_strike_and_does_not_wind_up():
+    controller = limited_controller((0.01, 0.02))
+    start = controller.drive
+    drives = [controller.update(step(n, 0.3, 0.9)) for n in range(3)]   # far too slow
+    assert [d.u_e - start.u_e for d in drives] == pytest.approx([0.01, 0.02, 0.03])
+    assert [d.u_s - start.u_s for d in drives] == pytest.approx([0.02, 0.04, 0.06])
+    # On target only the derivative term acts (-0.1 * 0.26 = -0.026 in u_e): the drive
+    # goes down one limit step. A wound-up correction (0.3 * 0.26 per step) would push up.
+    held = controller.update(step(3, 0.56, 0.9))
+    assert held.u_e == pytest.approx(drives[-1].u_e - 0.01, abs=1e-12)
+
+
+def test_without_a_rate_limit_the_law_is_unchanged():
+    limited, free = limited_controller((10.0, 10.0)), NeuralSignalController(SupervisorParams())
+    for n, (v, f) in enumerate([(0.3, 0.9), (0.5, 1.0), (0.7, 1.3)]):
+        assert limited.update(step(n, v, f)) == free.update(step(n, v, f))
+
+
+def test_a_reset_takes_the_nominal_drive_at_once():
+    controller = limited_controller((0.01, 0.02))
+    for n in range(5):
+        controller.update(step(n, 0.3, 0.9))
+    assert controller.drive.u_e == pytest.approx(0.55)
+    drive = controller.reset()
+    assert (drive.u_e, drive.u_s) == pytest.approx((0.5, 1.0))
+
+
+@pytest.mark.parametrize('value', [-0.01, 10.5, math.nan])
+def test_bad_rate_limits_are_config_errors(value):
+    with pytest.raises(ConfigError, match='u_e_max_change'):
+        DriveLimits(u_e_max_change=value)
