@@ -7,7 +7,7 @@ import sys
 import numpy as np
 import pytest
 
-from cpg_walker.closed_loop import ClosedLoop, rebased, run, steady_metrics
+from cpg_walker.closed_loop import ClosedLoop, rebased, run
 from cpg_walker.step_map import mirror, section_vector, SECTION_NAMES, StepMapError
 from cpg_walker.step_map import next_section, with_section
 
