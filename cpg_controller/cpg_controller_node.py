@@ -10,7 +10,6 @@ import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rcl_interfaces.msg import ParameterDescriptor
 from sensor_msgs.msg import JointState
 
@@ -94,10 +93,9 @@ class CpgController(Node):
         # Events and drives first: of the messages ready in one wait, their callbacks run
         # before the state's, so a heel strike is known to the step it belongs to.
         self.create_subscription(DiagnosticArray, 'gait_events', self.on_events, DEPTH)
-        # Transient local, as published: a restarted controller gets the current drive.
-        self.create_subscription(JointState, 'cpg/drive', self.on_drive, QoSProfile(
-            depth=1, reliability=ReliabilityPolicy.RELIABLE,
-            durability=DurabilityPolicy.TRANSIENT_LOCAL))
+        # Volatile, so that any publisher matches (a transient-local reader would refuse
+        # volatile writers); a restarted controller gets the drive at the next heel strike.
+        self.create_subscription(JointState, 'cpg/drive', self.on_drive, 10)
         self.create_subscription(JointState, 'joint_states', self.on_joint_states, DEPTH)
         self.create_subscription(JointState, 'foot_contacts', self.on_contacts, DEPTH)
         self.create_subscription(OdometryMsg, 'odom', self.on_odom, DEPTH)

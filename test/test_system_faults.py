@@ -85,7 +85,7 @@ def test_killed_nodes_restart_and_the_walk_resynchronises(start_process, ros_env
         supervisor = start_process(node_argv('gait_supervisor',
                                              params=[('config', SUPERVISOR_CONFIG)]))
         supervisor.wait_for_output('nominal drive', 30.0)
-        # The restarted supervisor's latched drive reaches the running controller.
+        # The restarted supervisor publishes its drive again (latched: late joiners get it).
         observer.wait_for(lambda: len(observer.drives) >= 2, 10.0, 'the new drive')
         # The end: max_sim_time (walker_sim exits) or a fall (it stops stepping).
         observer.wait_for(lambda: walker.popen.poll() is not None or any(
