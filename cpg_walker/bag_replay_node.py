@@ -36,6 +36,8 @@ class BagReplayNode(Node):
             description='wall time (s) to wait before playing, so subscribers connect'))
         self.declare_parameter('queue_depth', 2000, ParameterDescriptor(
             description='reliable KEEP_LAST depth per publisher (messages)'))
+        self.declare_parameter('topics', [''], ParameterDescriptor(
+            description='relative names of the topics to replay; empty: every topic'))
         bag = self.get_parameter('bag').value
         if not bag:
             raise BagError("parameter 'bag' is empty: give the bag directory")
@@ -49,7 +51,10 @@ class BagReplayNode(Node):
                          depth=int(self.get_parameter('queue_depth').value),
                          durability=DurabilityPolicy.VOLATILE)
         self._topic_publishers = {}
+        wanted = {t.strip('/') for t in self.get_parameter('topics').value if t.strip('/')}
         for conn in self._reader.connections:
+            if wanted and conn.topic.strip('/') not in wanted:
+                continue
             try:
                 cls = message_class(conn.msgtype)
             except (ImportError, AttributeError, ValueError):
@@ -59,7 +64,7 @@ class BagReplayNode(Node):
                 cls, conn.topic.lstrip('/'), qos)
         self._has_clock = any(c.topic.rstrip('/').endswith('clock') and
                               c.msgtype == 'rosgraph_msgs/msg/Clock'
-                              for c in self._reader.connections)
+                              for c in self._reader.connections if c.id in self._topic_publishers)
         self._clock_pub = None if self._has_clock else self.create_publisher(Clock, 'clock', qos)
         self.published = 0
         self.done = threading.Event()

@@ -22,10 +22,12 @@ from gait_supervisor.steps import parse_foot
 from gait_supervisor.supervisor import GaitSupervisor
 
 SENSOR_DEPTH = 200   # messages; a few hundred ms of 2 ms samples
-#: Sim s a sample or event may lie behind / ahead of the node's sim clock; others are
-#: rejected (a stamp of 0 in an empty message, a garbage stamp far ahead).
-STAMP_BEHIND_S = 0.25
-STAMP_AHEAD_S = 0.1
+#: Sim s a sample or event may lie behind / ahead of the newest hip sample; others are
+#: rejected (a stamp of 0 in an empty message, a garbage stamp far ahead). Generous, because
+#: topics arrive with their own delays: under load, or in a replay, a heel strike can arrive
+#: a few hundred ms of sim time before the odom samples that lead up to it.
+STAMP_BEHIND_S = 5.0
+STAMP_AHEAD_S = 5.0
 SAMPLE_AHEAD_S = 1.0   # a hip sample may lie this far ahead of the newest one
 FIRST_SAMPLE_S = 1.0   # the first hip sample, and anything before it: this near the clock
 EVENT_SIDES = ('left', 'right')   # of fall and reset (heel strikes: the core checks)
