@@ -297,7 +297,7 @@ def main():
                'nominal': nominal, 'stable_points': int(sum(m['stable']
                                                             for m in results.values())),
                'points': len(results)}
-    if (i0, j0) in finals:
+    if nominal['stable']:  # a Jacobian needs a steady gait to difference
         jac, runs = jacobian(finals[(i0, j0)], args.step, args.duration)
         half, _ = jacobian(finals[(i0, j0)], args.step / 2, args.duration)
         summary['jacobian'] = {'step': args.step, 'rows': ['V m/s', 'f Hz', 'L m'],
