@@ -1,0 +1,136 @@
+"""Lockstep over DDS equals the same walk in one process, and two DDS runs equal each other."""
+
+import sys
+import time
+
+import numpy as np
+import pytest
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray
+from nav_msgs.msg import Odometry
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+from sensor_msgs.msg import JointState
+
+from cpg_controller.params import load_cpg_params
+from cpg_walker.closed_loop import run
+from walker_sim import kernels as kn
+from walker_sim.messages import leg_to_sides
+from walker_sim.params import load_walker_config
+
+SIM_TIME_S = 4.0
+CPG_CONFIG = 'config/cpg.yaml'
+WALKER_CONFIG = 'config/walker.yaml'
+
+
+class Recorder:
+    """Joint states, odometry and gait events of one walker, keyed by stamp (ns)."""
+
+    def __init__(self):
+        self.node = rclpy.create_node('reproducibility_recorder')
+        qos = QoSProfile(depth=5000, reliability=ReliabilityPolicy.RELIABLE)
+        self.joints, self.odom, self.events = {}, {}, []
+        self.node.create_subscription(JointState, 'joint_states', self._joints, qos)
+        self.node.create_subscription(Odometry, 'odom', self._odom, qos)
+        self.node.create_subscription(DiagnosticArray, 'gait_events', self._events, qos)
+        self.executor = SingleThreadedExecutor()
+        self.executor.add_node(self.node)
+
+    @staticmethod
+    def _ns(header):
+        return header.stamp.sec * 1_000_000_000 + header.stamp.nanosec
+
+    def _joints(self, msg):
+        self.joints[self._ns(msg.header)] = (np.array(msg.position), np.array(msg.velocity))
+
+    def _odom(self, msg):
+        p, v = msg.pose.pose, msg.twist.twist
+        self.odom[self._ns(msg.header)] = np.array([p.position.x, p.position.y,
+                                                    v.linear.x, v.linear.y])
+
+    def _events(self, msg):
+        for status in msg.status:
+            if status.name not in ('start',):
+                self.events.append((self._ns(msg.header), status.name, status.hardware_id))
+
+    def close(self):
+        self.executor.shutdown()
+        self.node.destroy_node()
+
+
+def dds_run(start_process):
+    """walker_sim and cpg_controller as two processes in lockstep; returns the recording."""
+    rclpy.init()
+    rec = Recorder()
+    try:
+        walker = start_process([sys.executable, '-m', 'walker_sim.walker_sim_node',
+                                '--ros-args', '-p', f'params_file:={WALKER_CONFIG}',
+                                '-p', f'max_sim_time:={SIM_TIME_S}'])
+        controller = start_process([sys.executable, '-m', 'cpg_controller.cpg_controller_node',
+                                    '--ros-args', '-p', f'config:={CPG_CONFIG}'])
+        deadline = time.monotonic() + 180.0
+        while walker.popen.poll() is None and time.monotonic() < deadline:
+            rec.executor.spin_once(timeout_sec=0.05)
+        end = time.monotonic() + 2.0
+        while time.monotonic() < end:  # drain what is in flight
+            rec.executor.spin_once(timeout_sec=0.05)
+        assert walker.popen.returncode == 0, walker.output()
+        controller.stop()  # so that the next run has exactly one controller
+        return rec.joints, rec.odom, sorted(rec.events)
+    finally:
+        rec.close()
+        rclpy.try_shutdown()
+
+
+def in_process_run():
+    """The same walk through the pure cores (cpg_walker.closed_loop)."""
+    params, sim = load_walker_config(WALKER_CONFIG)
+    cpg = load_cpg_params(CPG_CONFIG)
+    result = run(SIM_TIME_S, walker_params=params, sim=sim, cpg_params=cpg,
+                 drive=(cpg.drive.u_e_nominal, cpg.drive.u_s_nominal))
+    assert not result.fell, result.reason
+    return result
+
+
+def stance_sides(result):
+    """Stance side of every recorded sample: the side of the last heel strike before it."""
+    strikes = [(t, side) for t, kind, side in result.events if kind == 'heel_strike']
+    sides, i, side = [], 0, 'left'
+    for t in result.t:
+        while i < len(strikes) and strikes[i][0] <= t + 1e-12:
+            side = strikes[i][1]
+            i += 1
+        sides.append(side)
+    return sides
+
+
+@pytest.fixture(scope='module')
+def reference():
+    return in_process_run()
+
+
+@pytest.mark.slow
+def test_lockstep_over_dds_equals_the_in_process_run_and_repeats(reference, start_process):
+    runs = [dds_run(start_process) for _ in range(2)]
+    joints, odom, events = runs[0]
+    n = len(reference.t)
+    assert n == int(round(SIM_TIME_S / 0.002)) + 1
+    worst = 0.0
+    for t, q, qd, side in zip(reference.t, reference.q, reference.qd, stance_sides(reference)):
+        ns = int(round(t * 1e9))
+        assert ns in joints and ns in odom, f'no joint_states/odom stamped {t} s'
+        phi, phid = kn.joint_angles(q, qd)
+        position, velocity = joints[ns]
+        worst = max(worst, np.max(np.abs(position - leg_to_sides(phi, side))),
+                    np.max(np.abs(velocity - leg_to_sides(phid, side))),
+                    np.max(np.abs(odom[ns] - np.array([q[0], q[1], qd[0], qd[1]]))))
+    assert worst < 1e-9
+    expected = sorted((int(round(t * 1e9)), kind, side) for t, kind, side in reference.events)
+    assert [e for e in events if e[1] != 'command_timeout'] == expected
+    assert sum(kind == 'heel_strike' for _, kind, _ in expected) >= 3
+    # Two DDS runs: bit-identical.
+    other_joints, other_odom, other_events = runs[1]
+    assert other_events == events
+    assert set(other_joints) == set(joints)
+    assert all(np.array_equal(other_joints[k][0], joints[k][0]) for k in joints)
+    assert all(np.array_equal(other_odom[k], odom[k]) for k in odom)
