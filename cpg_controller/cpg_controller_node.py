@@ -30,6 +30,7 @@ KNEES = ('left_knee', 'right_knee')
 #: Subscription depth (messages): deep enough that a burst of garbage does not push the
 #: walker's own messages out of the queue before they are taken.
 DEPTH = 5000
+LOG_PERIOD_S = 1.0   # wall s between log lines of one kind of problem
 POLL_S = 0.05   # wall s between checks for states that wait too long
 
 
@@ -87,6 +88,7 @@ class CpgController(Node):
         self.counts = {'steps': 0, 'frozen': 0, 'rejected_drive': 0, 'rejected_input': 0,
                        'clamped_dt': 0, 'strike_waits': 0, 'resyncs': 0}
         self.last_problem = ''
+        self.logged: dict[str, float] = {}   # wall s each kind of problem was last logged
         self.pub_commands = self.create_publisher(JointState, 'joint_commands', 10)
         self.pub_state = self.create_publisher(JointState, 'cpg/state', 10)
         self.pub_diag = self.create_publisher(DiagnosticArray, 'diagnostics', 10)
@@ -107,7 +109,13 @@ class CpgController(Node):
     def problem(self, counter: str, message: str) -> None:
         self.counts[counter] += 1
         self.last_problem = message
-        self.get_logger().error(message, throttle_duration_sec=1.0)
+        # At most one line a second per kind of problem (the text before ':', digits aside),
+        # so that a flood of one kind does not hide another.
+        kind = message.split(':', 1)[0].rstrip('0123456789. ')
+        now = time.monotonic()
+        if now - self.logged.get(kind, -LOG_PERIOD_S) >= LOG_PERIOD_S:
+            self.logged[kind] = now
+            self.get_logger().error(message)
 
     def on_drive(self, msg: JointState) -> None:
         try:

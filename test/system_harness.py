@@ -27,6 +27,7 @@ MODULES = {
     'scenario_player': 'gait_supervisor.scenario_player_node',
     'bag_recorder': 'cpg_walker.bag_recorder_node',
 }
+STALE_TIMEOUT_S = 5.0   # wall s, cpg_controller's wait for a state's odom and contacts
 RELIABLE = QoSProfile(depth=500, reliability=ReliabilityPolicy.RELIABLE)
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -50,7 +51,9 @@ def node_argv(name, namespace='', params=(), params_file=None):
     if name != 'walker_sim':
         argv += ['-p', 'use_sim_time:=true']
     if name == 'cpg_controller':
-        argv += ['-p', f'config:={CPG_CONFIG}']
+        # Up to six nodes share two cores here: 0.5 s (the default) without odom can happen
+        # under load alone, and a frozen answer changes the walk.
+        argv += ['-p', f'config:={CPG_CONFIG}', '-p', f'stale_timeout:={STALE_TIMEOUT_S}']
     for key, value in params:
         argv += ['-p', f'{key}:={value}']
     if params_file is not None:
