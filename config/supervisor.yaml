@@ -27,7 +27,7 @@ drive_limits:            # the largest rectangle of drives that all walked stabl
   u_s_min: 0.95
   u_s_max: 1.1
   u_e_max_change: 0.01   # per heel strike: a ramp, not a jump (docs/experiments.md)
-  u_s_max_change: 0.02
+  u_s_max_change: 0.01
 
 washout:                 # zero on a periodic gait, damps left/right alternation (DESIGN.md 3)
   enabled: false

@@ -230,6 +230,23 @@ def results_table(rows):
     return '\n'.join(lines) + '\n'
 
 
+def comparison_text(facts):
+    """Sentences on the three transition analogues: step-length order, fastest rise."""
+    lines = []
+    for kind, label in (('dds', 'Over DDS'), ('in_process', 'In one process')):
+        f = facts.get(kind)
+        if not f:
+            lines.append(f'- {label}: the three transition analogues are not all walked.')
+            continue
+        lengths = ', '.join(f'{v:.3f}' for v in f['final_step_lengths'])
+        rises = ', '.join(f'{v:.1f}' for v in f['rise_times'])
+        lines.append(f"- {label}: final step lengths (methods 1, 2, 3) {lengths} m "
+                     f"(order 1 > 2 > 3: {'yes' if f['order_1_gt_2_gt_3'] else 'no'}); "
+                     f"rise times {rises} s (method 1 fastest: "
+                     f"{'yes' if f['method_1_rises_fastest'] else 'no'}).")
+    return '\n'.join(lines) + '\n'
+
+
 def replace_block(text, block):
     """`text` with everything between the results markers replaced by `block`.
 

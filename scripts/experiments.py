@@ -410,12 +410,113 @@ def dds(args):
 
 
 
+FIGURE_SETS = (   # (bags, {figure file of cpg-walker figures: name in data/experiments})
+    (('steady_slow', 'steady_medium', 'steady_fast'),
+     {'joint_curves.png': 'fig3_joint_curves.png'}),
+    (('steady_medium',), {'sticks.png': 'fig5_sticks_steady_medium.png'}),
+    (('transition_analogue_method1', 'transition_analogue_method2',
+      'transition_analogue_method3'),
+     {'speed_step_length.png': 'fig6_speed_step_length.png',
+      'hip_over_time.png': 'fig8_hip_transitions.png'}),
+    (('transition_analogue_method2',), {'sticks.png': 'fig7_sticks_transition_method2.png'}),
+    (('transition_method1', 'transition_method2', 'transition_method3'),
+     {'speed_step_length.png': 'fig6_paper_targets_speed_step_length.png'}),
+)
+
+
 def figures(args):
-    raise NotImplementedError
+    """`cpg-walker figures` on the latest DDS bag of each scenario of each figure set."""
+    import shutil
+    import tempfile
+    exe = Path(sys.executable).parent / 'cpg-walker'
+    OUT.mkdir(parents=True, exist_ok=True)
+    for names, files in FIGURE_SETS:
+        bags = [_latest_run(n) for n in names]
+        if any(b is None or not (b / 'bag').is_dir() for b in bags):
+            print(f'skipped {names}: no bag for every run', flush=True)
+            continue
+        with tempfile.TemporaryDirectory() as tmp:
+            out, links = Path(tmp) / 'figures', []
+            for name, run_dir in zip(names, bags):   # the figures label a bag by its name
+                links.append(Path(tmp) / name)
+                links[-1].symlink_to(run_dir / 'bag', target_is_directory=True)
+            proc = subprocess.run([str(exe), 'figures', *map(str, links), '-o', str(out)],
+                                  capture_output=True, text=True)
+            if proc.returncode != 0:
+                print(f'figures of {names} failed: {proc.stderr.strip()[-400:]}', flush=True)
+                continue
+            for source, target in files.items():
+                shutil.copyfile(out / source, OUT / target)
+                print(OUT / target, flush=True)
+    return 0
+
+
+PAPER = {
+    'steady_0.46': 'steady 0.46 m/s', 'steady_0.83': 'steady 0.83 m/s',
+    'steady_1.15': 'steady 1.15 m/s',
+    'transition_method1': '0.56→1.0 m/s, 1.06→1.12 Hz',
+    'transition_method2': '0.56→1.0 m/s, 1.06→1.20 Hz',
+    'transition_method3': '0.56→1.0 m/s, 1.06→1.26 Hz',
+    'steady_slow': 'analogue of 0.46 m/s', 'steady_medium': 'analogue of 0.83 m/s',
+    'steady_fast': 'analogue of 1.15 m/s',
+    'transition_analogue_method1': 'analogue of method 1',
+    'transition_analogue_method2': 'analogue of method 2',
+    'transition_analogue_method3': 'analogue of method 3',
+}
+
+
+def _load(kind, name):
+    path = OUT / kind / f'{name}.json'
+    return json.loads(path.read_text()) if path.is_file() else None
+
+
+def _outcome(m):
+    if m is None:
+        return 'not run'
+    if m['fell']:
+        return f"fell ({m['reason'][:60]})"
+    text = 'walks'
+    if m['clipped']:
+        text += f" (clipped from {m['requested'][0]:.2f} m/s, {m['requested'][1]:.2f} Hz)"
+    return text
+
+
+def comparison(kind):
+    """Facts about the three transition analogues of one kind of run (or None)."""
+    runs = [_load(kind, f'transition_analogue_method{m}') for m in (1, 2, 3)]
+    if any(r is None or r['fell'] for r in runs):
+        return None
+    lengths = [r['step_length'] for r in runs]
+    rises = [r['rise_time'] for r in runs]
+    return {'final_step_lengths': lengths, 'initial_step_lengths':
+            [r['initial_step_length'] for r in runs],
+            'order_1_gt_2_gt_3': bool(lengths[0] > lengths[1] > lengths[2]),
+            'rise_times': rises,
+            'method_1_rises_fastest': bool(rises[0] < min(rises[1:]))}
 
 
 def table(args):
-    raise NotImplementedError
+    """README results block, data/experiments/results.json from the saved runs."""
+    rows, results = [], {}
+    for name in ALL:
+        dds_m, proc_m = _load('dds', name), _load('in_process', name)
+        main_m = dds_m or proc_m
+        rows.append({'experiment': name, 'paper': PAPER[name],
+                     'target': main_m['target'] if main_m else None,
+                     'dds': dds_m if dds_m and not dds_m['fell'] else None,
+                     'in_process': proc_m if proc_m and not proc_m['fell'] else None,
+                     'outcome': 'DDS: ' + _outcome(dds_m) + '; in-process: '
+                                + _outcome(proc_m)})
+        results[name] = {k: {key: v for key, v in m.items() if key != 'series'}
+                         if m else None for k, m in (('dds', dds_m), ('in_process', proc_m))}
+    facts = {kind: comparison(kind) for kind in ('dds', 'in_process')}
+    block = tables.results_table(rows) + '\n' + tables.comparison_text(facts)
+    (OUT / 'results.json').write_text(json.dumps({'runs': results, 'transitions': facts},
+                                                 indent=1) + '\n')
+    readme = ROOT / 'README.md'
+    readme.write_text(tables.replace_block(readme.read_text(), block))
+    print(block)
+    return 0
 
 
 def main(argv=None):
@@ -428,7 +529,7 @@ def main(argv=None):
     p.add_argument('--map', default=str(OUT / 'gait_map'))
     p.add_argument('--gains', default='0.15,0.1,0.8,0.2', help='G_pe,G_de,G_ps,G_ds')
     p.add_argument('--washout', type=float, default=0.0, help='speed washout gain (0 = off)')
-    p.add_argument('--max-change', default='0.01,0.02',
+    p.add_argument('--max-change', default='0.01,0.01',
                    help='largest u_e,u_s change per heel strike')
     p = sub.add_parser('in-process', help='scenarios through closed_loop, one process')
     p.add_argument('names', nargs='*', default=list(ALL))

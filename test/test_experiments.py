@@ -147,3 +147,33 @@ def test_a_reset_takes_the_nominal_drive_at_once():
 def test_bad_rate_limits_are_config_errors(value):
     with pytest.raises(ConfigError, match='u_e_max_change'):
         DriveLimits(u_e_max_change=value)
+
+
+@pytest.mark.slow
+def test_a_short_transition_analogue_in_process_reaches_its_target(tmp_path):
+    pytest.importorskip('walker_sim.simulator')
+    from cpg_controller.params import load_cpg_params
+    from cpg_walker.closed_loop import run
+    from gait_supervisor.config import load_supervisor_params
+    from gait_supervisor.scenarios import load_scenario
+    from gait_supervisor.supervisor import GaitSupervisor
+
+    repo = Path(__file__).resolve().parents[1]
+    shipped = load_scenario(repo / 'config' / 'scenarios' / 'transition_analogue_method2.yaml')
+    start, end = shipped.waypoints
+    path = tmp_path / 'short.yaml'
+    path.write_text(
+        'end_time: 26.0\ntimeline:\n'
+        f'  - {{time: 0.0, speed: {start.speed}, step_frequency: {start.step_frequency}}}\n'
+        f'  - {{time: 10.0, speed: {end.speed}, step_frequency: {end.step_frequency}}}\n')
+    supervisor = GaitSupervisor(load_supervisor_params(repo / 'config' / 'supervisor.yaml'))
+    result = run(None, record_every=0, supervisor=supervisor, scenario=load_scenario(path),
+                 cpg_params=load_cpg_params(repo / 'config' / 'cpg.yaml'))
+    assert not result.fell, result.reason
+    time, speed = result.strike_time[1:], result.speed
+    final = tables.steady(time, result.step_length, result.step_period)
+    assert final['speed'] == pytest.approx(end.speed, abs=0.01)             # m/s
+    assert final['step_frequency'] == pytest.approx(end.step_frequency, abs=0.02)   # Hz
+    before = speed[(time > 6.0) & (time <= 10.0)].mean()
+    assert before == pytest.approx(start.speed, abs=0.015)
+    assert final['speed'] - before > 0.06   # the change itself, not a drift
