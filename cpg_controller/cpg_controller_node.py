@@ -10,6 +10,7 @@ import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rcl_interfaces.msg import ParameterDescriptor
 from sensor_msgs.msg import JointState
 
@@ -32,6 +33,9 @@ KNEES = ('left_knee', 'right_knee')
 DEPTH = 5000
 LOG_PERIOD_S = 1.0   # wall s between log lines of one kind of problem
 POLL_S = 0.05   # wall s between checks for states that wait too long
+DRIVE_WAIT_S = 0.3   # wall s a state waits for the drive answering its heel strike
+FIRST_DRIVE_WAIT_S = 3.0   # wall s the first state waits for a (latched) drive
+DRIVES_KEPT = 64   # drives kept by stamp
 
 
 def stamp_ns(header) -> int:
@@ -70,6 +74,11 @@ class CpgController(Node):
         self.declare_parameter('start_timeout', 1.0, ParameterDescriptor(
             description='wall s to wait for a start event before resynchronising from the '
                         'published state (a controller restarted mid-walk)', read_only=True))
+        self.declare_parameter('wait_for_drive', False, ParameterDescriptor(
+            description='let the first step wait (at most 3 s) for a drive on cpg/drive even '
+                        'before a supervisor is discovered (set when one is started with it)',
+            read_only=True))
+        self.wait_for_drive = bool(self.get_parameter('wait_for_drive').value)
         path = self.get_parameter('config').value
         params = load_cpg_params(path) if path else CpgParams()
         self.cpg = Cpg(params)
@@ -86,7 +95,10 @@ class CpgController(Node):
         self.strike_sides: list[tuple[int, str]] = []   # (stamp ns, leg) of known strikes
         self.stance = 'left'
         self.counts = {'steps': 0, 'frozen': 0, 'rejected_drive': 0, 'rejected_input': 0,
-                       'clamped_dt': 0, 'strike_waits': 0, 'resyncs': 0}
+                       'clamped_dt': 0, 'strike_waits': 0, 'resyncs': 0, 'drive_waits': 0,
+                       'drive_timeouts': 0}
+        self.drives: dict[int, tuple[float, float]] = {}   # stamp ns -> (u_e, u_s)
+        self.warned_no_drive = False
         self.last_problem = ''
         self.logged: dict[str, float] = {}   # wall s each kind of problem was last logged
         self.pub_commands = self.create_publisher(JointState, 'joint_commands', 10)
@@ -95,9 +107,14 @@ class CpgController(Node):
         # Events and drives first: of the messages ready in one wait, their callbacks run
         # before the state's, so a heel strike is known to the step it belongs to.
         self.create_subscription(DiagnosticArray, 'gait_events', self.on_events, DEPTH)
-        # Volatile, so that any publisher matches (a transient-local reader would refuse
-        # volatile writers); a restarted controller gets the drive at the next heel strike.
+        # Two readers of cpg/drive: a volatile one that matches any publisher (a person's
+        # `ros2 topic pub` too), and a transient-local one that also receives the drive the
+        # supervisor latched before this node started. Drives are kept by stamp, so a drive
+        # received by both counts once.
         self.create_subscription(JointState, 'cpg/drive', self.on_drive, 10)
+        self.create_subscription(JointState, 'cpg/drive', self.on_drive, QoSProfile(
+            depth=1, reliability=ReliabilityPolicy.RELIABLE,
+            durability=DurabilityPolicy.TRANSIENT_LOCAL))
         self.create_subscription(JointState, 'joint_states', self.on_joint_states, DEPTH)
         self.create_subscription(JointState, 'foot_contacts', self.on_contacts, DEPTH)
         self.create_subscription(OdometryMsg, 'odom', self.on_odom, DEPTH)
@@ -126,6 +143,51 @@ class CpgController(Node):
                          f'u_s={self.u_s}: {err}')
             return
         self.u_e, self.u_s = u_e, u_s
+        self.drives[stamp_ns(msg.header)] = (u_e, u_s)
+        for old in sorted(self.drives)[:-DRIVES_KEPT]:
+            del self.drives[old]
+        self.try_step()
+
+    def drive_at(self, ns: int) -> tuple[float, float]:
+        """The drive for the step answering state ns: the newest one stamped at or before
+        ns (a drive is stamped with the heel strike it answers), else the newest one."""
+        due = [stamp for stamp in self.drives if stamp <= ns]
+        if not due:
+            return self.u_e, self.u_s
+        return self.drives[max(due)]
+
+    def latched_drive_expected(self) -> bool:
+        """Whether a publisher that latches cpg/drive (the supervisor) is on the graph."""
+        topic = self.resolve_topic_name('cpg/drive')
+        return any(info.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL
+                   for info in self.get_publishers_info_by_topic(topic))
+
+    def awaiting_drive(self, ns: int, received: float) -> bool:
+        """Whether state ns should wait for the drive of a heel strike inside its period
+        (only once a supervisor has been heard from, and at most DRIVE_WAIT_S)."""
+        if not self.drives:
+            # A supervisor (a transient-local publisher) has a latched drive for us that may
+            # still be on its way: the first step waits for it, at most FIRST_DRIVE_WAIT_S.
+            if not (self.wait_for_drive or self.latched_drive_expected()):
+                return False
+            if time.monotonic() - self.first_state_wall < FIRST_DRIVE_WAIT_S:
+                return True
+            if not self.warned_no_drive:
+                self.warned_no_drive = True
+                self.get_logger().warning(f'no cpg/drive within {FIRST_DRIVE_WAIT_S} s of the '
+                                          f'first state: starting with the nominal drive '
+                                          f'u_e={self.u_e}, u_s={self.u_s}')
+            return False
+        if self.last_ns is None:
+            return False
+        strikes = [t for t, _ in self.strike_sides if self.last_ns < t <= ns]
+        if not strikes or max(strikes) in self.drives:
+            return False
+        if time.monotonic() - received < DRIVE_WAIT_S:
+            return True
+        self.problem('drive_timeouts', f'no cpg/drive stamped {max(strikes) * 1e-9:.4f} s '
+                     f'(the heel strike) within {DRIVE_WAIT_S} s; stepping with the last')
+        return False
 
     def plausible(self, ns: int, what: str, behind: int = 0) -> bool:
         """Whether a stamp can belong to the walk (ahead of the last step by at most
@@ -191,7 +253,7 @@ class CpgController(Node):
 
     def restart(self, side: str) -> None:
         """Oscillators reset for stance leg side; no step taken, no heel strike known."""
-        self.cpg.reset(side, self.u_e)
+        self.cpg.reset(side)  # nominal drive: the reset must not depend on message order
         self.assembler = SensorAssembler(stance_leg=side)
         self.stance, self.strike_sides = side, []
         self.last_ns = None
@@ -248,6 +310,7 @@ class CpgController(Node):
         self.try_step()
 
     def check_stale(self) -> None:
+        self.try_step()   # states that waited for a drive go on after DRIVE_WAIT_S
         now = time.monotonic()
         if not self.started and self.pending and \
                 now - self.first_state_wall > self.start_timeout:
@@ -290,6 +353,9 @@ class CpgController(Node):
             if side is not None and side != self.expected_stance(ns):
                 self.counts['strike_waits'] += 1   # its heel_strike event is on its way
                 continue
+            if self.awaiting_drive(ns, self.pending[ns][1]):
+                self.counts['drive_waits'] += 1   # the supervisor answers the heel strike
+                continue
             del self.pending[ns]
             self.step_at(ns, msg)
 
@@ -298,10 +364,11 @@ class CpgController(Node):
         try:
             sensors = self.assembler.build(ns, msg.name, msg.position, msg.velocity,
                                            odom, contacts)
+            u_e, u_s = self.drive_at(ns)
             if self.last_ns is None:
-                self.commands = self.cpg.output(sensors, self.u_s)
+                self.commands = self.cpg.output(sensors, u_s)
             else:
-                self.commands = self.cpg.step(sensors, self.u_e, self.u_s, self.step_dt(ns))
+                self.commands = self.cpg.step(sensors, u_e, u_s, self.step_dt(ns))
         except CpgError as err:
             self.problem('rejected_input', f'step at {ns} ns frozen: {err}')
             self.publish(msg.header, frozen=True)

@@ -90,6 +90,7 @@ def node_specs(scenario: Path, duration_s: float, bag: Path,
     """
     cpg_config = [d / 'config' / 'cpg.yaml' for d in share_directories()]
     cpg = [('config', str(p)) for p in cpg_config if p.is_file()][:1]
+    cpg.append(('wait_for_drive', True))   # the supervisor's first drive, before stepping
     return [
         NodeSpec(RECORDER, 'cpg_walker.bag_recorder_node', (('output', str(bag)),)),
         NodeSpec('gait_supervisor', 'gait_supervisor.gait_supervisor_node'),

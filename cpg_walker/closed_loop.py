@@ -233,14 +233,15 @@ class ClosedLoop:
                 sup.add_heel_strike(float(event.time), parse_foot(event.side))
             elif event.kind == 'fall':
                 sup.fall()
-        self._apply(sup.poll())
         seconds = stamp_seconds(stamp_ns(result.state.t))
         sup.add_hip_sample(seconds, float(result.state.q[0]))
-        self._apply(sup.poll())
         flags = messages.contact_values(result.state.mode, result.forces,
                                         result.state.stance_side)[0]
         sup.add_contacts(seconds, flags[0] > 0.5 or flags[1] > 0.5,
                          flags[2] > 0.5 or flags[3] > 0.5)
+        # As the node: a heel strike in this period resolves with this period's hip and
+        # contact samples, and its drive applies from the next control step on.
+        self._apply(sup.poll())
 
     def _apply(self, updates) -> None:
         for update in updates:

@@ -174,6 +174,10 @@ class GaitSupervisorNode(Node):
         except SupervisorError as error:
             self.rejected += 1
             self.get_logger().error(f'foot_contacts: {error}', throttle_duration_sec=5.0)
+            return
+        # A heel strike resolves once both the hip and the contacts past it have arrived,
+        # whichever of the two comes last: the drive then does not depend on arrival order.
+        self._poll()
 
     def _poll(self):
         for update in self.core.poll():

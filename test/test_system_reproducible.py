@@ -14,12 +14,15 @@ from sensor_msgs.msg import JointState
 
 from cpg_controller.params import load_cpg_params
 from cpg_walker.closed_loop import run
+from gait_supervisor.config import load_supervisor_params
+from gait_supervisor.supervisor import GaitSupervisor
 from walker_sim import kernels as kn
 from walker_sim.messages import leg_to_sides
 from walker_sim.params import load_walker_config
 
 SIM_TIME_S = 4.0
 CPG_CONFIG = 'config/cpg.yaml'
+SUPERVISOR_CONFIG = 'config/supervisor.yaml'
 WALKER_CONFIG = 'config/walker.yaml'
 
 
@@ -58,16 +61,30 @@ class Recorder:
         self.node.destroy_node()
 
 
-def dds_run(start_process):
-    """walker_sim and cpg_controller as two processes in lockstep; returns the recording."""
+def dds_run(start_process, supervised=False):
+    """walker_sim and cpg_controller (and gait_supervisor) as processes in lockstep; returns
+    the recording."""
     rclpy.init()
     rec = Recorder()
     try:
+        supervisor = None
+        if supervised:
+            supervisor = start_process([sys.executable, '-m',
+                                        'gait_supervisor.gait_supervisor_node', '--ros-args',
+                                        '-p', f'config:={SUPERVISOR_CONFIG}'])
+            supervisor.wait_for_output('nominal drive', 120.0)
         walker = start_process([sys.executable, '-m', 'walker_sim.walker_sim_node',
                                 '--ros-args', '-p', f'params_file:={WALKER_CONFIG}',
                                 '-p', f'max_sim_time:={SIM_TIME_S}'])
+        # The walker repeats its initial state while it waits for a first command: once
+        # that has arrived here, nothing of the walk can be missed.
+        deadline = time.monotonic() + 180.0
+        while not (rec.joints and rec.odom) and time.monotonic() < deadline:
+            rec.executor.spin_once(timeout_sec=0.05)
+        assert rec.joints and rec.odom, walker.output()
         controller = start_process([sys.executable, '-m', 'cpg_controller.cpg_controller_node',
-                                    '--ros-args', '-p', f'config:={CPG_CONFIG}'])
+                                    '--ros-args', '-p', f'config:={CPG_CONFIG}',
+                                    '-p', f'wait_for_drive:={str(supervised).lower()}'])
         deadline = time.monotonic() + 180.0
         while walker.popen.poll() is None and time.monotonic() < deadline:
             rec.executor.spin_once(timeout_sec=0.05)
@@ -76,18 +93,24 @@ def dds_run(start_process):
             rec.executor.spin_once(timeout_sec=0.05)
         assert walker.popen.returncode == 0, walker.output()
         controller.stop()  # so that the next run has exactly one controller
+        if supervisor is not None:
+            supervisor.stop()
         return rec.joints, rec.odom, sorted(rec.events)
     finally:
         rec.close()
         rclpy.try_shutdown()
 
 
-def in_process_run():
+def in_process_run(supervised=False):
     """The same walk through the pure cores (cpg_walker.closed_loop)."""
     params, sim = load_walker_config(WALKER_CONFIG)
     cpg = load_cpg_params(CPG_CONFIG)
+    supervisor = None
+    if supervised:
+        supervisor = GaitSupervisor(load_supervisor_params(SUPERVISOR_CONFIG))
     result = run(SIM_TIME_S, walker_params=params, sim=sim, cpg_params=cpg,
-                 drive=(cpg.drive.u_e_nominal, cpg.drive.u_s_nominal))
+                 drive=(cpg.drive.u_e_nominal, cpg.drive.u_s_nominal),
+                 supervisor=supervisor)
     assert not result.fell, result.reason
     return result
 
@@ -104,17 +127,14 @@ def stance_sides(result):
     return sides
 
 
-@pytest.fixture(scope='module')
-def reference():
-    return in_process_run()
-
-
-@pytest.mark.slow
-def test_lockstep_over_dds_equals_the_in_process_run_and_repeats(reference, start_process):
-    runs = [dds_run(start_process) for _ in range(2)]
-    joints, odom, events = runs[0]
-    n = len(reference.t)
-    assert n == int(round(SIM_TIME_S / 0.002)) + 1
+def assert_same_walk(reference, recording):
+    """Every joint state and hip state of the in-process run within 1e-9 of the DDS run,
+    and the same events at the same times."""
+    joints, odom, events = recording
+    expected = sorted((int(round(t * 1e9)), kind, side) for t, kind, side in reference.events)
+    strikes = [e for e in expected if e[1] == 'heel_strike']
+    assert [e for e in events if e[1] == 'heel_strike'] == strikes
+    assert len(reference.t) == int(round(SIM_TIME_S / 0.002)) + 1
     worst = 0.0
     for t, q, qd, side in zip(reference.t, reference.q, reference.qd, stance_sides(reference)):
         ns = int(round(t * 1e9))
@@ -125,12 +145,32 @@ def test_lockstep_over_dds_equals_the_in_process_run_and_repeats(reference, star
                     np.max(np.abs(velocity - leg_to_sides(phid, side))),
                     np.max(np.abs(odom[ns] - np.array([q[0], q[1], qd[0], qd[1]]))))
     assert worst < 1e-9
-    expected = sorted((int(round(t * 1e9)), kind, side) for t, kind, side in reference.events)
     assert [e for e in events if e[1] != 'command_timeout'] == expected
     assert sum(kind == 'heel_strike' for _, kind, _ in expected) >= 3
-    # Two DDS runs: bit-identical.
-    other_joints, other_odom, other_events = runs[1]
-    assert other_events == events
-    assert set(other_joints) == set(joints)
-    assert all(np.array_equal(other_joints[k][0], joints[k][0]) for k in joints)
-    assert all(np.array_equal(other_odom[k], odom[k]) for k in odom)
+
+
+def assert_identical(a, b):
+    """Two DDS recordings, bit for bit."""
+    assert a[2] == b[2]
+    assert set(a[0]) == set(b[0])
+    assert all(np.array_equal(a[0][k][0], b[0][k][0]) for k in a[0])
+    assert all(np.array_equal(a[1][k], b[1][k]) for k in a[1])
+
+
+@pytest.mark.slow
+def test_lockstep_over_dds_equals_the_in_process_run_and_repeats(start_process):
+    runs = [dds_run(start_process) for _ in range(2)]
+    assert_same_walk(in_process_run(), runs[0])
+    assert_identical(runs[0], runs[1])
+
+
+@pytest.mark.slow
+def test_three_processes_with_the_supervisor_equal_the_in_process_run(start_process):
+    """The supervisor changes the drive at every heel strike; the controller applies each
+    drive by its stamp, so the walk does not depend on when the drive arrives."""
+    reference = in_process_run(supervised=True)
+    drives = {tuple(d) for d in reference.step_drive}
+    assert len(drives) >= 2, 'the supervisor never changed the drive'
+    runs = [dds_run(start_process, supervised=True) for _ in range(2)]
+    assert_same_walk(reference, runs[0])
+    assert_identical(runs[0], runs[1])
