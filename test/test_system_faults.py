@@ -12,7 +12,7 @@ from rosbags.highlevel import AnyReader
 from system_harness import node_argv, Observer, SUPERVISOR_CONFIG
 
 MAX_SIM_S = 4.0
-LOCKSTEP_TIMEOUT_S = 0.2
+LOCKSTEP_TIMEOUT_S = 0.5   # above the controller's 0.3 s wait for a drive after a heel strike
 FLOAT_FIELDS = {
     'sensor_msgs/msg/JointState': lambda m: [*m.position, *m.velocity, *m.effort],
     'nav_msgs/msg/Odometry': lambda m: [m.pose.pose.position.x, m.pose.pose.position.y,
@@ -65,11 +65,12 @@ def test_killed_nodes_restart_and_the_walk_resynchronises(start_process, ros_env
         observer.wait_for_sim_time(1.0, 60.0)
         kill(controller)
         killed_at = observer.last_sim_ns
-        time.sleep(1.5)
+        gap_s = 4 * LOCKSTEP_TIMEOUT_S
+        time.sleep(gap_s)
         diag = observer.latest_diagnostics('walker_sim')
         # walker_sim waited, then held the last command once per timeout and warned.
         assert int(diag['lockstep_timeouts']) >= 2
-        assert observer.last_sim_ns - killed_at <= 8 * 2_000_000 * 1.5 / LOCKSTEP_TIMEOUT_S
+        assert observer.last_sim_ns - killed_at <= 8 * 2_000_000 * gap_s / LOCKSTEP_TIMEOUT_S
         assert 'holding the last command' in walker.output()
         restarted = start_process(node_argv('cpg_controller'))
         match = restarted.wait_for_output(r'joining the walk at [0-9.]+ s, stance leg (\w+)',
