@@ -1,0 +1,119 @@
+"""Benchmark: the three-process lockstep system over DDS against the same walk in one process.
+
+Starts gait_supervisor, walker_sim (lockstep, stopping at --sim-time) and cpg_controller as
+separate processes on an isolated ROS domain, and prints the real-time factor, the control
+cycle time (wall time between consecutive joint_states, which holds one simulator step, one
+controller step and the DDS round trip; median and p99), and the CPU time of each node; then
+the same walk through the pure cores (cpg_walker.closed_loop) for comparison.
+
+    python benchmarks/bench_system.py [--sim-time 20]
+"""
+
+import argparse
+import os
+import resource
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+
+def start(module, params, env):
+    argv = [sys.executable, '-m', module, '--ros-args']
+    for key, value in params:
+        argv += ['-p', f'{key}:={value}']
+    return subprocess.Popen(argv, env=env, cwd=ROOT, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.STDOUT, start_new_session=True)
+
+
+def reap(process, block):
+    """CPU time (user + system, s) of a child that has ended, else None (when not blocking)."""
+    pid, _, usage = os.wait4(process.pid, 0 if block else os.WNOHANG)
+    return None if pid == 0 else usage.ru_utime + usage.ru_stime
+
+
+def cpu_seconds(process):
+    """Stop a child with SIGINT and return its CPU time (s)."""
+    os.killpg(process.pid, signal.SIGINT)
+    return reap(process, block=True)
+
+
+def dds_run(sim_time, env):
+    import rclpy
+    from sensor_msgs.msg import JointState
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+    sup = start('gait_supervisor.gait_supervisor_node', [('config', 'config/supervisor.yaml')],
+                env)
+    walker = start('walker_sim.walker_sim_node', [('params_file', 'config/walker.yaml'),
+                                                  ('max_sim_time', sim_time)], env)
+    rclpy.init()
+    node = rclpy.create_node('bench_system_listener')
+    arrivals = []
+    node.create_subscription(JointState, 'joint_states',
+                             lambda msg: arrivals.append(time.perf_counter()),
+                             QoSProfile(depth=10000, reliability=ReliabilityPolicy.RELIABLE))
+    deadline = time.monotonic() + 180.0
+    while not arrivals and time.monotonic() < deadline:   # walker_sim is up and waiting
+        rclpy.spin_once(node, timeout_sec=0.05)
+    arrivals.clear()
+    cpg = start('cpg_controller.cpg_controller_node', [('config', 'config/cpg.yaml'),
+                                                       ('wait_for_drive', 'true')], env)
+    walker_cpu = None
+    while walker_cpu is None and time.monotonic() < deadline + 600.0:
+        rclpy.spin_once(node, timeout_sec=0.01)
+        walker_cpu = reap(walker, block=False)
+    node.destroy_node()
+    rclpy.try_shutdown()
+    cpu = {'walker_sim': walker_cpu, 'cpg_controller': cpu_seconds(cpg),
+           'gait_supervisor': cpu_seconds(sup)}
+    return np.array(arrivals), cpu
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument('--sim-time', type=float, default=20.0, help='s of sim time')
+    args = ap.parse_args()
+    env = dict(os.environ, ROS_DOMAIN_ID=str(os.getpid() % 90 + 10),
+               ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
+               ROS_LOG_DIR=tempfile.mkdtemp(prefix='bench_system_'),
+               PYTHONPATH=str(ROOT))
+    env.pop('_ROS_WHEELS_BOOTSTRAP_COMPLETE', None)
+    env.pop('LD_LIBRARY_PATH', None)
+    os.environ.update({k: env[k] for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE',
+                                           'ROS_LOG_DIR')})
+    arrivals, cpu = dds_run(args.sim_time, env)
+    cycle = np.diff(arrivals)
+    wall = arrivals[-1] - arrivals[0]
+    sim = (len(arrivals) - 1) * 0.002
+    print(f'three processes over DDS, lockstep: {len(arrivals)} states in {wall:.2f} s wall')
+    print(f'  real-time factor     {sim / wall:8.2f}')
+    print(f'  control cycle        median {np.median(cycle) * 1e3:.2f} ms, '
+          f'p99 {np.percentile(cycle, 99) * 1e3:.2f} ms')
+    for name, seconds in cpu.items():
+        print(f'  CPU {name:16s} {seconds:6.2f} s ({seconds / wall * 100:5.1f} % of wall)')
+    from cpg_controller.params import load_cpg_params
+    from cpg_walker.closed_loop import run
+    from gait_supervisor.config import load_supervisor_params
+    from gait_supervisor.supervisor import GaitSupervisor
+    from walker_sim.params import load_walker_config
+    params, sim_params = load_walker_config(ROOT / 'config/walker.yaml')
+    t0 = time.perf_counter()
+    result = run(args.sim_time, walker_params=params, sim=sim_params,
+                 cpg_params=load_cpg_params(ROOT / 'config/cpg.yaml'),
+                 supervisor=GaitSupervisor(load_supervisor_params(ROOT /
+                                                                  'config/supervisor.yaml')))
+    in_process = time.perf_counter() - t0
+    print(f'the same walk in one process: {result.t[-1]:.2f} s sim in {in_process:.2f} s wall, '
+          f'real-time factor {result.t[-1] / in_process:.1f}')
+    print(f'peak memory of this process  {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MiB')
+
+
+if __name__ == '__main__':
+    main()
