@@ -210,13 +210,14 @@ def results_table(rows):
     Returns:
         The table text (ends with a newline).
     """
-    head = ('| experiment | paper | chased (clipped) | DDS: V (m/s), f (Hz), L (m) | '
+    head = ('| experiment | paper | chased | DDS: V (m/s), f (Hz), L (m) | '
             'in-process: V, f, L | rise (s) / overshoot / steps to ±tol | outcome |')
     lines = [head, '| --- | --- | --- | --- | --- | --- | --- |']
     for row in rows:
         target = row.get('target') or (math.nan, math.nan)
         cols = [row['experiment'], row['paper'],
-                _cell(target[0], '{:.3f}') + ' m/s, ' + _cell(target[1], '{:.3f}') + ' Hz']
+                _cell(target[0], '{:.3f}') + ' m/s, ' + _cell(target[1], '{:.3f}') + ' Hz'
+                + (' (clipped)' if row.get('clipped') else '')]
         for key in ('dds', 'in_process'):
             m = row.get(key) or {}
             cols.append(', '.join(_cell(m.get(k, math.nan), '{:.3f}')

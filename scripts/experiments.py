@@ -452,16 +452,16 @@ def figures(args):
 
 
 PAPER = {
-    'steady_0.46': 'steady 0.46 m/s', 'steady_0.83': 'steady 0.83 m/s',
-    'steady_1.15': 'steady 1.15 m/s',
-    'transition_method1': '0.56→1.0 m/s, 1.06→1.12 Hz',
-    'transition_method2': '0.56→1.0 m/s, 1.06→1.20 Hz',
-    'transition_method3': '0.56→1.0 m/s, 1.06→1.26 Hz',
+    'steady_0.46': '0.46 m/s (Fr 0.16)', 'steady_0.83': '0.83 m/s (Fr 0.30)',
+    'steady_1.15': '1.15 m/s (Fr 0.41)',
+    'transition_method1': '0.56→1.0 m/s, 1.06→1.12 Hz, L 0.53→0.89 m',
+    'transition_method2': '0.56→1.0 m/s, 1.06→1.20 Hz, L 0.53→0.83 m',
+    'transition_method3': '0.56→1.0 m/s, 1.06→1.26 Hz, L 0.53→0.79 m',
     'steady_slow': 'analogue of 0.46 m/s', 'steady_medium': 'analogue of 0.83 m/s',
     'steady_fast': 'analogue of 1.15 m/s',
-    'transition_analogue_method1': 'analogue of method 1',
-    'transition_analogue_method2': 'analogue of method 2',
-    'transition_analogue_method3': 'analogue of method 3',
+    'transition_analogue_method1': 'analogue of method 1 (f ×1.057, L ×1.69)',
+    'transition_analogue_method2': 'analogue of method 2 (f ×1.132, L ×1.58)',
+    'transition_analogue_method3': 'analogue of method 3 (f ×1.189, L ×1.50)',
 }
 
 
@@ -473,12 +473,7 @@ def _load(kind, name):
 def _outcome(m):
     if m is None:
         return 'not run'
-    if m['fell']:
-        return f"fell ({m['reason'][:60]})"
-    text = 'walks'
-    if m['clipped']:
-        text += f" (clipped from {m['requested'][0]:.2f} m/s, {m['requested'][1]:.2f} Hz)"
-    return text
+    return f"fell ({m['reason'][:60]})" if m['fell'] else 'walks'
 
 
 def comparison(kind):
@@ -505,8 +500,8 @@ def table(args):
                      'target': main_m['target'] if main_m else None,
                      'dds': dds_m if dds_m and not dds_m['fell'] else None,
                      'in_process': proc_m if proc_m and not proc_m['fell'] else None,
-                     'outcome': 'DDS: ' + _outcome(dds_m) + '; in-process: '
-                                + _outcome(proc_m)})
+                     'clipped': bool(main_m and main_m['clipped']),
+                     'outcome': f'DDS {_outcome(dds_m)}, in-process {_outcome(proc_m)}'})
         results[name] = {k: {key: v for key, v in m.items() if key != 'series'}
                          if m else None for k, m in (('dds', dds_m), ('in_process', proc_m))}
     facts = {kind: comparison(kind) for kind in ('dds', 'in_process')}

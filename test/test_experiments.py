@@ -24,7 +24,7 @@ def synthetic_rows():
         {'experiment': 'steady_medium', 'paper': '0.83 m/s', 'target': (0.542, 1.2027),
          'dds': steady, 'in_process': steady, 'outcome': 'walks'},
         {'experiment': 'transition_method2', 'paper': '0.56→1.0 m/s',
-         'target': (0.5919, 1.2563),
+         'target': (0.5919, 1.2563), 'clipped': True,
          'dds': None, 'in_process': ramp, 'outcome': 'clipped'},
     ]
 
@@ -35,7 +35,7 @@ def test_results_table_has_one_row_per_experiment_with_its_numbers():
     assert len(lines) == 4
     assert lines[2] == ('| steady_medium | 0.83 m/s | 0.542 m/s, 1.203 Hz | 0.541, 1.203, 0.450 '
                         '| 0.541, 1.203, 0.450 | — / — / — | walks |')
-    assert lines[3] == ('| transition_method2 | 0.56→1.0 m/s | 0.592 m/s, 1.256 Hz '
+    assert lines[3] == ('| transition_method2 | 0.56→1.0 m/s | 0.592 m/s, 1.256 Hz (clipped) '
                         '| —, —, — | 0.575, 1.232, 0.466 | 2.5 / 3% / 11 | clipped |')
 
 
