@@ -80,25 +80,23 @@ class StandInController:
         t = state.t - self.last_heel_strike
         hip = p.hip_amplitude * math.sin(-0.5 * math.pi + p.hip_phase
                                          + math.pi * t / p.hip_half_period)
-        eq = np.zeros(6)
-        k = np.zeros(6)
-        eq[0] = -hip - p.hip_rate_gain * (qd[kn.TH1] - qd[kn.THB])
-        eq[3] = hip - p.hip_rate_gain * (qd[kn.TH2] - qd[kn.THB])
-        k[0] = k[3] = p.hip_stiffness
         if (not self.knee_extending and t >= p.knee_extend_after
                 and q[kn.TH2] - q[kn.TH1] > p.knee_extend_angle):
             self.knee_extending = True
-        eq[4] = 0.0 if self.knee_extending else p.knee_flexion
-        k[4] = 0.0 if state.mode.knee_locked else p.knee_stiffness
         e0 = p.ankle_touchdown + (p.ankle_mid - p.ankle_touchdown) * smoothstep(
             t / p.ankle_flat_time)
-        eq[2] = e0 * (1.0 - smoothstep((t - p.ankle_push_time) / p.ankle_push_ramp))
-        k[2] = p.stance_ankle_stiffness
         if state.mode.foot2 != Foot.AIR:
-            eq[5], k[5] = p.trailing_ankle, p.trailing_ankle_stiffness
+            trailing, trailing_k = p.trailing_ankle, p.trailing_ankle_stiffness
         else:
-            eq[5] = min(0.7, max(-0.3, p.swing_foot_pitch - q[kn.TH2S]))
-            k[5] = p.swing_ankle_stiffness
+            trailing = min(0.7, max(-0.3, p.swing_foot_pitch - q[kn.TH2S]))
+            trailing_k = p.swing_ankle_stiffness
+        stance = [-hip - p.hip_rate_gain * (qd[kn.TH1] - qd[kn.THB]), 0.0,
+                  e0 * (1.0 - smoothstep((t - p.ankle_push_time) / p.ankle_push_ramp))]
+        swing = [hip - p.hip_rate_gain * (qd[kn.TH2] - qd[kn.THB]),
+                 0.0 if self.knee_extending else p.knee_flexion, trailing]
+        k_stance = [p.hip_stiffness, 0.0, p.stance_ankle_stiffness]
+        k_swing = [p.hip_stiffness, 0.0 if state.mode.knee_locked else p.knee_stiffness,
+                   trailing_k]
         if state.stance_side == 'right':
-            eq, k = np.concatenate([eq[3:], eq[:3]]), np.concatenate([k[3:], k[:3]])
-        return JointCommands(eq, k)
+            return JointCommands(np.array(swing + stance), np.array(k_swing + k_stance))
+        return JointCommands(np.array(stance + swing), np.array(k_stance + k_swing))
