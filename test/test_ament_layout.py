@@ -175,10 +175,21 @@ def pip_prefix(tmp_path_factory):
     work = tmp_path_factory.mktemp('pip')
     source = copy_source(work / 'source')
     prefix = work / 'prefix'
+    installed_before = _installed_here()
+    # --ignore-installed: without it pip uninstalls the copy in this venv (the one `make run`
+    # uses) before installing into the other prefix.
     elapsed = run_timed([sys.executable, '-m', 'pip', 'install', '--quiet', '--no-deps',
-                         '--prefix', prefix, source], cwd=work, env=build_environment(work))
+                         '--ignore-installed', '--prefix', prefix, source], cwd=work,
+                        env=build_environment(work))
     print(f'pip install --prefix took {elapsed:.1f} s')
+    assert _installed_here() == installed_before, 'the install into a prefix touched this venv'
     return prefix, source
+
+
+def _installed_here():
+    """The console script of this interpreter's own install of the package, if any."""
+    script = Path(sys.executable).parent / 'cpg-walker'
+    return script.is_file()
 
 
 def test_package_xml_declares_an_ament_python_package():
@@ -281,8 +292,9 @@ def test_pip_install_works_when_no_data_file_glob_matches(tmp_path, monkeypatch)
             if path.is_file():
                 path.unlink()
     prefix = tmp_path / 'prefix'
-    run_timed([sys.executable, '-m', 'pip', 'install', '--quiet', '--no-deps', '--prefix',
-               prefix, source], cwd=tmp_path, env=build_environment(tmp_path))
+    run_timed([sys.executable, '-m', 'pip', 'install', '--quiet', '--no-deps',
+               '--ignore-installed', '--prefix', prefix, source], cwd=tmp_path,
+              env=build_environment(tmp_path))
     check_layout(prefix, source, monkeypatch)
     assert not (prefix / 'share' / PACKAGE / 'launch').exists()
     assert not (prefix / 'share' / PACKAGE / 'config').exists()
