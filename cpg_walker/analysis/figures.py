@@ -83,12 +83,19 @@ def stick_window(run: RunData) -> tuple[float, float]:
 def plot_sticks(runs: list[tuple[str, RunData, tuple[float, float]]], path: Path,
                 interval_ms: float = 40.0) -> Path:
     """Stick diagrams (Figs. 5 and 7): the seven segments drawn every interval_ms."""
-    fig, axes = plt.subplots(len(runs), 1, figsize=(12, 2.6 * len(runs)), squeeze=False)
-    for ax, (label, run, (start, stop)) in zip(axes[:, 0], runs, strict=True):
+    drawn = []
+    for label, run, (start, stop) in runs:
         t = np.arange(start, stop + 1e-9, interval_ms * 1e-3)
         joints = np.column_stack([np.interp(t, run.joint_t, run.joints[:, j]) for j in range(6)])
         hip = np.column_stack([np.interp(t, run.odom_t, run.hip_xy[:, k]) for k in range(2)])
-        points = stick_points(hip, np.interp(t, run.odom_t, run.pitch), joints)
+        drawn.append((label, t, start, stop,
+                      stick_points(hip, np.interp(t, run.odom_t, run.pitch), joints)))
+    # Equal aspect: make each panel as wide as the walk is long, so the walker is not shrunk.
+    span = max(np.ptp(np.concatenate([p[:, 0] for p in points.values()]))
+               for *_, points in drawn)
+    width = float(np.clip(2.4 * (span + 0.3) / 1.5 + 1.2, 6.0, 24.0))
+    fig, axes = plt.subplots(len(runs), 1, figsize=(width, 2.8 * len(runs)), squeeze=False)
+    for ax, (label, t, start, stop, points) in zip(axes[:, 0], drawn, strict=True):
         for a, b in STICKS:
             color = 'C3' if a.startswith('right') or b.startswith('right') else 'C0'
             if a == 'hip' and b == 'head':
