@@ -7,7 +7,6 @@ import time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from nav_msgs.msg import Odometry as OdometryMsg
 import rclpy
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -20,6 +19,7 @@ from cpg_controller.errors import CpgError, CpgInputError
 from cpg_controller.network import Cpg
 from cpg_controller.params import CpgParams, load_cpg_params
 from cpg_controller.signals import JOINT_NAMES, LEGS, Sensors, UNIT_NAMES
+from cpg_walker.node_main import run_node
 
 
 #: Sim s a state, sensor or heel strike may lie ahead of the last step (further: rejected).
@@ -427,23 +427,10 @@ class CpgController(Node):
         self.pub_diag.publish(msg)
 
 
-def main(args=None) -> None:
+def main(args=None) -> int:
     """Run the cpg_controller node until interrupted; exit 1 on a bad configuration."""
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = CpgController()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except CpgError as err:
-        rclpy.logging.get_logger('cpg_controller').fatal(f'cannot start: {err}')
-        raise SystemExit(1) from None
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
+    return run_node('cpg_controller', CpgController, (CpgError,), args=args)
 
 
 if __name__ == '__main__':
-    main()
+    raise SystemExit(main())

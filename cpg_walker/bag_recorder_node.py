@@ -5,10 +5,8 @@ from __future__ import annotations
 import importlib
 import time
 
-import rclpy
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.clock import Clock, ClockType
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -22,6 +20,7 @@ from cpg_walker.bags import (
     stamp_from_cdr,
 )
 from cpg_walker.errors import CpgWalkerError
+from cpg_walker.node_main import run_node
 
 __all__ = ['BagRecorderNode', 'main', 'message_class']
 
@@ -103,22 +102,8 @@ class BagRecorderNode(Node):
 
 
 def main(args=None) -> int:
-    """Run bag_recorder until SIGINT or SIGTERM."""
-    rclpy.init(args=args)
-    try:
-        node = BagRecorderNode()
-    except CpgWalkerError as err:
-        rclpy.logging.get_logger('bag_recorder').fatal(str(err))
-        rclpy.try_shutdown()
-        return 1
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    """Run bag_recorder until SIGINT or SIGTERM; 1 on an unusable output."""
+    return run_node('bag_recorder', BagRecorderNode, (CpgWalkerError,), args=args)
 
 
 if __name__ == '__main__':

@@ -6,15 +6,14 @@ from ament_index_python.packages import get_package_share_directory
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import ParameterDescriptor
-import rclpy
 from rclpy.clock import Clock, ClockType
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
+from cpg_walker.node_main import run_node
 from gait_supervisor import messages
 from gait_supervisor.config import load_supervisor_params
 from gait_supervisor.errors import ConfigError, SupervisorError, TargetError
@@ -204,23 +203,9 @@ class GaitSupervisorNode(Node):
         return array
 
 
-def main(args=None):
-    """Run gait_supervisor until SIGINT or SIGTERM."""
-    rclpy.init(args=args)
-    try:
-        node = GaitSupervisorNode()
-    except ConfigError as error:
-        rclpy.logging.get_logger('gait_supervisor').fatal(str(error))
-        rclpy.try_shutdown()
-        return 1
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+def main(args=None) -> int:
+    """Run gait_supervisor until SIGINT or SIGTERM; 1 on a bad configuration."""
+    return run_node('gait_supervisor', GaitSupervisorNode, (ConfigError,), args=args)
 
 
 if __name__ == '__main__':

@@ -7,12 +7,12 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rcl_interfaces.msg import ParameterDescriptor
 import rclpy
 from rclpy.clock import Clock, ClockType
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.task import Future
 from std_msgs.msg import Float64
 
+from cpg_walker.node_main import run_node
 from gait_supervisor import messages
 from gait_supervisor.errors import ConfigError
 from gait_supervisor.params import check_number
@@ -95,23 +95,11 @@ class ScenarioPlayerNode(Node):
         self._diag_pub.publish(array)
 
 
-def main(args=None):
+def main(args=None) -> int:
     """Run scenario_player until the scenario ends (on_end 'exit'), SIGINT or SIGTERM."""
-    rclpy.init(args=args)
-    try:
-        node = ScenarioPlayerNode()
-    except ConfigError as error:
-        rclpy.logging.get_logger('scenario_player').fatal(str(error))
-        rclpy.try_shutdown()
-        return 1
-    try:
-        rclpy.spin_until_future_complete(node, node.done)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return run_node('scenario_player', ScenarioPlayerNode, (ConfigError,),
+                    spin=lambda node: rclpy.spin_until_future_complete(node, node.done),
+                    args=args)
 
 
 if __name__ == '__main__':
