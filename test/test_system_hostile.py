@@ -131,6 +131,11 @@ def hostile_run(start_process, ros_env):
         'diagnostics:=/sup/diagnostics', '-r', 'gait/step_metrics:=/sup/step_metrics'])
     publishers = [(hostile.publisher(kind, topic, 1000), messages)
                   for topic, kind, messages in garbage()]
+    # Each walker repeats a start event while it waits for its controller: once an observer
+    # has one, it is subscribed to that walker's gait events and misses no heel strike.
+    for observer in (ref, hostile):
+        observer.wait_for(lambda o=observer: any(e[1] == 'start' for e in o.events), 120.0,
+                          'the walker waiting for its controller')
     for ns in ('/ref', '/hostile'):
         processes[ns + '/cpg_controller'] = start_process(node_argv('cpg_controller', ns))
     try:
