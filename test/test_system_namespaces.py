@@ -33,6 +33,11 @@ def three_walkers(start_process, ros_env, tmp_path):
     sims = {'': start_process(node_argv('walker_sim', params=[('max_sim_time', SIM_TIME_S)]))}
     for ns, path in files.items():
         sims[ns] = start_process(node_argv('walker_sim', ns, params_file=path))
+    # A walker repeats its start event until its controller answers: once each observer has
+    # one, it misses none of that walker's heel strikes.
+    for observer in observers.values():
+        observer.wait_for(lambda o=observer: any(e[1] == 'start' for e in o.events), 120.0,
+                          'the walker waiting for its controller')
     for ns in observers:
         extra = ['-r', '/clock:=clock'] if ns else []
         start_process(node_argv('cpg_controller', ns) + extra)
