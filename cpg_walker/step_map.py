@@ -18,13 +18,17 @@ structural zero multipliers; a heel-strike reset of the hip oscillators gives mo
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 
 import numpy as np
 
 from cpg_controller.errors import CpgError
-from cpg_walker.closed_loop import ClosedLoop, LoopState
+from cpg_walker.closed_loop import ClosedLoop, LoopState, stamp_ns
+from walker_sim.dynamics import Model
 from walker_sim.errors import WalkerError
+from walker_sim.initial_states import _anchors
+from walker_sim.params import WalkerParams
 
 __all__ = ['SECTION_NAMES', 'StepMapError', 'jacobian', 'mirror', 'next_section',
            'section_vector', 'with_section']
@@ -36,37 +40,65 @@ _JOINTS = ('left_hip', 'left_knee', 'left_ankle', 'right_hip', 'right_knee', 'ri
 _CPG_NAMES = (tuple(f'cpg_u_{j}_{k}' for j in _JOINTS for k in ('flexor', 'extensor'))
               + tuple(f'cpg_v_{j}_{k}' for j in _JOINTS for k in ('flexor', 'extensor'))
               + tuple(f'cpg_s_{j}' for j in _JOINTS))
-SECTION_NAMES = _Q_NAMES + _QD_NAMES + _CPG_NAMES + ('cpg_last_stance_rate',)
+SECTION_NAMES = (_Q_NAMES + _QD_NAMES + _CPG_NAMES
+                 + ('cpg_last_stance_rate', 'time_since_heel_strike'))
 N_WALKER = len(_Q_NAMES) + len(_QD_NAMES)  # 15
 
 # The CPG's left/right swap: neurons 2 j + k (j = joint), then adaptation, then s units.
 _NEURONS = np.r_[6:12, 0:6]
 _MIRROR = np.r_[np.arange(N_WALKER), N_WALKER + _NEURONS, N_WALKER + 12 + _NEURONS,
-                N_WALKER + 24 + np.r_[3:6, 0:3], len(SECTION_NAMES) - 1]
+                N_WALKER + 24 + np.r_[3:6, 0:3], len(SECTION_NAMES) - 2,
+                len(SECTION_NAMES) - 1]
 
 
 class StepMapError(Exception):
     """The map cannot be evaluated here (a fall, no heel strike in time, a core error)."""
 
 
+def _strike_ns(state: LoopState) -> int:
+    """Stamp (ns) of the heel strike a section state holds but the CPG has not yet seen."""
+    if not state.pending:
+        raise StepMapError('not a section state: no heel strike is pending')
+    return max(ns for ns, _ in state.pending)
+
+
 def section_vector(state: LoopState) -> np.ndarray:
-    """The 46 section coordinates of a loop state (SECTION_NAMES order)."""
+    """The 47 section coordinates of a loop state (SECTION_NAMES order)."""
     w, c = state.walker, state.cpg
-    return np.concatenate((w.q[1:], w.qd, c.x, [c.last_stance_rate]))
+    since = (stamp_ns(w.t) - _strike_ns(state)) * 1e-9
+    return np.concatenate((w.q[1:], w.qd, c.x, [c.last_stance_rate, since]))
 
 
-def with_section(base: LoopState, z: np.ndarray) -> LoopState:
-    """`base` with its section coordinates replaced by z (the hip's x is kept)."""
+def with_section(base: LoopState, z: np.ndarray,
+                 params: WalkerParams | None = None) -> LoopState:
+    """`base` with its section coordinates replaced by z.
+
+    The hip's x is kept; the contact anchors move to where the new coordinates put the
+    heels and toes (params: the walker's, for the ground's slope; defaults when None).
+    """
     z = np.asarray(z, dtype=float)
     if z.shape != (len(SECTION_NAMES),) or not np.all(np.isfinite(z)):
         raise StepMapError(f'a section vector needs {len(SECTION_NAMES)} finite numbers, '
                            f'got shape {z.shape}')
     q = np.concatenate(([base.walker.q[0]], z[:7]))
-    walker = dataclasses.replace(base.walker, q=q, qd=z[7:N_WALKER].copy())
+    # The contact anchors (where each heel and toe sticks along the ground) are the step's
+    # geometry, not free state: in double support their distance is the step length. Take
+    # them from the new coordinates, so the walker's projection only has to put the contact
+    # points back on the ground instead of dragging the legs to the base's foothold.
+    mode = dataclasses.replace(base.walker.mode, anchors=_anchors(_model(params), q))
+    walker = dataclasses.replace(base.walker, q=q, qd=z[7:N_WALKER].copy(), mode=mode)
     cpg = base.cpg.copy()
     cpg.x[:] = z[N_WALKER:N_WALKER + 30]
-    cpg.last_stance_rate = float(z[-1])
-    return dataclasses.replace(base, walker=walker, cpg=cpg)
+    cpg.last_stance_rate = float(z[-2])
+    latest = _strike_ns(base)
+    strike = stamp_ns(base.walker.t) - int(round(z[-1] * 1e9))
+    pending = tuple((strike if ns == latest else ns, side) for ns, side in base.pending)
+    return dataclasses.replace(base, walker=walker, cpg=cpg, pending=pending)
+
+
+@functools.lru_cache(maxsize=8)
+def _model(params: WalkerParams | None) -> Model:
+    return Model(params if params is not None else WalkerParams())
 
 
 def mirror(z: np.ndarray) -> np.ndarray:
@@ -95,7 +127,7 @@ def next_section(start: LoopState, max_time: float = 1.5, **loop_args) -> LoopSt
 
 
 def _image(base: LoopState, z: np.ndarray, **loop_args) -> tuple[np.ndarray, float]:
-    nxt = next_section(with_section(base, z), **loop_args)
+    nxt = next_section(with_section(base, z, loop_args.get('walker_params')), **loop_args)
     return mirror(section_vector(nxt)), nxt.walker.t
 
 

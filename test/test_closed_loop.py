@@ -91,13 +91,13 @@ def test_a_fall_ends_the_run_with_its_reason():
 def test_section_vector_round_trips_and_mirrors(short_run):
     snap = short_run.snapshots[-1]
     z = section_vector(snap)
-    assert len(z) == len(SECTION_NAMES) == 46
+    assert len(z) == len(SECTION_NAMES) == 47
     np.testing.assert_array_equal(section_vector(with_section(snap, z)), z)
     np.testing.assert_array_equal(mirror(mirror(z)), z)
     left_hip = SECTION_NAMES.index('cpg_u_left_hip_flexor')
     right_hip = SECTION_NAMES.index('cpg_u_right_hip_flexor')
     assert mirror(z)[left_hip] == z[right_hip]
-    with pytest.raises(StepMapError, match='46'):
+    with pytest.raises(StepMapError, match='47'):
         with_section(snap, z[:-1])
 
 
@@ -136,12 +136,28 @@ def test_step_map_jacobian_predicts_a_small_difference_one_step_later(short_run)
     base = rebased(short_run.snapshots[-1])
     out = jacobian(base, h=1e-6)
     jac = out['jacobian']
-    assert jac.shape == (46, 46) and not out['shifted_columns']
+    assert jac.shape == (47, 47) and not out['shifted_columns']
     # The constraints (body, heel, the trailing toe, the knee lock) and the hip oscillators'
     # full reset at heel strike leave at least 11 + 8 zero multipliers.
     assert np.sum(np.abs(out['multipliers']) < 1e-6) >= 19
-    dz = 1e-5 * np.random.default_rng(3).standard_normal(46)
+    dz = 1e-6 * np.random.default_rng(3).standard_normal(47)
+    dz[-1] = 0.0  # the heel-strike clock moves in whole nanoseconds
     z0 = section_vector(base)
     image = [mirror(section_vector(next_section(with_section(base, z)))) for z in (z0, z0 + dz)]
     predicted = jac @ dz
     assert np.linalg.norm(image[1] - image[0] - predicted) < 1e-3 * np.linalg.norm(predicted)
+
+
+def test_a_state_rebuilt_from_its_section_continues_as_the_real_walk(short_run):
+    # The map is only the walk's if the section holds all of its state: rebuild a perturbed
+    # walk's next section on the unperturbed walk's state (other anchors, forces, held
+    # command, CPG latches) and both must take the same next step.
+    a = rebased(short_run.snapshots[-1])
+    z0 = section_vector(a)
+    dz = 1e-5 * np.random.default_rng(7).standard_normal(len(z0))
+    dz[-1] = 0.0  # the heel-strike clock moves in whole nanoseconds
+    a1, b1 = next_section(a), next_section(with_section(a, z0 + dz))
+    rebuilt = with_section(a1, section_vector(b1))
+    a2, b2, r2 = (section_vector(next_section(s)) for s in (a1, b1, rebuilt))
+    assert np.linalg.norm(b2 - a2) > 1e-7
+    assert np.linalg.norm(r2 - b2) < 1e-3 * np.linalg.norm(b2 - a2)
