@@ -26,6 +26,7 @@ hip:
   reset_strength: 1.0                   # -, [0, 1], Taga-style phase reset, 1 = full
   reset_phase: 0.242882                 # rad, [-3.14159, 3.14159], psi, SI
   washout_gain: 3.0                     # s/rad, [0, 10], closed loop: 2 flips, 4.5 falls
+  washout_reference_rate: 1.0           # -, [0.001, 1], 1 = previous step; < 1 = running mean
   equilibrium_min: -0.6                 # rad, [-1.5, 1.5], SP
   equilibrium_max: 0.6                  # rad, [-1.5, 1.5], SP
   stiffness_min: 20.0                   # N m/rad, [0, 1000], SP: ~50 needed to walk

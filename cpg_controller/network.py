@@ -27,7 +27,11 @@ fraction reset_strength towards its isolated limit cycle at phase reset_phase fo
 swing leg (the stance hip gets the mirrored half); the knee gates close; the new stance
 ankle's equilibrium offset is set so that it matches the sensed ankle angle, then decays
 through two cascaded lags (S-shaped, like the stand-in's smoothstep); and the hip washout
-factor becomes 1 - washout_gain (w_k - w_{k-1}), w the stance thigh's rate just after impact.
+factor becomes 1 - washout_gain (w_k - r_k), w the stance thigh's rate just after impact and
+r its remembered reference, which then moves a fraction a = washout_reference_rate towards
+w_k: with a = 1, r_k = w_{k-1} (a step-to-step difference, a discrete derivative); with
+a < 1, r is a running mean of w and the term acts on the deviation of this step's rate from
+it (proportional, without the one-step delay). Either way it is zero on a periodic gait.
 
 Integration: classical RK4 at the control period with inputs held over the step (zero-order
 hold, as the simulator holds the commands). Measured on the hip pair at 2 ms against a 0.2 ms
@@ -75,8 +79,8 @@ class CpgState:
         knee_extending: per leg, whether its knee-extension gate is open.
         touchdown: per leg, the two cascaded touchdown-offset lags (rad).
         hip_factor: hip amplitude factor 1 + eps from the washout.
-        last_stance_rate: stance thigh rate after the previous heel strike (rad/s), NaN
-            before the first.
+        last_stance_rate: the washout's reference stance thigh rate (rad/s): the rate just
+            after the previous heel strike, or their running mean; NaN before the first.
     """
 
     x: np.ndarray
@@ -388,7 +392,11 @@ class Cpg:
         if math.isfinite(st.last_stance_rate):
             eps = -p.hip.washout_gain * (rate - st.last_stance_rate)
             st.hip_factor = 1.0 + min(0.5, max(-0.5, eps))
-        st.last_stance_rate = rate
+            a = p.hip.washout_reference_rate
+            st.last_stance_rate = rate if a == 1.0 else st.last_stance_rate + a * (
+                rate - st.last_stance_rate)
+        else:
+            st.last_stance_rate = rate
 
     def unit_output_dict(self) -> dict[str, float]:
         """The twelve unit outputs of the last command, by UNIT_NAMES (dimensionless)."""

@@ -66,6 +66,8 @@ class HipParams:
     reset_strength: float = _field(1.0, '-', 0.0, 1.0, 'Taga-style phase reset, 1 = full')
     reset_phase: float = _field(0.242882, 'rad', -math.pi, math.pi, 'psi, SI')
     washout_gain: float = _field(3.0, 's/rad', 0.0, 10.0, 'closed loop: 2 flips, 4.5 falls')
+    washout_reference_rate: float = _field(1.0, '-', 0.001, 1.0,
+                                           'a: 1 = previous step, < 1 = running mean')
     equilibrium_min: float = _field(-0.6, 'rad', -1.5, 1.5, 'SP')
     equilibrium_max: float = _field(0.6, 'rad', -1.5, 1.5, 'SP')
     stiffness_min: float = _field(20.0, 'N m/rad', 0.0, 1000.0, 'SP: ~50 needed to walk')

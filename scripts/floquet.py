@@ -16,7 +16,11 @@ section state after the last heel strike (cpg_walker.step_map). Then:
   until the speed is back inside the band the unkicked walk wanders in.
 
     python scripts/floquet.py [--drives 0.5,1.0 0.4,0.9 0.45,1.05] [--control-period 0.002]
-        [--set ankle.touchdown_match_gain=0 ...] [--secant] [--out data/gait_map/floquet.json]
+        [--set ankle.touchdown_match_gain=0 ...] [--base data/speed_search/v046.json]
+        [--legs N] [--secant] [--out data/gait_map/floquet.json]
+
+--base takes a speed_search result's CPG set and drive; the continuation then moves the CPG
+parameters from the defaults along with the drive, over --legs legs (20 s each).
 """
 
 import argparse
@@ -43,16 +47,44 @@ MOVE = 0.05          # largest drive change per continuation leg
 LEG_S, SETTLE_S = 20.0, 40.0
 
 
-def converge(drive, loop_args):
-    """Section state on the gait at `drive` by continuation from the nominal drive."""
-    result = run(SETTLE_S, record_every=0, **loop_args)
+def blend_params(start: CpgParams, end: CpgParams, f: float) -> CpgParams:
+    """Every numeric CPG parameter f of the way from `start` to `end` (0 <= f <= 1)."""
+    groups = {}
+    for group in dataclasses.fields(start):
+        a, b = getattr(start, group.name), getattr(end, group.name)
+        changes = {}
+        for field in dataclasses.fields(a):
+            x, y = getattr(a, field.name), getattr(b, field.name)
+            if x != y and isinstance(x, float) and isinstance(y, float):
+                changes[field.name] = x + (y - x) * f
+        groups[group.name] = dataclasses.replace(a, **changes) if changes else a
+    return dataclasses.replace(start, **groups)
+
+
+def converge(drive, loop_args, legs=0):
+    """Section state on the gait at `drive` by continuation from the nominal drive.
+
+    The drive moves in legs of at most MOVE (or `legs` legs, if more); loop_args'
+    cpg_params move with it from the defaults (the nominal gait), so a parameter set far
+    from the defaults is reached gradually too.
+    """
+    target = loop_args['cpg_params']
+    default = dataclasses.replace(CpgParams(), timing=target.timing)
+    legs = max(legs, 1, math.ceil(max(abs(d - n) for d, n in zip(drive, NOMINAL)) / MOVE - 1e-9))
+    if legs == 1:  # one leg: walk the target from the start
+        result = run(SETTLE_S, record_every=0, keep_snapshots=True,
+                     **dict(loop_args, drive=tuple(drive)))
+        if result.fell:
+            raise RuntimeError(f'the walk at {drive} fell: {result.reason}')
+        return rebased(result.snapshots[-1]), result
+    result = run(SETTLE_S, record_every=0, **dict(loop_args, cpg_params=default))
     state = result.final
-    legs = max(1, math.ceil(max(abs(d - n) for d, n in zip(drive, NOMINAL)) / MOVE - 1e-9))
     for k in range(1, legs + 1):
         step = [n + (d - n) * k / legs for d, n in zip(drive, NOMINAL)]
         last = k == legs
+        args = dict(loop_args, cpg_params=blend_params(default, target, k / legs))
         result = run(SETTLE_S if last else LEG_S, record_every=0, keep_snapshots=last,
-                     **dict(loop_args, start=rebased(state, drive=step)))
+                     **dict(args, start=rebased(state, drive=step)))
         if result.fell:
             raise RuntimeError(f'the walk fell on the way to {drive}: {result.reason}')
         state = result.final
@@ -134,9 +166,9 @@ def dominant(jac, count=6):
     return vec, {SECTION_NAMES[i]: float(vec[i]) for i in order}
 
 
-def analyse(drive, loop_args, h, secant=False):
+def analyse(drive, loop_args, h, secant=False, legs=0):
     wall = time.perf_counter()
-    base, walk = converge(drive, loop_args)
+    base, walk = converge(drive, loop_args, legs)
     period = walk.step_period[-10:]
     point = {'u_e': drive[0], 'u_s': drive[1], 'speed': float(walk.speed[-10:].mean()),
              'step_period': float(period.mean()), 'step_period_range': float(np.ptp(period)),
@@ -189,13 +221,24 @@ def main():
                     help='CPG parameter overrides, e.g. ankle.touchdown_match_gain=0')
     ap.add_argument('--secant', action='store_true',
                     help='also difference with steps the size of the gait\'s own spread')
+    ap.add_argument('--base', help='a speed_search JSON whose "set" (CPG keys, u_e, u_s) '
+                    'applies before --set; its u_e/u_s replace --drives')
+    ap.add_argument('--legs', type=int, default=0,
+                    help='continuation legs from the nominal gait (at least one per 0.05 '
+                    'of drive)')
     ap.add_argument('--out', default='data/gait_map/floquet.json')
     args = ap.parse_args()
     cp = args.control_period
     params = CpgParams()
     params = dataclasses.replace(params, timing=dataclasses.replace(params.timing,
                                                                      control_period=cp))
-    for item in args.set:
+    items = list(args.set)
+    if args.base:
+        chosen = json.loads(Path(args.base).read_text())['set']
+        drive = [chosen.pop('u_e', NOMINAL[0]), chosen.pop('u_s', NOMINAL[1])]
+        args.drives = [f'{drive[0]!r},{drive[1]!r}']
+        items = [f'{k}={v!r}' for k, v in chosen.items()] + items
+    for item in items:
         key, value = item.split('=')
         group, field = key.split('.')
         params = dataclasses.replace(params, **{group: dataclasses.replace(
@@ -207,7 +250,7 @@ def main():
     prov = provenance()
     for text in args.drives:
         drive = tuple(float(v) for v in text.split(','))
-        point = analyse(drive, loop_args, args.h, args.secant)
+        point = analyse(drive, loop_args, args.h, args.secant, args.legs)
         points.append(point)
         print(f"u_e {drive[0]} u_s {drive[1]}: V {point['speed']:.4f} m/s, |m|max "
               f"{point['h']['largest_modulus']:.4f} (h) {point['h10']['largest_modulus']:.4f}"
@@ -217,7 +260,8 @@ def main():
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps({'provenance': prov, 'control_period': cp,
-                               'cpg_overrides': args.set, 'points': points}, indent=1) + '\n')
+                               'base': args.base, 'cpg_overrides': items,
+                               'points': points}, indent=1) + '\n')
 
 
 if __name__ == '__main__':

@@ -171,6 +171,18 @@ def test_washout_shrinks_the_hip_amplitude_after_a_faster_stance_leg():
     assert cpg.state.hip_factor == pytest.approx(1.1)  # 1 - 1.0 (-0.5 - -0.4)
 
 
+def test_washout_with_a_running_mean_reference_acts_on_the_deviation_from_it():
+    cpg = Cpg(CpgParams().with_values(hip={'washout_gain': 1.0,
+                                           'washout_reference_rate': 0.25}))
+    for leg, rate in (('left', -0.40), ('right', -0.60), ('left', -0.60)):
+        sensors = Sensors(heel_strike=True, heel_strike_leg=leg, stance_leg=leg)
+        sensors.legs()[('left', 'right').index(leg)].thigh_rate = rate
+        cpg.step(sensors, 0.5, 1.0)
+    # reference -0.4, then -0.4 + 0.25 (-0.2) = -0.45: the third step's deviation is -0.15
+    assert cpg.state.last_stance_rate == pytest.approx(-0.4875)
+    assert cpg.state.hip_factor == pytest.approx(1.15)
+
+
 def test_without_ipsilateral_coupling_the_knee_stiffness_stays_constant():
     p = CpgParams().with_values(stiffness_units={
         'coactivation_hip': 1.0, 'coactivation_knee': 0.0, 'hip_to_knee': 0.0})

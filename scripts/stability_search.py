@@ -1,0 +1,187 @@
+"""Search the CPG's parameters for a stable limit cycle: the largest step-to-step multiplier.
+
+An evaluation takes a candidate (a few `group.field=value` changes over the CPG of
+config/cpg.yaml, and optionally u_e / u_s), walks the closed loop from the stand-in orbit
+state with it for --settle s (scripts/floquet.converge), takes the section after the last
+heel strike and the Jacobian of the mirrored step map there (cpg_walker.step_map, central
+differences, h = 1e-6), and reports the speed, step frequency and step length over the last
+10 steps, the step-period range there, and the largest multiplier modulus rho. rho < 1 is
+an asymptotically stable period-1 gait.
+
+    python scripts/stability_search.py eval --set hip.washout_gain=2,u_e=0.5
+    python scripts/stability_search.py scan --key hip.washout_gain --values 0,1,2,3,4
+    python scripts/stability_search.py optimize --keys K1,K2 [--set START] [--target V]
+        [--budget 40] [--out data/stability/NAME.json]
+
+`optimize` is scipy's Nelder-Mead on steps of 20 % of each start value (0.1 where it is 0),
+cost rho + 10 (s^-1) x the step-period range over the last 10 steps (a gait that has
+not settled) + 5 |V - V_target| (without --target, no speed term), 10 + the unwalked fraction for a
+fall. Runs are deterministic: the same command gives the same digits.
+"""
+
+import argparse
+import dataclasses
+import json
+from pathlib import Path
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from cpg_controller.errors import CpgParamError  # noqa: E402
+from cpg_controller.params import load_cpg_params  # noqa: E402
+from cpg_walker.step_map import jacobian, StepMapError  # noqa: E402
+import floquet  # noqa: E402
+
+CONFIG = Path(__file__).resolve().parents[1] / 'config' / 'cpg.yaml'
+
+
+def parse_set(text: str) -> dict:
+    """'a.b=1,c.d=2' -> {'a.b': 1.0, 'c.d': 2.0}."""
+    out = {}
+    for item in filter(None, (text or '').split(',')):
+        key, value = item.split('=')
+        out[key.strip()] = float(value)
+    return out
+
+
+def with_values(params, values: dict):
+    """CPG parameters with `group.field` values replaced (u_e / u_s are not parameters)."""
+    for key, value in values.items():
+        if key in ('u_e', 'u_s'):
+            continue
+        group, field = key.split('.')
+        params = dataclasses.replace(params, **{group: dataclasses.replace(
+            getattr(params, group), **{field: float(value)})})
+    return params
+
+
+def evaluate(values: dict, settle: float = 40.0, config: Path = CONFIG) -> dict:
+    """Walk a candidate and measure its gait and its largest multiplier."""
+    wall = time.perf_counter()
+    try:
+        params = with_values(load_cpg_params(config), values)
+    except CpgParamError as err:  # outside a parameter's range: not a candidate
+        return {'set': values, 'fell': True, 'reason': str(err), 'walked': -1.0,
+                'wall_s': 0.0}
+    drive = (values.get('u_e', floquet.NOMINAL[0]), values.get('u_s', floquet.NOMINAL[1]))
+    out = {'set': values, 'fell': False, 'reason': ''}
+    floquet.SETTLE_S = settle
+    try:
+        base, walk = floquet.converge(drive, {'cpg_params': params})
+    except (RuntimeError, IndexError) as err:
+        out.update(fell=True, reason=str(err))
+        out['wall_s'] = time.perf_counter() - wall
+        return out
+    if walk.fell:
+        out.update(fell=True, reason=walk.reason, walked=float(walk.final.walker.t))
+        out['wall_s'] = time.perf_counter() - wall
+        return out
+    period = walk.step_period[-10:]
+    out.update(speed=float(walk.speed[-10:].mean()), step_frequency=float(1 / period.mean()),
+               step_length=float(walk.step_length[-10:].mean()),
+               step_period_range=float(np.ptp(period)))
+    try:
+        jac = jacobian(base, h=1e-6, cpg_params=params)
+    except StepMapError as err:
+        out.update(rho=float('nan'), reason=f'map: {err}')
+    else:
+        m = jac['multipliers']
+        out.update(rho=float(np.abs(m[0])),
+                   multipliers=[[float(x.real), float(x.imag)] for x in m[:4]],
+                   residual=jac['residual'])
+    out['wall_s'] = time.perf_counter() - wall
+    return out
+
+
+def summary(r: dict) -> str:
+    if r['fell']:
+        return f"fell ({r['reason'][:60]})"
+    return (f"V {r['speed']:.4f} m/s f {r['step_frequency']:.3f} Hz L {r['step_length']:.3f} m "
+            f"T-range {r['step_period_range'] * 1e3:.1f} ms rho {r.get('rho', float('nan')):.3f}"
+            f" {r['multipliers'][0] if 'multipliers' in r else ''}")
+
+
+def cost(r: dict, target: float | None, duration: float) -> float:
+    if r['fell']:
+        return 10.0 + max(0.0, 1.0 - r.get('walked', 0.0) / duration)
+    rho = r['rho'] if np.isfinite(r.get('rho', np.nan)) else 5.0
+    return (rho + 10.0 * r['step_period_range']
+            + (5.0 * abs(r['speed'] - target) if target is not None else 0.0))
+
+
+def optimize(keys, start: dict, target, budget: int, settle: float, out_path):
+    from scipy.optimize import minimize
+    x0 = np.array([start.get(k, _default(k)) for k in keys])
+    scale = np.where(x0 != 0.0, 0.2 * np.abs(x0), 0.1)
+    history = []
+
+    def f(xs):
+        values = {**start, **dict(zip(keys, (x0 + xs * scale).tolist()))}
+        r = evaluate(values, settle)
+        c = cost(r, target, settle)
+        history.append({**r, 'cost': c})
+        print(f'[{len(history)}] cost {c:.4f} {summary(r)} '
+              f'{ {k: round(values[k], 5) for k in keys} }', flush=True)
+        if out_path:
+            best = min(history, key=lambda h: h['cost'])
+            Path(out_path).parent.mkdir(parents=True, exist_ok=True)
+            Path(out_path).write_text(json.dumps(
+                {'keys': keys, 'start': start, 'target': target, 'settle': settle,
+                 'provenance': floquet.provenance(), 'best': best, 'history': history},
+                indent=1) + '\n')
+        return c
+
+    minimize(f, np.zeros(len(keys)), method='Nelder-Mead',
+             options={'maxfev': budget, 'initial_simplex': _simplex(len(keys))})
+    return min(history, key=lambda h: h['cost'])
+
+
+def _simplex(n):
+    return np.vstack([np.zeros(n), np.eye(n)])
+
+
+def _default(key):
+    if key in ('u_e', 'u_s'):
+        return dict(zip(('u_e', 'u_s'), floquet.NOMINAL))[key]
+    group, field = key.split('.')
+    return getattr(getattr(load_cpg_params(CONFIG), group), field)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument('mode', choices=('eval', 'scan', 'optimize'))
+    ap.add_argument('--set', default='', help='group.field=value,... (and u_e, u_s)')
+    ap.add_argument('--key')
+    ap.add_argument('--values', help='comma-separated values for scan')
+    ap.add_argument('--keys', help='comma-separated keys for optimize')
+    ap.add_argument('--target', type=float, help='speed to hold while optimizing (m/s)')
+    ap.add_argument('--budget', type=int, default=40)
+    ap.add_argument('--settle', type=float, default=40.0, help='s walked before the map')
+    ap.add_argument('--out')
+    args = ap.parse_args()
+    start = parse_set(args.set)
+    if args.mode == 'eval':
+        r = evaluate(start, args.settle)
+        print(summary(r))
+        if args.out:
+            Path(args.out).write_text(json.dumps(r, indent=1) + '\n')
+    elif args.mode == 'scan':
+        rows = []
+        for value in (float(v) for v in args.values.split(',')):
+            r = evaluate({**start, args.key: value}, args.settle)
+            rows.append(r)
+            print(f'{args.key}={value:g}: {summary(r)}', flush=True)
+        if args.out:
+            Path(args.out).write_text(json.dumps(rows, indent=1) + '\n')
+    else:
+        best = optimize(args.keys.split(','), start, args.target, args.budget, args.settle,
+                        args.out)
+        print('best:', summary(best), best['set'])
+
+
+if __name__ == '__main__':
+    main()
