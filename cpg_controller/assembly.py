@@ -5,6 +5,9 @@ heel and toe heights come from odom (hip position, body pitch) through kinematic
 foot_contacts gives the contact flags and normal forces, gait_events the heel strikes. A step
 is built only from an odom and a foot_contacts message with the joint_states message's stamp
 (integer nanoseconds), so a run does not depend on the order in which topics arrive.
+SensorAssembler.pack is the fast path: the raw values of one stamp straight to packed sensors
+(fast_kernels layout) for Cpg.step_packed; build computes the same values with the same
+compiled kernel, or with kinematics.leg_pose when the assembler is built with reference=True.
 """
 
 from __future__ import annotations
@@ -13,6 +16,10 @@ import dataclasses
 import math
 from typing import Sequence
 
+import numpy as np
+
+from cpg_controller import fast_kernels as fk
+from cpg_controller.compiled import unpack_sensors
 from cpg_controller.errors import CpgInputError
 from cpg_controller.kinematics import leg_pose, LegGeometry, pitch_from_quaternion
 from cpg_controller.signals import JOINT_NAMES, leg_index, LEGS, LegSensors, Sensors
@@ -46,6 +53,21 @@ def by_name(names: Sequence[str], values: Sequence[float], wanted: Sequence[str]
     if missing:
         raise CpgInputError(f'{what}: missing {missing}; got {names}')
     return _finite([values[names.index(n)] for n in wanted], what)
+
+
+def _ordered(names: Sequence[str], values: Sequence[float], wanted: Sequence[str],
+             what: str) -> Sequence[float]:
+    """values when names are exactly the wanted ones in order, else by_name (checked)."""
+    if (names is wanted or tuple(names) == wanted) and len(values) == len(wanted):
+        return values
+    return by_name(names, values, wanted, what)
+
+
+_RAW_GROUPS = {
+    fk.BAD_JOINTS: ('joint_states', fk.R_POSITION, fk.R_HIP_X),
+    fk.BAD_ODOM: ('odom', fk.R_HIP_X, fk.R_FLAGS),
+    fk.BAD_CONTACTS: ('foot_contacts', fk.R_FLAGS, fk.R_THIGH),
+}
 
 
 def parse_drive(names: Sequence[str], values: Sequence[float]) -> tuple[float, float]:
@@ -111,11 +133,25 @@ class SensorAssembler:
     """Keeps the heel-strike history and turns one step's messages into Sensors."""
 
     def __init__(self, geometry: LegGeometry = LegGeometry(), stance_leg: str = 'left',
-                 slope: float = 0.0) -> None:
+                 slope: float = 0.0, reference: bool = False) -> None:
+        """Start with no heel strike seen.
+
+        Args:
+            geometry: segment lengths (m).
+            stance_leg: stance leg until the first heel strike.
+            slope: ground inclination (rad, positive downhill).
+            reference: build with kinematics.leg_pose (pure Python) instead of the compiled
+                kernel; both give the same sensors.
+        """
         self.geometry, self.slope = geometry, slope
         self.stance_leg = leg_index(stance_leg)
         self.last_strike_ns: int | None = None
         self._pending: list[tuple[int, int]] = []  # (stamp ns, leg) of unseen heel strikes
+        self.reference = reference
+        self._raw = np.zeros(fk.N_RAW)
+        self._raw[fk.R_THIGH:fk.R_SLOPE + 1] = (geometry.thigh, geometry.shank, geometry.heel,
+                                                geometry.toe, slope)
+        self._packed = np.zeros(fk.N_SENSORS)
 
     def add_heel_strike(self, stamp: int, side: str) -> None:
         """Record a heel strike (gait_events) of 'left' or 'right' at stamp (ns)."""
@@ -137,6 +173,81 @@ class SensorAssembler:
             if other != stamp:
                 raise CpgInputError(f'{what} stamp {other} ns does not match joint_states '
                                     f'{stamp} ns')
+        if self.reference:
+            return self._build_reference(stamp, angles, rates, odom, contacts)
+        raw = self._raw
+        raw[fk.R_POSITION:fk.R_POSITION + 6] = angles
+        raw[fk.R_VELOCITY:fk.R_VELOCITY + 6] = rates
+        raw[fk.R_HIP_X:fk.R_PITCH_RATE + 1] = (odom.hip_x, odom.hip_y, odom.pitch,
+                                               odom.pitch_rate)
+        # Contacts holds each foot's total force; the kernel adds heel and toe, so 0 + total.
+        raw[fk.R_FLAGS:fk.R_FORCES + 4] = (
+            contacts.heel[0], contacts.toe[0], contacts.heel[1], contacts.toe[1],
+            contacts.normal_force[0], 0.0, contacts.normal_force[1], 0.0)
+        return unpack_sensors(self._assemble(stamp))
+
+    def pack(self, stamp: int, names: Sequence[str], position: Sequence[float],
+             velocity: Sequence[float], odom: Sequence[float], contact_names: Sequence[str],
+             flags: Sequence[float], forces: Sequence[float]) -> np.ndarray:
+        """Packed sensors (fast_kernels layout) from one stamp's raw topic values.
+
+        The same checks and values as parse_odometry, parse_contacts and build, without the
+        intermediate objects, for Cpg.step_packed and Cpg.output_packed.
+
+        Args:
+            stamp: the stamp of all three messages (ns).
+            names, position, velocity: joint_states (rad, rad/s).
+            odom: (x m, y m, orientation z, orientation w, angular z rad/s) of odom.
+            contact_names, flags, forces: foot_contacts name, position (1 = in contact) and
+                effort (normal force, N).
+
+        Returns:
+            The assembler's packed-sensor array, overwritten by its next pack or build.
+
+        Raises:
+            CpgInputError: missing names, wrong lengths, non-numbers, non-finite values or a
+                non-unit quaternion; nothing is consumed then.
+        """
+        raw = self._raw
+        try:
+            raw[fk.R_POSITION:fk.R_POSITION + 6] = _ordered(
+                names, position, JOINT_NAMES, 'joint_states.position')
+            raw[fk.R_VELOCITY:fk.R_VELOCITY + 6] = _ordered(
+                names, velocity, JOINT_NAMES, 'joint_states.velocity')
+            raw[fk.R_FLAGS:fk.R_FLAGS + 4] = _ordered(
+                contact_names, flags, CONTACT_NAMES, 'foot_contacts.position')
+            raw[fk.R_FORCES:fk.R_FORCES + 4] = _ordered(
+                contact_names, forces, CONTACT_NAMES, 'foot_contacts.effort')
+            x, y, qz, qw, pitch_rate = odom
+            raw[fk.R_HIP_X], raw[fk.R_HIP_Y], raw[fk.R_PITCH_RATE] = x, y, pitch_rate
+            raw[fk.R_PITCH] = pitch_from_quaternion(qz, qw)
+        except CpgInputError:
+            raise
+        except (TypeError, ValueError) as err:
+            raise CpgInputError(f'sensor values must be numbers of the right count: {err}'
+                                ) from None
+        return self._assemble(stamp)
+
+    def _assemble(self, stamp: int) -> np.ndarray:
+        status = fk.assemble(self._raw, self._packed)
+        if status != fk.OK:
+            what, first, stop = _RAW_GROUPS[status]
+            raise CpgInputError(f'{what} has non-finite values: '
+                                f'{self._raw[first:stop].tolist()}')
+        packed = self._packed
+        due = [event for event in self._pending if event[0] <= stamp] if self._pending else ()
+        if due:
+            self._pending = [event for event in self._pending if event[0] > stamp]
+            self.last_strike_ns, self.stance_leg = max(due)
+        packed[fk.S_HEEL_STRIKE] = 1.0 if due else 0.0
+        packed[fk.S_HEEL_STRIKE_LEG] = self.stance_leg if due else 0.0
+        packed[fk.S_STANCE_LEG] = self.stance_leg
+        packed[fk.S_TIME_SINCE_STRIKE] = (0.0 if self.last_strike_ns is None else
+                                          max(0.0, (stamp - self.last_strike_ns) * 1e-9))
+        return packed
+
+    def _build_reference(self, stamp: int, angles: list[float], rates: list[float],
+                         odom: Odometry, contacts: Contacts) -> Sensors:
         sensors = Sensors(left=LegSensors(), right=LegSensors())
         due = [event for event in self._pending if event[0] <= stamp]
         self._pending = [event for event in self._pending if event[0] > stamp]

@@ -50,12 +50,15 @@ import math
 
 import numpy as np
 
+from cpg_controller import fast_kernels as fk
 from cpg_controller import feedback as fb
+from cpg_controller.compiled import check_packed, CompiledCore, pack_constants, pack_sensors
+from cpg_controller.constants import NetworkConstants
 from cpg_controller.errors import CpgInputError, CpgSetupError
 from cpg_controller.kernels import new_work, rk4_substeps
 from cpg_controller.oscillators import hip_cycle, HipCycle
 from cpg_controller.params import CpgParams
-from cpg_controller.signals import ANKLE, FLEXOR, HIP, JointCommands, KNEE, LEFT, leg_index
+from cpg_controller.signals import ANKLE, HIP, JointCommands, KNEE, LEFT, leg_index
 from cpg_controller.signals import Sensors, STANCE, UNIT_NAMES
 
 N_NEURONS, N_JOINTS = 12, 6
@@ -112,119 +115,18 @@ class CpgState:
                                    knee_extending=list(self.knee_extending))
 
 
-class NetworkConstants:
-    """Per-neuron and per-joint arrays built once from CpgParams (units as there)."""
-
-    def __init__(self, p: CpgParams) -> None:
-        per_type = (p.hip, p.knee, p.ankle)
-        joint = [per_type[j % 3] for j in range(N_JOINTS)]
-        twice = lambda name: np.repeat([getattr(t, name) for t in joint], 2)  # noqa: E731
-        self.tau_rise, self.tau_adapt = twice('tau_rise'), twice('tau_adapt')
-        self.beta, self.tonic = twice('adaptation'), twice('tonic_weight')
-        self.output_gain = np.array([t.output_gain for t in joint])
-        self.offset = np.array([0.0 if j % 3 == ANKLE else joint[j].offset
-                                for j in range(N_JOINTS)])
-        self.equilibrium_min = np.array([t.equilibrium_min for t in joint])
-        self.equilibrium_max = np.array([t.equilibrium_max for t in joint])
-        self.stiffness_min = np.array([t.stiffness_min for t in joint])
-        self.stiffness_max = np.array([t.stiffness_max for t in joint])
-        su = p.stiffness_units
-        self.modulation_list = [su.modulation_hip, su.modulation_knee, su.modulation_ankle] * 2
-        self.output_gain_list = self.output_gain.tolist()
-        self.equilibrium_min_list = self.equilibrium_min.tolist()
-        self.equilibrium_max_list = self.equilibrium_max.tolist()
-        self.stiffness_min_list = self.stiffness_min.tolist()
-        self.stiffness_max_list = self.stiffness_max.tolist()
-        self.offset_list = self.offset.tolist()
-        self.coactivation = np.tile(
-            [su.coactivation_hip, su.coactivation_knee, su.coactivation_ankle], 2)
-        self.tau_s = su.time_constant
-        self.coupling_e = self._e_coupling(p)
-        self.coupling_s = self._s_coupling(p)
-        h, k, a, d = p.hip, p.knee, p.ankle, p.drive
-        self.hip_rate_to_neuron, self.hip_rate_to_equilibrium = (h.rate_to_neuron,
-                                                                 h.rate_to_equilibrium)
-        self.ankle_rate_to_neuron, self.ankle_rate_to_equilibrium = (a.rate_to_neuron,
-                                                                     a.rate_to_equilibrium)
-        self.knee_flexion_drive = k.flexion_drive * k.tonic_weight
-        self.knee_extension_drive = k.extension_drive * k.tonic_weight
-        self.knee_extension_delay, self.knee_extension_angle = (k.extension_delay,
-                                                                k.extension_inter_leg_angle)
-        self.knee_extension_rate = k.extension_rate_to_equilibrium
-        self.knee_clearance_gain, self.ankle_clearance_gain = k.clearance_gain, a.clearance_gain
-        self.clearance_reference = k.clearance_reference
-        self._ankle_offset_nominal = (a.offset_stance, a.offset_trailing, a.offset_swing)
-        self._ankle_drive_gain = (a.drive_gain_stance, a.drive_gain_trailing, 0.0)
-        self._u_e_nominal = d.u_e_nominal
-        self.set_drive(d.u_e_nominal)
-        self.ankle_stiffness = (a.stiffness_stance, a.stiffness_trailing, a.stiffness_swing)
-        self.hip_stiffness, self.knee_stiffness = h.stiffness, k.stiffness
-        self.level_gain, self.level_angle = a.level_gain, a.level_angle
-        self.dorsiflexion_stiffness = a.dorsiflexion_stiffness
-        self.push_off = (a.push_off_offset, a.push_off_stiffness, a.push_off_height,
-                         a.push_off_knee_angle)
-        self.dorsiflexion_rate_stiffness = a.dorsiflexion_rate_stiffness
-        self.stiffness_exponent, self.rhythm_exponent = (d.stiffness_exponent,
-                                                         d.rhythm_exponent)
-
-    def set_drive(self, u_e: float) -> None:
-        """Set the drive-dependent ankle offsets (rad) for the equilibrium drive u_e (-)."""
-        self.drive_u_e = u_e
-        self.ankle_offset = tuple(o + g * (u_e - self._u_e_nominal) for o, g in
-                                  zip(self._ankle_offset_nominal, self._ankle_drive_gain))
-
-    @staticmethod
-    def _e_coupling(p: CpgParams) -> np.ndarray:
-        c = np.zeros((N_NEURONS, N_NEURONS))
-        per_type = (p.hip, p.knee, p.ankle)
-        for leg in (0, 1):
-            for joint in (HIP, KNEE, ANKLE):
-                f = fb.neuron(leg, joint, FLEXOR)
-                c[f, f + 1] = c[f + 1, f] = -per_type[joint].mutual_inhibition
-            for kind in (0, 1):
-                hip = fb.neuron(leg, HIP, kind)
-                c[fb.neuron(leg, KNEE, kind), hip] = p.knee.hip_coupling
-                c[fb.neuron(leg, ANKLE, kind), hip] = p.ankle.hip_coupling
-                c[hip, fb.neuron(1 - leg, HIP, kind)] = -p.hip.left_right_inhibition
-        return c
-
-    @staticmethod
-    def _s_coupling(p: CpgParams) -> np.ndarray:
-        su = p.stiffness_units
-        c = np.zeros((N_JOINTS, N_JOINTS))
-        for leg in (0, 1):
-            c[3 * leg + HIP, 3 * (1 - leg) + HIP] = su.hip_left_right
-            c[3 * leg + KNEE, 3 * leg + HIP] = su.hip_to_knee
-            c[3 * leg + ANKLE, 3 * leg + HIP] = su.hip_to_ankle
-        return c
-
-    def linear_system(self, u_e: float, u_s: float) -> tuple[np.ndarray, np.ndarray]:
-        """Matrices A (30 x 30), B (30 x 12) with dx/dt = A x + B y + b, y = max(0, u)."""
-        rate = u_s ** self.rhythm_exponent
-        inv_r, inv_a = rate / self.tau_rise, rate / self.tau_adapt
-        a = np.zeros((30, 30))
-        b = np.zeros((30, N_NEURONS))
-        idx = np.arange(N_NEURONS)
-        a[idx, idx] = -inv_r
-        a[idx, 12 + idx] = -self.beta * inv_r
-        a[12 + idx, 12 + idx] = -inv_a
-        b[U] = self.coupling_e * inv_r[:, None]
-        b[12 + idx, idx] = inv_a
-        a[S, S] = (self.coupling_s - np.eye(N_JOINTS)) / self.tau_s
-        for j in range(N_JOINTS):
-            b[24 + j, 2 * j:2 * j + 2] = self.coactivation[j] / (self.tau_s * u_e)
-        return a, b
-
-
 class Cpg:
     """Twelve coupled unit oscillators producing joint equilibria and stiffnesses."""
 
-    def __init__(self, params: CpgParams | None = None, stance_leg: str = 'left') -> None:
+    def __init__(self, params: CpgParams | None = None, stance_leg: str = 'left',
+                 reference: bool = False) -> None:
         """Build the network and put it on its limit cycle.
 
         Args:
             params: the parameters (defaults: CpgParams()).
             stance_leg: leg assumed in stance before the first heel strike.
+            reference: step with the pure-Python reference code instead of the compiled
+                kernels (fast_kernels.py); both give the same commands and states.
 
         Raises:
             CpgSetupError: the hip units do not oscillate.
@@ -233,8 +135,9 @@ class Cpg:
         h = self.params.hip
         self.cycle = _cached_cycle(h.tau_rise, h.tau_adapt, h.adaptation,
                                    h.mutual_inhibition, h.left_right_inhibition)
-        self.constants = NetworkConstants(self.params)
-        self._drive_key = None
+        self.reference = reference
+        self._core = CompiledCore()
+        self._set_constants()
         self._inputs = np.zeros(N_NEURONS)
         self._b = np.zeros(30)
         self._saved = np.zeros(30)
@@ -257,7 +160,12 @@ class Cpg:
         cycle = _cached_cycle(h.tau_rise, h.tau_adapt, h.adaptation, h.mutual_inhibition,
                               h.left_right_inhibition)
         self.params, self.cycle = params, cycle
-        self.constants = NetworkConstants(params)
+        self._set_constants()
+
+    def _set_constants(self) -> None:
+        self.constants = NetworkConstants(self.params)
+        self._core.constants = pack_constants(self.constants, self.params, self.cycle)
+        self._packed_u_e = self.constants.drive_u_e
         self._drive_key = None
 
     def reset(self, stance_leg: str = 'left', u_e: float | None = None) -> None:
@@ -312,6 +220,49 @@ class Cpg:
         Raises:
             CpgInputError: a bad input; the state is then unchanged.
         """
+        if self.reference:
+            return self._step_reference(sensors, u_e, u_s, dt)
+        dt = self.params.timing.control_period if dt is None else dt
+        self._check_drive(u_e, u_s, dt)
+        sensors.check()
+        return self._step_compiled(pack_sensors(sensors, self._core.sensors), u_e, u_s, dt)
+
+    def step_packed(self, sensors: np.ndarray, u_e: float, u_s: float,
+                    dt: float | None = None) -> JointCommands:
+        """Cpg.step for packed sensors (fast_kernels layout, e.g. SensorAssembler.pack).
+
+        Raises:
+            CpgInputError: a bad input; the state is then unchanged.
+        """
+        dt = self.params.timing.control_period if dt is None else dt
+        self._check_drive(u_e, u_s, dt)
+        check_packed(sensors)
+        return self._step_compiled(sensors, u_e, u_s, dt)
+
+    def _step_compiled(self, packed: np.ndarray, u_e: float, u_s: float,
+                       dt: float) -> JointCommands:
+        core, st = self._core, self.state
+        if u_e != self.constants.drive_u_e:
+            self.constants.set_drive(u_e)
+        self._sync_drive()
+        self._update_system(u_e, u_s)
+        core.load(st)
+        status = fk.cpg_step(core.constants, self._system, core.b, st.x, core.memory, packed,
+                             u_e, u_s, dt, self._work, core.saved, core.out)
+        core.store(st)
+        if status == fk.DIVERGED:
+            raise CpgSetupError(f'the network state diverged over dt = {dt} s; state kept')
+        self.unit_outputs = core.unit_outputs()
+        return core.commands()
+
+    def _sync_drive(self) -> None:
+        if self._packed_u_e != self.constants.drive_u_e:
+            self._core.constants[fk.K_ANKLE_OFFSET:fk.K_ANKLE_OFFSET + 3] = (
+                self.constants.ankle_offset)
+            self._packed_u_e = self.constants.drive_u_e
+
+    def _step_reference(self, sensors: Sensors, u_e: float, u_s: float,
+                        dt: float | None) -> JointCommands:
         dt = self.params.timing.control_period if dt is None else dt
         self._check_drive(u_e, u_s, dt)
         sensors.check()
@@ -336,8 +287,30 @@ class Cpg:
     def output(self, sensors: Sensors, u_s: float) -> JointCommands:
         """Commands of the current state for these sensors, without advancing time."""
         sensors.check()
-        roles = fb.leg_roles(sensors, leg_index(sensors.stance_leg))
-        return self._commands(sensors, roles, u_s)
+        if self.reference:
+            roles = fb.leg_roles(sensors, leg_index(sensors.stance_leg))
+            return self._commands(sensors, roles, u_s)
+        return self._output_compiled(pack_sensors(sensors, self._core.sensors), u_s)
+
+    def output_packed(self, sensors: np.ndarray, u_s: float) -> JointCommands:
+        """Cpg.output for packed sensors (fast_kernels layout).
+
+        Raises:
+            CpgInputError: bad sensors or u_s outside its range.
+        """
+        d = self.params.drive
+        if not isinstance(u_s, (int, float)) or not d.u_s_min <= u_s <= d.u_s_max:
+            raise CpgInputError(f'u_s = {u_s!r} is outside [{d.u_s_min}, {d.u_s_max}]')
+        check_packed(sensors)
+        return self._output_compiled(sensors, u_s)
+
+    def _output_compiled(self, packed: np.ndarray, u_s: float) -> JointCommands:
+        core = self._core
+        self._sync_drive()
+        core.load(self.state)
+        fk.cpg_commands(core.constants, self.state.x, core.memory, packed, u_s, core.out)
+        self.unit_outputs = core.unit_outputs()
+        return core.commands()
 
     def _commands(self, sensors: Sensors, roles, u_s: float) -> JointCommands:
         st, c = self.state, self.constants
@@ -349,7 +322,7 @@ class Cpg:
         self.unit_outputs = unit + activation
         return JointCommands(equilibrium=eq, stiffness=k)
 
-    def _integrate(self, inputs: np.ndarray, u_e: float, u_s: float, dt: float) -> None:
+    def _update_system(self, u_e: float, u_s: float) -> None:
         key = (u_e, u_s)
         if key != self._drive_key:
             a, bmat = self.constants.linear_system(u_e, u_s)
@@ -362,6 +335,12 @@ class Cpg:
             self._max_substep = 2.0 / rho
             self._inv_tau_r = u_s ** self.constants.rhythm_exponent / self.constants.tau_rise
             self._drive_key = key
+            k = self._core.constants
+            k[fk.K_INV_TAU_R:fk.K_INV_TAU_R + N_NEURONS] = self._inv_tau_r
+            k[fk.K_MAX_SUBSTEP] = self._max_substep
+
+    def _integrate(self, inputs: np.ndarray, u_e: float, u_s: float, dt: float) -> None:
+        self._update_system(u_e, u_s)
         b = self._b
         np.multiply(inputs, self._inv_tau_r, out=b[U])
         x = self.state.x

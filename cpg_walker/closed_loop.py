@@ -25,8 +25,7 @@ from typing import Optional
 
 import numpy as np
 
-from cpg_controller.assembly import CONTACT_NAMES, parse_contacts, parse_odometry
-from cpg_controller.assembly import SensorAssembler
+from cpg_controller.assembly import CONTACT_NAMES, SensorAssembler
 from cpg_controller.errors import CpgError
 from cpg_controller.network import Cpg, CpgState
 from cpg_controller.params import CpgParams
@@ -186,15 +185,16 @@ class ClosedLoop:
         position, velocity, _ = messages.joint_state_values(state, self.sim, self.command)
         flags, _, normal = messages.contact_values(state.mode, self.forces, state.stance_side)
         odom = messages.odometry_values(state.q, state.qd)
-        sensors = self.assembler.build(
+        # The packed fast path: the same checks and numbers as build + step (fast_kernels).
+        sensors = self.assembler.pack(
             ns, JOINT_NAMES, position, velocity,
-            parse_odometry(ns, odom.x, odom.y, *odom.quaternion_zw, odom.pitch_rate),
-            parse_contacts(ns, CONTACT_NAMES, flags, normal))
+            (odom.x, odom.y, *odom.quaternion_zw, odom.pitch_rate), CONTACT_NAMES, flags,
+            normal)
         if self.last_ns is None:
-            cmd = self.cpg.output(sensors, self.drive[1])
+            cmd = self.cpg.output_packed(sensors, self.drive[1])
         else:
             dt = min((ns - self.last_ns) * 1e-9, self.cpg.params.timing.max_step)
-            cmd = self.cpg.step(sensors, self.drive[0], self.drive[1], dt)
+            cmd = self.cpg.step_packed(sensors, self.drive[0], self.drive[1], dt)
         self.last_ns = ns
         return messages.command_from_joint_state(JOINT_NAMES, cmd.equilibrium.tolist(),
                                                  cmd.stiffness.tolist(), self.sim)
