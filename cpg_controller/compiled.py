@@ -103,14 +103,20 @@ def unpack_sensors(packed: np.ndarray) -> Sensors:
                    heel_strike_leg=LEGS[int(values[fk.S_HEEL_STRIKE_LEG])])
 
 
-def check_packed(packed) -> None:
-    """Raise CpgInputError unless packed is a valid (N_SENSORS,) float array of sensors."""
+def check_packed_shape(packed) -> None:
+    """Raise CpgInputError unless packed is a float64 array of shape (N_SENSORS,).
+
+    The values are checked by the kernels (check_sensors), see raise_for_status.
+    """
     if (not isinstance(packed, np.ndarray) or packed.shape != (fk.N_SENSORS,)
             or packed.dtype != np.float64):
         raise CpgInputError(f'packed sensors must be a float64 array of shape '
                             f'({fk.N_SENSORS},), got {packed!r}')
-    status = fk.check_sensors(packed)
-    if status != fk.OK:
+
+
+def raise_for_status(status: int, packed: np.ndarray) -> None:
+    """Raise CpgInputError for a check_sensors code of a kernel (nothing when OK)."""
+    if status in SENSOR_ERRORS:
         raise CpgInputError(f'{SENSOR_ERRORS[status]}: {packed.tolist()}')
 
 
@@ -144,9 +150,8 @@ class CompiledCore:
 
     def commands(self) -> JointCommands:
         """JointCommands (copies) of the last kernel output."""
-        out = self.out
-        return JointCommands(equilibrium=out[fk.C_EQUILIBRIUM:fk.C_EQUILIBRIUM + 6].copy(),
-                             stiffness=out[fk.C_STIFFNESS:fk.C_STIFFNESS + 6].copy())
+        out = self.out[fk.C_EQUILIBRIUM:fk.C_STIFFNESS + 6].copy()
+        return JointCommands(equilibrium=out[:6], stiffness=out[6:])
 
     def unit_outputs(self) -> list[float]:
         """The twelve unit outputs (E units, then S states) of the last kernel output."""

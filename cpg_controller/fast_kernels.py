@@ -17,7 +17,11 @@ Kernels return a status (OK or one of the BAD_* / DIVERGED codes) instead of rai
 change nothing when the status is not OK (DIVERGED: as the reference, the heel-strike and
 gate updates stay and the network state is restored). The layouts live in this file because
 numba bakes global constants into its on-disk cache, which is refreshed when this file
-changes; rk4_substeps comes from kernels.py, so after editing that file clear __pycache__.
+changes.
+
+The RK4 is kernels.rk4_substeps with the system matrix S = [A | B] in compressed rows
+(sparse_rows): it skips the products with S's zeros (about nine in ten) and keeps the order
+of the others, so every sum, hence every result, is the dense kernel's.
 """
 
 import math
@@ -25,7 +29,6 @@ import math
 from numba import njit
 import numpy as np
 
-from cpg_controller.kernels import rk4_substeps
 
 
 def _offsets(*sizes):
@@ -71,6 +74,48 @@ S_STANCE_LEG, S_TIME_SINCE_STRIKE, S_HEEL_STRIKE, S_HEEL_STRIKE_LEG, N_SENSORS =
 # Command block written by cpg_commands: equilibria, stiffnesses, unit outputs, S states.
 C_EQUILIBRIUM, C_STIFFNESS, C_UNIT, C_ACTIVATION, N_COMMANDS = _offsets(6, 6, 6, 6)
 STANCE, TRAILING, SWING = 0, 1, 2
+
+
+def sparse_rows(system: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Compressed rows of a matrix: (row starts (n + 1) then column indices, values)."""
+    rows, cols = np.nonzero(system)
+    starts = np.searchsorted(rows, np.arange(system.shape[0] + 1))
+    return np.concatenate((starts, cols)).astype(np.int64), system[rows, cols].copy()
+
+
+@njit(cache=True)
+def _sparse_rhs(index, values, b, x, z, out):
+    n = x.shape[0]
+    for i in range(n):
+        z[i] = x[i]
+    for i in range(z.shape[0] - n):
+        z[n + i] = x[i] if x[i] > 0.0 else 0.0
+    for r in range(n):
+        acc = b[r]
+        for e in range(index[r], index[r + 1]):
+            acc += values[e] * z[index[n + 1 + e]]
+        out[r] = acc
+
+
+@njit(cache=True)
+def rk4_sparse(index, values, b, x, h, substeps, work):
+    """kernels.rk4_substeps with S as sparse_rows(S): x advanced in place, same sums."""
+    n = x.shape[0]
+    k1, k2, k3, k4, trial = work[0, :n], work[1, :n], work[2, :n], work[3, :n], work[4, :n]
+    z = work[5]
+    for _ in range(substeps):
+        _sparse_rhs(index, values, b, x, z, k1)
+        for i in range(n):
+            trial[i] = x[i] + 0.5 * h * k1[i]
+        _sparse_rhs(index, values, b, trial, z, k2)
+        for i in range(n):
+            trial[i] = x[i] + 0.5 * h * k2[i]
+        _sparse_rhs(index, values, b, trial, z, k3)
+        for i in range(n):
+            trial[i] = x[i] + h * k3[i]
+        _sparse_rhs(index, values, b, trial, z, k4)
+        for i in range(n):
+            x[i] += h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i])
 
 
 @njit(cache=True)
@@ -300,21 +345,33 @@ def _stiffnesses(k, x, sensors, roles, push, u_s, out):
 
 @njit(cache=True)
 def cpg_commands(k, x, mem, sensors, u_s, out):
-    """Cpg.output on packed arrays: commands of the state for these sensors (no step)."""
+    """Cpg.output on packed arrays: commands of the state for these sensors (no step).
+
+    Returns:
+        OK, or a check_sensors code (out unchanged then).
+    """
+    status = check_sensors(sensors)
+    if status != OK:
+        return status
     roles = np.empty(2, np.int64)
     _roles(sensors, int(sensors[S_STANCE_LEG]), roles)
     push = _push_off(k, sensors, roles)
     _equilibria(k, x, mem, sensors, roles, push, out)
     _stiffnesses(k, x, sensors, roles, push, u_s, out)
+    return OK
 
 
 @njit(cache=True)
-def cpg_step(k, system, b, x, mem, sensors, u_e, u_s, dt, work, saved, out):
-    """Cpg.step on packed arrays (sensors already checked); status OK or DIVERGED.
+def cpg_step(k, index, values, b, x, mem, sensors, u_e, u_s, dt, work, saved, out):
+    """Cpg.step on packed arrays; status OK, a check_sensors code or DIVERGED.
 
-    b is the held input (30, its S rows zero), work rk4_substeps' scratch, saved a (30,)
-    scratch; x and mem are updated in place and out receives the commands.
+    index, values: the system matrix as sparse_rows; b is the held input (30, its S rows
+    zero), work rk4_sparse's scratch, saved a (30,) scratch; x and mem are updated in place
+    and out receives the commands.
     """
+    status = check_sensors(sensors)
+    if status != OK:
+        return status
     if sensors[S_HEEL_STRIKE] > 0.5:
         _on_heel_strike(k, x, mem, sensors, u_e)
     stance = int(sensors[S_STANCE_LEG])
@@ -325,7 +382,7 @@ def cpg_step(k, system, b, x, mem, sensors, u_e, u_s, dt, work, saved, out):
     _neuron_inputs(k, mem, sensors, roles, u_e, b)
     substeps = max(1, math.ceil(dt / k[K_MAX_SUBSTEP]))
     saved[:] = x
-    rk4_substeps(system, b, x, dt / substeps, substeps, work)
+    rk4_sparse(index, values, b, x, dt / substeps, substeps, work)
     if not math.isfinite(np.sum(x)):
         x[:] = saved
         return DIVERGED
@@ -335,5 +392,4 @@ def cpg_step(k, system, b, x, mem, sensors, u_e, u_s, dt, work, saved, out):
         lag = M_TOUCHDOWN + 2 * leg
         mem[lag + 1] = decay * (mem[lag + 1] + mem[lag] * dt / tau)
         mem[lag] *= decay
-    cpg_commands(k, x, mem, sensors, u_s, out)
-    return OK
+    return cpg_commands(k, x, mem, sensors, u_s, out)

@@ -52,7 +52,8 @@ import numpy as np
 
 from cpg_controller import fast_kernels as fk
 from cpg_controller import feedback as fb
-from cpg_controller.compiled import check_packed, CompiledCore, pack_constants, pack_sensors
+from cpg_controller.compiled import check_packed_shape, CompiledCore, pack_constants
+from cpg_controller.compiled import pack_sensors, raise_for_status
 from cpg_controller.constants import NetworkConstants
 from cpg_controller.errors import CpgInputError, CpgSetupError
 from cpg_controller.kernels import new_work, rk4_substeps
@@ -236,23 +237,28 @@ class Cpg:
         """
         dt = self.params.timing.control_period if dt is None else dt
         self._check_drive(u_e, u_s, dt)
-        check_packed(sensors)
+        check_packed_shape(sensors)
         return self._step_compiled(sensors, u_e, u_s, dt)
 
     def _step_compiled(self, packed: np.ndarray, u_e: float, u_s: float,
                        dt: float) -> JointCommands:
-        core, st = self._core, self.state
-        if u_e != self.constants.drive_u_e:
+        core, st, previous = self._core, self.state, self.constants.drive_u_e
+        if u_e != previous:
             self.constants.set_drive(u_e)
         self._sync_drive()
         self._update_system(u_e, u_s)
         core.load(st)
-        status = fk.cpg_step(core.constants, self._system, core.b, st.x, core.memory, packed,
-                             u_e, u_s, dt, self._work, core.saved, core.out)
+        status = fk.cpg_step(core.constants, self._sparse_index, self._sparse_values, core.b,
+                             st.x, core.memory, packed, u_e, u_s, dt, self._work, core.saved,
+                             core.out)
+        if status not in (fk.OK, fk.DIVERGED):
+            self.constants.set_drive(previous)  # bad sensors: nothing changes
+            self._sync_drive()
+            raise_for_status(status, packed)
         core.store(st)
         if status == fk.DIVERGED:
             raise CpgSetupError(f'the network state diverged over dt = {dt} s; state kept')
-        self.unit_outputs = core.unit_outputs()
+        self._unit_list = None
         return core.commands()
 
     def _sync_drive(self) -> None:
@@ -301,16 +307,26 @@ class Cpg:
         d = self.params.drive
         if not isinstance(u_s, (int, float)) or not d.u_s_min <= u_s <= d.u_s_max:
             raise CpgInputError(f'u_s = {u_s!r} is outside [{d.u_s_min}, {d.u_s_max}]')
-        check_packed(sensors)
+        check_packed_shape(sensors)
         return self._output_compiled(sensors, u_s)
 
     def _output_compiled(self, packed: np.ndarray, u_s: float) -> JointCommands:
         core = self._core
         self._sync_drive()
         core.load(self.state)
-        fk.cpg_commands(core.constants, self.state.x, core.memory, packed, u_s, core.out)
-        self.unit_outputs = core.unit_outputs()
+        raise_for_status(fk.cpg_commands(core.constants, self.state.x, core.memory, packed,
+                                         u_s, core.out), packed)
+        self._unit_list = None
         return core.commands()
+
+    @property
+    def unit_outputs(self) -> list[float]:
+        """The twelve unit outputs of the last command (E units, then S states; -)."""
+        return self._core.unit_outputs() if self._unit_list is None else self._unit_list
+
+    @unit_outputs.setter
+    def unit_outputs(self, values) -> None:
+        self._unit_list = list(values)
 
     def _commands(self, sensors: Sensors, roles, u_s: float) -> JointCommands:
         st, c = self.state, self.constants
@@ -327,6 +343,7 @@ class Cpg:
         if key != self._drive_key:
             a, bmat = self.constants.linear_system(u_e, u_s)
             self._system = np.hstack((a, bmat))
+            self._sparse_index, self._sparse_values = fk.sparse_rows(self._system)
             # RK4 is stable on the negative real axis up to |lambda| h = 2.78; keep h below
             # 2 / rho for both extreme active sets (all neurons silent, all active).
             active = a.copy()
