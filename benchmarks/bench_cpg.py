@@ -125,7 +125,8 @@ def main() -> None:
         length = np.diff(late[:, 1]).mean()
         print(f'second half: step period {period:.4f} s ({1.0 / period:.3f} Hz), step length '
               f'{length:.4f} m, speed {length / period:.4f} m/s')
-    print(f'per control period ({args.path}): CPG with sensor assembly {run["cpg_s"] / n * 1e6:.1f} us, '
+    print(f'per control period ({args.path}): CPG with sensor assembly '
+          f'{run["cpg_s"] / n * 1e6:.1f} us, '
           f'simulator {run["sim_s"] / n * 1e6:.1f} us')
 
 

@@ -39,7 +39,14 @@ reference, explicit Euler lengthens the period by 1.2e-3 (relative) and RK4 by 1
 the point, the knee follower has dt / tau up to 0.4, where Euler's step response is off by
 tens of percent and RK4's by well under one, and RK4 stays stable to |lambda| dt = 2.78.
 The network is piecewise linear, so one right-hand side is one small matrix product
-(kernels.py, compiled); steps longer than 2 / (largest |eigenvalue|) are split into equal RK4 sub-steps.
+(kernels.py, compiled); steps longer than 2 / (largest |eigenvalue|) are split into equal
+RK4 sub-steps.
+
+Two code paths give the same numbers (test_cpg_fast_path.py): by default a step is one call
+of fast_kernels.cpg_step on flat arrays (packed sensors, constants, memory; compiled.py packs
+them); Cpg(reference=True) runs the pure-Python step below (feedback.py, _on_heel_strike,
+_integrate), which defines the equations. step_packed and output_packed take packed sensors
+(SensorAssembler.pack) and skip the Sensors objects.
 """
 
 from __future__ import annotations
