@@ -210,14 +210,16 @@ class SensorAssembler:
         """
         raw = self._raw
         try:
-            raw[fk.R_POSITION:fk.R_POSITION + 6] = _ordered(
-                names, position, JOINT_NAMES, 'joint_states.position')
-            raw[fk.R_VELOCITY:fk.R_VELOCITY + 6] = _ordered(
-                names, velocity, JOINT_NAMES, 'joint_states.velocity')
-            raw[fk.R_FLAGS:fk.R_FLAGS + 4] = _ordered(
-                contact_names, flags, CONTACT_NAMES, 'foot_contacts.position')
-            raw[fk.R_FORCES:fk.R_FORCES + 4] = _ordered(
-                contact_names, forces, CONTACT_NAMES, 'foot_contacts.effort')
+            if not (names is JOINT_NAMES and len(position) == 6 and len(velocity) == 6):
+                position = _ordered(names, position, JOINT_NAMES, 'joint_states.position')
+                velocity = _ordered(names, velocity, JOINT_NAMES, 'joint_states.velocity')
+            if not (contact_names is CONTACT_NAMES and len(flags) == 4 and len(forces) == 4):
+                flags = _ordered(contact_names, flags, CONTACT_NAMES, 'foot_contacts.position')
+                forces = _ordered(contact_names, forces, CONTACT_NAMES, 'foot_contacts.effort')
+            raw[fk.R_POSITION:fk.R_POSITION + 6] = position
+            raw[fk.R_VELOCITY:fk.R_VELOCITY + 6] = velocity
+            raw[fk.R_FLAGS:fk.R_FLAGS + 4] = flags
+            raw[fk.R_FORCES:fk.R_FORCES + 4] = forces
             x, y, qz, qw, pitch_rate = odom
             raw[fk.R_HIP_X], raw[fk.R_HIP_Y], raw[fk.R_PITCH_RATE] = x, y, pitch_rate
             raw[fk.R_PITCH] = pitch_from_quaternion(qz, qw)
@@ -229,22 +231,19 @@ class SensorAssembler:
         return self._assemble(stamp)
 
     def _assemble(self, stamp: int) -> np.ndarray:
-        status = fk.assemble(self._raw, self._packed)
+        """Packed sensors of the raw values; heel strikes are consumed only on success."""
+        due = [event for event in self._pending if event[0] <= stamp] if self._pending else ()
+        last, stance = max(due) if due else (self.last_strike_ns, self.stance_leg)
+        since = 0.0 if last is None else max(0.0, (stamp - last) * 1e-9)
+        status = fk.assemble(self._raw, self._packed, stance, since, bool(due))
         if status != fk.OK:
             what, first, stop = _RAW_GROUPS[status]
             raise CpgInputError(f'{what} has non-finite values: '
                                 f'{self._raw[first:stop].tolist()}')
-        packed = self._packed
-        due = [event for event in self._pending if event[0] <= stamp] if self._pending else ()
         if due:
             self._pending = [event for event in self._pending if event[0] > stamp]
-            self.last_strike_ns, self.stance_leg = max(due)
-        packed[fk.S_HEEL_STRIKE] = 1.0 if due else 0.0
-        packed[fk.S_HEEL_STRIKE_LEG] = self.stance_leg if due else 0.0
-        packed[fk.S_STANCE_LEG] = self.stance_leg
-        packed[fk.S_TIME_SINCE_STRIKE] = (0.0 if self.last_strike_ns is None else
-                                          max(0.0, (stamp - self.last_strike_ns) * 1e-9))
-        return packed
+            self.last_strike_ns, self.stance_leg = last, stance
+        return self._packed
 
     def _build_reference(self, stamp: int, angles: list[float], rates: list[float],
                          odom: Odometry, contacts: Contacts) -> Sensors:

@@ -139,14 +139,11 @@ class CompiledCore:
 
     def store(self, state) -> None:
         """Copy the memory array back into a CpgState (lists kept, updated in place)."""
-        m = self.memory.tolist()
-        state.stance_leg = int(m[fk.M_STANCE_LEG])
-        state.knee_extending[:] = [m[fk.M_KNEE_EXTENDING] != 0.0,
-                                   m[fk.M_KNEE_EXTENDING + 1] != 0.0]
-        state.touchdown = [m[fk.M_TOUCHDOWN:fk.M_TOUCHDOWN + 2],
-                           m[fk.M_TOUCHDOWN + 2:fk.M_TOUCHDOWN + 4]]
-        state.hip_factor = m[fk.M_HIP_FACTOR]
-        state.last_stance_rate = m[fk.M_LAST_STANCE_RATE]
+        (stance, left_gate, right_gate, left_0, left_1, right_0, right_1, state.hip_factor,
+         state.last_stance_rate) = self.memory.tolist()
+        state.stance_leg = int(stance)
+        state.knee_extending[:] = (left_gate != 0.0, right_gate != 0.0)
+        state.touchdown = [[left_0, left_1], [right_0, right_1]]
 
     def commands(self) -> JointCommands:
         """JointCommands (copies) of the last kernel output."""

@@ -158,8 +158,16 @@ def _fill_leg(raw, leg, out):
 
 
 @njit(cache=True)
-def assemble(raw, out):
-    """Fill out[:2 LEG_SIZE] (both legs) from raw topic values; status OK or BAD_*."""
+def assemble(raw, out, stance, since, strike):
+    """Packed sensors from raw topic values; status OK or BAD_* (out unchanged then).
+
+    Args:
+        raw: raw topic values (R_* layout).
+        out: packed sensors to fill (N_SENSORS).
+        stance: stance leg (0 left, 1 right), the heel strike's leg when strike.
+        since: time since the latest heel strike (s).
+        strike: whether a heel strike is consumed in this step.
+    """
     if not _all_finite(raw, R_POSITION, R_HIP_X):
         return BAD_JOINTS
     if not _all_finite(raw, R_HIP_X, R_FLAGS):
@@ -168,6 +176,9 @@ def assemble(raw, out):
         return BAD_CONTACTS
     _fill_leg(raw, 0, out)
     _fill_leg(raw, 1, out)
+    out[S_STANCE_LEG], out[S_TIME_SINCE_STRIKE] = stance, since
+    out[S_HEEL_STRIKE] = 1.0 if strike else 0.0
+    out[S_HEEL_STRIKE_LEG] = stance if strike else 0.0
     return OK
 
 

@@ -207,10 +207,14 @@ class Cpg:
                 raise CpgInputError(f'{name} = {value!r} is outside [{low}, {high}]')
 
     def _check_drive(self, u_e: float, u_s: float, dt: float) -> None:
-        t = self.params.timing
+        d, max_step = self.params.drive, self.params.timing.max_step
+        if (type(u_e) is float and type(u_s) is float and type(dt) is float
+                and d.u_e_min <= u_e <= d.u_e_max and d.u_s_min <= u_s <= d.u_s_max
+                and 0.0 < dt <= max_step):
+            return  # the common case, checked without building tuples
         self.check_drive(u_e, u_s)
-        if not isinstance(dt, (int, float)) or not 0.0 < dt <= t.max_step:
-            raise CpgInputError(f'dt = {dt!r} s is outside (0, {t.max_step}]')
+        if not isinstance(dt, (int, float)) or not 0.0 < dt <= max_step:
+            raise CpgInputError(f'dt = {dt!r} s is outside (0, {max_step}]')
 
     def step(self, sensors: Sensors, u_e: float, u_s: float,
              dt: float | None = None) -> JointCommands:
