@@ -107,6 +107,8 @@ def mode_from_constraints(blocks: Sequence[Constraint]) -> tuple[Mode, list[int]
                 raise StateError(f'foot {b.foot} is constrained twice or does not exist')
             feet[b.foot] = {'heel': Foot.HEEL, 'toe': Foot.TOE, 'flat': Foot.FLAT}[b.kind]
             anchors[2 * (b.foot - 1) + (1 if b.kind == 'toe' else 0)] = b.s0
+            if b.kind == 'flat':  # the toe stands on the heel's level (a step's ground)
+                anchors[2 * (b.foot - 1) + 1] = b.s0
     mode = Mode('knee' in kinds, feet[1], feet[2], tuple(anchors))
     start = {'body': 0, 'knee': 1}
     row = 1 + int(mode.knee_locked)
@@ -166,10 +168,18 @@ class Model:
         return qd[:2][None, :] + np.einsum('pij,j->pi', jac, qd[2:])
 
     def heights(self, q: np.ndarray) -> np.ndarray:
-        """Signed normal distance of heel1, toe1, heel2, toe2 above the ground, m."""
+        """Signed normal distance of heel1, toe1, heel2, toe2 above the ground under each
+        point (a step-down's lower level from its edge on), m."""
         pts = self.points(q)[kn.PT_HEEL1:kn.PT_TOE2 + 1]
         g = self.params.slope
-        return pts[:, 0] * np.sin(g) + pts[:, 1] * np.cos(g)
+        normal = pts[:, 0] * np.sin(g) + pts[:, 1] * np.cos(g)
+        along = pts[:, 0] * np.cos(g) - pts[:, 1] * np.sin(g)
+        return normal - self.ground_heights(along)
+
+    def ground_heights(self, s: np.ndarray) -> np.ndarray:
+        """Ground height along its normal (m) at coordinates s (m) along the ground line."""
+        p = self.params
+        return np.where(np.asarray(s, float) >= p.step_x, 0.0 - p.step_height, 0.0)
 
     def along_ground(self, point: np.ndarray) -> float:
         """Coordinate of a world point along the ground line, m."""

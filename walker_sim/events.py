@@ -167,6 +167,8 @@ def foot_strike(w, foot: int) -> None:
         if state == Foot.HEEL_SLIDE:
             anchors[2 * (foot - 1)] = _ground_s(w, kn.PT_HEEL1 + 2 * (foot - 1))
         making = (f'toe{foot}',)
+    if state != Foot.TOE:  # the toe's anchor names the level its normal row holds it on
+        anchors[2 * (foot - 1) + 1] = _ground_s(w, kn.PT_TOE1 + 2 * (foot - 1))
     mode = ct.with_foot(w.mode, foot, Foot.FLAT, anchors)
     other = 3 - foot
     if mode.foot(other) == Foot.HEEL and _falling_onto(w, other, 'toe'):

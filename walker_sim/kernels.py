@@ -16,6 +16,7 @@ from numba import njit
 # Indices into the parameter array built by WalkerParams.as_array().
 P_MB, P_LB, P_CB, P_MT, P_LT, P_MS, P_LS, P_MF, P_DH, P_DT, P_G, P_SLOPE = range(12)
 P_ML, P_CL, P_IL = 12, 13, 14
+P_STEP_X, P_STEP_H = 15, 16  # step-down edge along the ground line (m, +inf = none), drop m
 
 # Indices into q.
 XH, YH, TH1, TH2, THB, TH2S, TH1F, TH2F = range(8)
@@ -176,6 +177,23 @@ def mass_and_forces(P, a, q, qd, eq, k, c):
 
 
 @njit(cache=True)
+def ground_at(P, s):
+    """Ground height along the ground's normal (m) at coordinate s (m) along its line.
+
+    0 before the step-down's edge, -step_height from the edge on (0 everywhere without one).
+    """
+    if s >= P[P_STEP_X]:
+        return 0.0 - P[P_STEP_H]
+    return 0.0
+
+
+@njit(cache=True)
+def height_above_ground(P, sg, cg, x, y):
+    """Normal distance (m) of world point (x, y) above the ground under it (at its own s)."""
+    return sg * x + cg * y - ground_at(P, cg * x - sg * y)
+
+
+@njit(cache=True)
 def count_rows(mode):
     """Number of constraint rows of a mode (knee_locked, foot1 state, foot2 state)."""
     n = 1 + (1 if mode[0] else 0)
@@ -206,7 +224,8 @@ def constraints(P, mode, anchors, pos, jac, conv):
 
     The BODY and KNEE residuals need q and are filled by `residual`.
 
-    anchors = (heel1, toe1, heel2, toe2) positions along the ground, m.
+    anchors = (heel1, toe1, heel2, toe2) positions along the ground, m.  A normal row holds
+    its point at the ground height of that point's anchor (the level it touched down on).
     """
     n = count_rows(mode)
     Phi = np.zeros((n, NQ))
@@ -232,7 +251,8 @@ def constraints(P, mode, anchors, pos, jac, conv):
             slot[row] = base
             row += 1
         if state == HEEL or state == FLAT or state == HEEL_SLIDE:
-            _point_row(Phi, rhs, xi, row, jac, conv, pos, heel, sg, cg, 0.0)
+            level = ground_at(P, anchors[2 * foot])
+            _point_row(Phi, rhs, xi, row, jac, conv, pos, heel, sg, cg, level)
             slot[row] = base + 1
             row += 1
         if state == TOE:
@@ -240,7 +260,8 @@ def constraints(P, mode, anchors, pos, jac, conv):
             slot[row] = base + 2
             row += 1
         if state == TOE or state == FLAT or state == TOE_SLIDE:
-            _point_row(Phi, rhs, xi, row, jac, conv, pos, toe, sg, cg, 0.0)
+            level = ground_at(P, anchors[2 * foot + 1])
+            _point_row(Phi, rhs, xi, row, jac, conv, pos, toe, sg, cg, level)
             slot[row] = base + 3
             row += 1
     return Phi, rhs, xi, slot
@@ -361,7 +382,9 @@ def project(P, a, q, qd, mode, anchors):
 def guards(P, q, pos, nf, mode, offsets):
     """Guard values; an event happens where one crosses from >= 0 to < 0.
 
-    offsets = (position offset m, force offset N, fall hip height m, fall tilt rad).
+    offsets = (position offset m, force offset N, fall hip height m, fall tilt rad).  Heights
+    of heel, toe and hip are taken above the ground under each (a step-down's lower level
+    beyond its edge).
     """
     g = np.full(NG, INACTIVE)
     sg, cg = np.sin(P[P_SLOPE]), np.cos(P[P_SLOPE])
@@ -374,14 +397,14 @@ def guards(P, q, pos, nf, mode, offsets):
         heel, toe = PT_HEEL1 + 2 * foot, PT_TOE1 + 2 * foot
         base = 2 + 4 * foot
         if state == AIR or state == TOE or state == TOE_SLIDE:
-            g[base] = sg * pos[heel, 0] + cg * pos[heel, 1] + offsets[0]
+            g[base] = height_above_ground(P, sg, cg, pos[heel, 0], pos[heel, 1]) + offsets[0]
         if state == AIR or state == HEEL or state == HEEL_SLIDE:
-            g[base + 1] = sg * pos[toe, 0] + cg * pos[toe, 1] + offsets[0]
+            g[base + 1] = height_above_ground(P, sg, cg, pos[toe, 0], pos[toe, 1]) + offsets[0]
         if state == HEEL or state == FLAT or state == HEEL_SLIDE:
             g[base + 2] = nf[1 + 4 * foot + 1] + offsets[1]
         if state == TOE or state == FLAT or state == TOE_SLIDE:
             g[base + 3] = nf[1 + 4 * foot + 3] + offsets[1]
-    g[G_HIP_LOW] = sg * q[XH] + cg * q[YH] - offsets[2]
+    g[G_HIP_LOW] = height_above_ground(P, sg, cg, q[XH], q[YH]) - offsets[2]
     g[G_TILT] = offsets[3] - abs(q[THB])
     return g
 
@@ -415,7 +438,7 @@ def guards_at(P, a, q, qd, eq, k, c, mode, anchors, offsets):
     sg, cg = np.sin(P[P_SLOPE]), np.cos(P[P_SLOPE])
     low = INACTIVE
     for pt in (PT_HEEL1, PT_TOE1, PT_HEEL2, PT_TOE2):
-        low = min(low, sg * pos[pt, 0] + cg * pos[pt, 1])
+        low = min(low, height_above_ground(P, sg, cg, pos[pt, 0], pos[pt, 1]))
     return guards(P, q, pos, nf, mode, offsets), nf, low, qdd
 
 

@@ -13,10 +13,15 @@ import yaml
 from walker_sim.errors import ParameterError
 
 
-def _field(default: float, unit: str, low: float, high: float, origin: str) -> Any:
+def _field(default: float, unit: str, low: float, high: float, origin: str,
+           inf_ok: bool = False) -> Any:
     return dataclasses.field(
         default=default,
-        metadata={'unit': unit, 'low': low, 'high': high, 'origin': origin})
+        metadata={'unit': unit, 'low': low, 'high': high, 'origin': origin, 'inf_ok': inf_ok})
+
+
+# Largest |step_x| that is a position rather than "no step", m.
+STEP_X_LIMIT = 1e4
 
 
 @dataclasses.dataclass(frozen=True)
@@ -39,6 +44,10 @@ class WalkerParams:
     foot_toe: float = _field(0.15, 'm', 0.01, 0.4, 'ankle to toe along the sole')
     gravity: float = _field(9.81, 'm/s^2', 0.0, 30.0, 'standard gravity')
     slope: float = _field(0.0, 'rad', -0.2, 0.2, 'ground inclination, positive = downhill')
+    step_x: float = _field(math.inf, 'm', -STEP_X_LIMIT, STEP_X_LIMIT,
+                           'edge of a step-down along the ground line; +inf = no step',
+                           inf_ok=True)
+    step_height: float = _field(0.0, 'm', 0.0, 0.2, 'drop of the ground after the edge')
 
     def __post_init__(self) -> None:
         validate_ranges(self, 'WalkerParams')
@@ -76,7 +85,20 @@ class WalkerParams:
             self.m_body, self.l_body, self.c_body, self.m_thigh, self.l_thigh, self.m_shank,
             self.l_shank, self.m_foot, self.foot_heel, self.foot_toe, self.gravity, self.slope,
             self.m_thigh + self.m_shank, self.stance_leg_com, self.stance_leg_inertia,
+            self.step_x, self.step_height,
         ], dtype=np.float64)
+
+    @property
+    def has_step(self) -> bool:
+        """Whether the ground has a step-down (a finite edge and a height above 0)."""
+        return math.isfinite(self.step_x) and self.step_height > 0.0
+
+    def ground_height(self, s: float) -> float:
+        """Ground height along its normal at coordinate s along the ground line, m.
+
+        0 before the step's edge (s < step_x), -step_height from the edge on.
+        """
+        return 0.0 - self.step_height if s >= self.step_x else 0.0
 
 
 KNEE_RELEASE_POLICIES = ('heel_strike', 'heel_off')
@@ -132,10 +154,13 @@ def validate_ranges(obj: Any, where: str) -> None:
             kind = 'an integer' if want_int else 'a number'
             raise ParameterError(f'{where}: {f.name} = {value!r} is not {kind}')
         low, high = f.metadata['low'], f.metadata['high']
+        if f.metadata.get('inf_ok') and value == math.inf:
+            continue
         if not math.isfinite(value) or not low <= value <= high:
+            extra = ' or .inf' if f.metadata.get('inf_ok') else ''
             raise ParameterError(
                 f"{where}: {f.name} = {value!r} {f.metadata['unit']} is outside "
-                f'[{low}, {high}]')
+                f'[{low}, {high}]{extra}')
 
 
 def _build(cls: type, data: Mapping[str, Any], where: str) -> Any:
@@ -143,8 +168,13 @@ def _build(cls: type, data: Mapping[str, Any], where: str) -> Any:
     unknown = sorted(set(data) - known)
     if unknown:
         raise ParameterError(f'{where}: unknown key(s) {unknown}; allowed: {sorted(known)}')
+    values = dict(data)
+    for f in dataclasses.fields(cls):
+        # YAML null stands for +inf where a field allows it (step_x: no step).
+        if f.metadata.get('inf_ok') and f.name in values and values[f.name] is None:
+            values[f.name] = math.inf
     try:
-        return cls(**dict(data))
+        return cls(**values)
     except ParameterError as err:
         raise ParameterError(f'{where}: {err}') from None
 

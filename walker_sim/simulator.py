@@ -15,6 +15,7 @@ from walker_sim.errors import CommandError, SimulationEnded, StateError
 from walker_sim.params import SimParams, WalkerParams
 
 SIDES = ('left', 'right')
+CONTACT_POINTS = ('heel1', 'toe1', 'heel2', 'toe2')  # leg 1 = stance leg
 JOINT_NAMES = ('left_hip', 'left_knee', 'left_ankle', 'right_hip', 'right_knee', 'right_ankle')
 
 
@@ -167,11 +168,12 @@ class Walker:
                 # locked) leave the contact forces undetermined.
                 self._fall('singular constraint set (redundant contacts)')
                 break
+            q_before = self.q
             self.q, self.qd = q, qd
             self.t = t_end if gi < 0 else self.t + dt
             self.min_clearance = min(self.min_clearance, low)
             if low < -self.sim.penetration_limit:
-                self._fall(f'ground penetration {low:.3g} m')
+                self._fall(self._penetration_reason(q_before, low))
             elif gi >= 0:
                 self._handle(gi)
             else:
@@ -186,6 +188,25 @@ class Walker:
         forces = self._forces if self._forces is not None else self.forces()
         return StepResult(self.state, forces, tuple(self._pending),
                           self.fallen is not None)
+
+    def _penetration_reason(self, q_before: np.ndarray, low: float) -> str:
+        """Fall reason for a heel or toe below the ground: through the step's vertical face
+        (it moved back across the edge below the upper level) or through the ground."""
+        p = self.params
+        if p.has_step:
+            g = p.slope
+            before, after = self.model.points(q_before), self.model.points(self.q)
+            for name, pt in zip(CONTACT_POINTS, (kn.PT_HEEL1, kn.PT_TOE1, kn.PT_HEEL2,
+                                                 kn.PT_TOE2)):
+                normal = after[pt, 0] * np.sin(g) + after[pt, 1] * np.cos(g)
+                s0 = self.model.along_ground(before[pt])
+                s1 = self.model.along_ground(after[pt])
+                if s0 >= p.step_x > s1 and normal < -self.sim.penetration_limit:
+                    leg, point = int(name[-1]), name[:-1]
+                    side = self.stance if leg == 1 else SIDES[1 - SIDES.index(self.stance)]
+                    return (f'{side} {point} went through the vertical face of the step-down '
+                            f'at s = {p.step_x} m, {-normal:.3g} m below its upper level')
+        return f'ground penetration {low:.3g} m'
 
     def _emit(self, kind: str, leg: int, *data) -> None:
         side = self.stance if leg == 1 else SIDES[1 - SIDES.index(self.stance)]
