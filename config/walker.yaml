@@ -16,6 +16,8 @@ walker:
   foot_toe: 0.15      # m, ankle to toe along the sole
   gravity: 9.81       # m/s^2
   slope: 0.0          # rad, positive = downhill
+  step_x: .inf        # m, edge of a step-down along the ground line; .inf (or null) = no step
+  step_height: 0.0    # m, [0, 0.2], how far the ground drops from the edge on; 0 = no step
 
 simulation:
   control_period: 0.002          # s, commands are held over one period (zero-order hold)
