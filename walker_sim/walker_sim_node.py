@@ -59,6 +59,29 @@ def default_params_file() -> Path:
     return Path(__file__).resolve().parents[1] / 'config' / 'walker.yaml'
 
 
+def ground_polyline(params, x_center: float, half_length: float) -> np.ndarray:
+    """Six points (m, world) of three LINE_LIST segments: the ground around x_center, cut at
+    a step-down's edge into the upper line, the vertical face and the lower line (the three
+    collapse onto the level line without a step).
+
+    Args:
+        params: WalkerParams (slope, step_x, step_height).
+        x_center: world x the drawing is centred on, m.
+        half_length: half the drawn length along x, m.
+    """
+    g = params.slope
+    ends = mg.ground_segment(g, x_center, half_length)
+    s0, s1 = (float(x * math.cos(g) - y * math.sin(g)) for x, y in ends)
+    edge = min(max(params.step_x, s0), s1) if params.has_step else s1
+    drop = params.step_height if params.has_step else 0.0
+    tangent, normal = np.array([math.cos(g), -math.sin(g)]), np.array([math.sin(g), math.cos(g)])
+    upper = [s0 * tangent, edge * tangent]
+    lower = [edge * tangent - drop * normal, s1 * tangent - drop * normal]
+    if edge >= s1:
+        lower = [s1 * tangent, s1 * tangent]
+    return np.array([*upper, upper[1], lower[0], *lower])
+
+
 def stamp_of(t: float) -> Time:
     """builtin_interfaces/Time of a sim time t >= 0 (s), rounded to the nanosecond."""
     ns = int(round(t * 1e9))
@@ -122,7 +145,7 @@ class Outputs:
         figure.points = [Point() for _ in range(2 * len(mg.SEGMENT_NAMES))]
         colours = [SIDE_COLOURS[name.split('_')[0]] for name in mg.SEGMENT_NAMES]
         figure.colors = [ColorRGBA(r=r, g=g, b=b, a=1.0) for r, g, b in colours for _ in '12']
-        ground.points = [Point(), Point()]
+        ground.points = [Point() for _ in range(6)]  # upper line, step face, lower line
         return MarkerArray(markers=[figure, ground])
 
     def publish_state(self, state, forces, sim, command) -> None:
@@ -162,7 +185,7 @@ class Outputs:
         ends = mg.stick_segments(self.model, state.q, state.stance_side).reshape(-1, 2)
         for point, (x, y) in zip(figure.points, ends.tolist()):
             point.x, point.y = x, y
-        line = mg.ground_segment(self.model.params.slope, float(state.q[0]), 2.0).tolist()
+        line = ground_polyline(self.model.params, float(state.q[0]), 2.0).tolist()
         for point, (x, y) in zip(ground.points, line):
             point.x, point.y = x, y
         figure.header.stamp = ground.header.stamp = stamp
