@@ -59,7 +59,7 @@ def with_values(params, values: dict):
     return params
 
 
-def evaluate(values: dict, settle: float = 40.0, config: Path = CONFIG) -> dict:
+def evaluate(values: dict, settle: float = 40.0, config: Path = CONFIG, legs: int = 0) -> dict:
     """Walk a candidate and measure its gait and its largest multiplier."""
     wall = time.perf_counter()
     try:
@@ -71,7 +71,7 @@ def evaluate(values: dict, settle: float = 40.0, config: Path = CONFIG) -> dict:
     out = {'set': values, 'fell': False, 'reason': ''}
     floquet.SETTLE_S = settle
     try:
-        base, walk = floquet.converge(drive, {'cpg_params': params})
+        base, walk = floquet.converge(drive, {'cpg_params': params}, legs)
     except (RuntimeError, IndexError) as err:
         out.update(fell=True, reason=str(err))
         out['wall_s'] = time.perf_counter() - wall
@@ -161,6 +161,8 @@ def main():
     ap.add_argument('--target', type=float, help='speed to hold while optimizing (m/s)')
     ap.add_argument('--budget', type=int, default=40)
     ap.add_argument('--settle', type=float, default=40.0, help='s walked before the map')
+    ap.add_argument('--legs', type=int, default=0,
+                    help='scan: continuation legs from the nominal gait (floquet.converge)')
     ap.add_argument('--out')
     args = ap.parse_args()
     start = parse_set(args.set)
@@ -172,7 +174,7 @@ def main():
     elif args.mode == 'scan':
         rows = []
         for value in (float(v) for v in args.values.split(',')):
-            r = evaluate({**start, args.key: value}, args.settle)
+            r = evaluate({**start, args.key: value}, args.settle, legs=args.legs)
             rows.append(r)
             print(f'{args.key}={value:g}: {summary(r)}', flush=True)
         if args.out:
