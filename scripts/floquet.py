@@ -61,13 +61,16 @@ def blend_params(start: CpgParams, end: CpgParams, f: float) -> CpgParams:
     return dataclasses.replace(start, **groups)
 
 
-def converge(drive, loop_args, legs=0):
+def converge(drive, loop_args, legs=0, origin=None):
     """Section state on the gait at `drive` by continuation from the nominal drive.
 
     The drive moves in legs of at most MOVE (or `legs` legs, if more); loop_args'
     cpg_params move with it from the defaults (the nominal gait), so a parameter set far
-    from the defaults is reached gradually too.
+    from the defaults is reached gradually too. With `origin` (a drive), the walk starts
+    there with the target parameters already set and only the drive moves.
     """
+    if origin is not None:
+        return _drive_continuation(tuple(origin), tuple(drive), loop_args, legs)
     target = loop_args['cpg_params']
     default = dataclasses.replace(CpgParams(), timing=target.timing)
     legs = max(legs, 1, math.ceil(max(abs(d - n) for d, n in zip(drive, NOMINAL)) / MOVE - 1e-9))
@@ -88,6 +91,22 @@ def converge(drive, loop_args, legs=0):
         if result.fell:
             raise RuntimeError(f'the walk fell on the way to {drive}: {result.reason}')
         state = result.final
+    return rebased(result.snapshots[-1]), result
+
+
+def _drive_continuation(origin, drive, loop_args, legs):
+    """Walk the target parameters at `origin`, then move the drive to `drive` in legs."""
+    legs = max(legs, 1, math.ceil(max(abs(d - o) for d, o in zip(drive, origin)) / MOVE - 1e-9))
+    result = run(LEG_S, record_every=0, **dict(loop_args, drive=origin))
+    for k in range(1, legs + 1):
+        if result.fell:
+            raise RuntimeError(f'the walk fell on the way to {drive}: {result.reason}')
+        step = [o + (d - o) * k / legs for d, o in zip(drive, origin)]
+        last = k == legs
+        result = run(SETTLE_S if last else LEG_S, record_every=0, keep_snapshots=last,
+                     **dict(loop_args, start=rebased(result.final, drive=step)))
+    if result.fell:
+        raise RuntimeError(f'the walk fell on the way to {drive}: {result.reason}')
     return rebased(result.snapshots[-1]), result
 
 

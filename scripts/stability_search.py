@@ -11,12 +11,14 @@ an asymptotically stable period-1 gait.
     python scripts/stability_search.py eval --set hip.washout_gain=2,u_e=0.5
     python scripts/stability_search.py scan --key hip.washout_gain --values 0,1,2,3,4
     python scripts/stability_search.py optimize --keys K1,K2 [--set START] [--target V]
-        [--budget 40] [--out data/stability/NAME.json]
+        [--budget 40] [--drives U1,U2] [--out data/stability/NAME.json]
 
 `optimize` is scipy's Nelder-Mead on steps of 20 % of each start value (0.1 where it is 0),
 cost rho + 10 (s^-1) x the step-period range over the last 10 steps (a gait that has
 not settled) + 5 |V - V_target| (without --target, no speed term), 10 + the unwalked fraction for a
-fall. Runs are deterministic: the same command gives the same digits.
+fall; with --kicks F1,F2, + 1 for each kick (every walker rate at the section scaled by F)
+that falls within 10 s; with --drives, the worst of that cost (without the speed term) over those u_e. Runs
+are deterministic: the same command gives the same digits.
 """
 
 import argparse
@@ -59,7 +61,8 @@ def with_values(params, values: dict):
     return params
 
 
-def evaluate(values: dict, settle: float = 40.0, config: Path = CONFIG, legs: int = 0) -> dict:
+def evaluate(values: dict, settle: float = 40.0, config: Path = CONFIG, legs: int = 0,
+             origin=None, kicks=()) -> dict:
     """Walk a candidate and measure its gait and its largest multiplier."""
     wall = time.perf_counter()
     try:
@@ -71,7 +74,7 @@ def evaluate(values: dict, settle: float = 40.0, config: Path = CONFIG, legs: in
     out = {'set': values, 'fell': False, 'reason': ''}
     floquet.SETTLE_S = settle
     try:
-        base, walk = floquet.converge(drive, {'cpg_params': params}, legs)
+        base, walk = floquet.converge(drive, {'cpg_params': params}, legs, origin)
     except (RuntimeError, IndexError) as err:
         out.update(fell=True, reason=str(err))
         out['wall_s'] = time.perf_counter() - wall
@@ -93,8 +96,23 @@ def evaluate(values: dict, settle: float = 40.0, config: Path = CONFIG, legs: in
         out.update(rho=float(np.abs(m[0])),
                    multipliers=[[float(x.real), float(x.imag)] for x in m[:4]],
                    residual=jac['residual'])
+    if kicks:
+        out['kick_falls'] = kick_falls(base, params, kicks)
     out['wall_s'] = time.perf_counter() - wall
     return out
+
+
+def kick_falls(base, params, factors, seconds=10.0) -> list:
+    """The kick factors (every walker rate at the section scaled) after which it falls."""
+    from cpg_walker.closed_loop import run
+    from cpg_walker.step_map import section_vector, with_section
+    fell = []
+    for factor in factors:
+        z = section_vector(base)
+        z[7:15] *= factor
+        if run(seconds, record_every=0, start=with_section(base, z), cpg_params=params).fell:
+            fell.append(factor)
+    return fell
 
 
 def summary(r: dict) -> str:
@@ -102,6 +120,7 @@ def summary(r: dict) -> str:
         return f"fell ({r['reason'][:60]})"
     return (f"V {r['speed']:.4f} m/s f {r['step_frequency']:.3f} Hz L {r['step_length']:.3f} m "
             f"T-range {r['step_period_range'] * 1e3:.1f} ms rho {r.get('rho', float('nan')):.3f}"
+            f"{' kick falls ' + str(r['kick_falls']) if r.get('kick_falls') else ''}"
             f" {r['multipliers'][0] if 'multipliers' in r else ''}")
 
 
@@ -109,11 +128,12 @@ def cost(r: dict, target: float | None, duration: float) -> float:
     if r['fell']:
         return 10.0 + max(0.0, 1.0 - r.get('walked', 0.0) / duration)
     rho = r['rho'] if np.isfinite(r.get('rho', np.nan)) else 5.0
-    return (rho + 10.0 * r['step_period_range']
+    return (rho + len(r.get('kick_falls', ())) + 10.0 * r['step_period_range']
             + (5.0 * abs(r['speed'] - target) if target is not None else 0.0))
 
 
-def optimize(keys, start: dict, target, budget: int, settle: float, out_path):
+def optimize(keys, start: dict, target, budget: int, settle: float, out_path, drives=(),
+             kicks=()):
     from scipy.optimize import minimize
     x0 = np.array([start.get(k, _default(k)) for k in keys])
     scale = np.where(x0 != 0.0, 0.2 * np.abs(x0), 0.1)
@@ -121,8 +141,16 @@ def optimize(keys, start: dict, target, budget: int, settle: float, out_path):
 
     def f(xs):
         values = {**start, **dict(zip(keys, (x0 + xs * scale).tolist()))}
-        r = evaluate(values, settle)
-        c = cost(r, target, settle)
+        if drives:  # the worst of several drives (u_e values), no speed target
+            runs = [evaluate({**values, 'u_e': u}, settle, kicks=kicks) for u in drives]
+            costs = [cost(one, None, settle) for one in runs]
+            r = dict(runs[int(np.argmax(costs))], per_drive=[
+                {k: one.get(k) for k in ('speed', 'rho', 'step_period_range', 'fell')}
+                for one in runs])
+            c = max(costs)
+        else:
+            r = evaluate(values, settle, kicks=kicks)
+            c = cost(r, target, settle)
         history.append({**r, 'cost': c})
         print(f'[{len(history)}] cost {c:.4f} {summary(r)} '
               f'{ {k: round(values[k], 5) for k in keys} }', flush=True)
@@ -160,9 +188,14 @@ def main():
     ap.add_argument('--keys', help='comma-separated keys for optimize')
     ap.add_argument('--target', type=float, help='speed to hold while optimizing (m/s)')
     ap.add_argument('--budget', type=int, default=40)
+    ap.add_argument('--drives', help='optimize: u_e values whose worst cost is minimised')
+    ap.add_argument('--kicks', help='optimize: rate factors (e.g. 0.95,1.05) applied at the '
+                    'section; +1 in the cost for each that falls within 10 s')
     ap.add_argument('--settle', type=float, default=40.0, help='s walked before the map')
     ap.add_argument('--legs', type=int, default=0,
                     help='scan: continuation legs from the nominal gait (floquet.converge)')
+    ap.add_argument('--origin', type=lambda t: tuple(float(v) for v in t.split(',')),
+                    help='scan: u_e,u_s the set walks from the start; the drive moves from there')
     ap.add_argument('--out')
     args = ap.parse_args()
     start = parse_set(args.set)
@@ -174,14 +207,17 @@ def main():
     elif args.mode == 'scan':
         rows = []
         for value in (float(v) for v in args.values.split(',')):
-            r = evaluate({**start, args.key: value}, args.settle, legs=args.legs)
+            r = evaluate({**start, args.key: value}, args.settle, legs=args.legs,
+                         origin=args.origin)
             rows.append(r)
             print(f'{args.key}={value:g}: {summary(r)}', flush=True)
         if args.out:
             Path(args.out).write_text(json.dumps(rows, indent=1) + '\n')
     else:
+        drives = [float(v) for v in args.drives.split(',')] if args.drives else ()
+        kicks = [float(v) for v in args.kicks.split(',')] if args.kicks else ()
         best = optimize(args.keys.split(','), start, args.target, args.budget, args.settle,
-                        args.out)
+                        args.out, drives, kicks)
         print('best:', summary(best), best['set'])
 
 
