@@ -15,7 +15,7 @@ from sensor_msgs.msg import JointState
 
 from cpg_controller.assembly import by_name, parse_contacts, parse_drive, parse_odometry
 from cpg_controller.assembly import SensorAssembler
-from cpg_controller.errors import CpgError, CpgInputError
+from cpg_controller.errors import CpgError, CpgInputError, CpgParamError
 from cpg_controller.network import Cpg
 from cpg_controller.params import CpgParams, load_cpg_params
 from cpg_controller.signals import JOINT_NAMES, LEGS, Sensors, UNIT_NAMES
@@ -78,7 +78,14 @@ class CpgController(Node):
             description='let the first step wait (at most 3 s) for a drive on cpg/drive even '
                         'before a supervisor is discovered (set when one is started with it)',
             read_only=True))
+        self.declare_parameter('drive_wait', DRIVE_WAIT_S, ParameterDescriptor(
+            description='wall s a state holding a heel strike waits for the drive answering '
+                        'it (lockstep); 0 never waits (free-running)', read_only=True))
         self.wait_for_drive = bool(self.get_parameter('wait_for_drive').value)
+        self.drive_wait = float(self.get_parameter('drive_wait').value)
+        if not 0.0 <= self.drive_wait <= 10.0:
+            raise CpgParamError(f'parameter drive_wait = {self.drive_wait} s is outside '
+                                '[0, 10]')
         path = self.get_parameter('config').value
         params = load_cpg_params(path) if path else CpgParams()
         self.cpg = Cpg(params)
@@ -164,7 +171,7 @@ class CpgController(Node):
 
     def awaiting_drive(self, ns: int, received: float) -> bool:
         """Whether state ns should wait for the drive of a heel strike inside its period
-        (only once a supervisor has been heard from, and at most DRIVE_WAIT_S)."""
+        (only once a supervisor has been heard from, and at most drive_wait s)."""
         if not self.drives:
             # A supervisor (a transient-local publisher) has a latched drive for us that may
             # still be on its way: the first step waits for it, at most FIRST_DRIVE_WAIT_S.
@@ -183,10 +190,12 @@ class CpgController(Node):
         strikes = [t for t, _ in self.strike_sides if self.last_ns < t <= ns]
         if not strikes or max(strikes) in self.drives:
             return False
-        if time.monotonic() - received < DRIVE_WAIT_S:
+        if time.monotonic() - received < self.drive_wait:
             return True
+        if self.drive_wait == 0.0:
+            return False
         self.problem('drive_timeouts', f'no cpg/drive stamped {max(strikes) * 1e-9:.4f} s '
-                     f'(the heel strike) within {DRIVE_WAIT_S} s; stepping with the last')
+                     f'(the heel strike) within {self.drive_wait} s; stepping with the last')
         return False
 
     def plausible(self, ns: int, what: str, behind: int = 0) -> bool:
