@@ -2,13 +2,19 @@
 # Each line: value  # unit, allowed range, origin. Missing keys take the defaults below.
 # Origins: SI = stand-in gait (reference/stand-in-gait.md), SP = starting point
 # (reference/cpg-starting-point.md), M11 = Matsuoka (2011), T91 = Taga et al. (1991).
-# This set reproduces the stand-in programs (test_cpg_network.py); terms the stand-in did
-# not have start at 0 (clearance, stance-ankle stiffening, co-activation) with the
-# starting-point value named in the comment. The hip washout is on: it removes the
-# left/right step alternation the open-loop gait shows with walker_sim.
+# The built-in defaults reproduce the stand-in programs (test_cpg_network.py); terms the
+# stand-in did not have start at 0 there (clearance, stance-ankle stiffening, co-activation)
+# with the starting-point value named in the comment. This file departs from them by the
+# ankle drive gains and set G below (test_cpg_params.py lists every departure).
 # The two ankle drive gains (docs/speed_envelope.md, "One set") make u_e move the stance and
 # trailing ankle offsets, so that u_e sets speed through step length (0.47-0.63 m/s) and u_s
-# sets cadence; at u_e = u_e_nominal the offsets, hence the stand-in gait, are unchanged.
+# sets cadence; at u_e = u_e_nominal the offsets are unchanged.
+# "Set G" (docs/gait_map.md, "Searching for stable faster gaits"; data/stability/
+# opt_robust_g.json): stronger hip and a little ankle derivative feedback, the paper's
+# stance-ankle stiffening in dorsiflexion (angle and rate), knee extension damping and a weak
+# hip washout make the gaits stable limit cycles (largest step-to-step multiplier 0.72-0.87
+# at u_e 0.50-0.58) that survive +-5 % kicks of every rate. The built-in defaults
+# (CpgParams()) stay the stand-in reproduction.
 
 # Hip equilibrium units: the rhythm generator, reset at heel strike; hip stiffness.
 hip:
@@ -20,12 +26,12 @@ hip:
   tonic_weight: 1.0                     # -, [0.01, 10], c_hip, SP
   output_gain: 0.8945                   # rad, [0, 5], A_h = 0.2156 rad at u_e = 0.5 (SI)
   offset: 0.0                           # rad, [-0.6, 0.6], symmetric gait
-  rate_to_equilibrium: 0.0203612        # s, [0, 0.5], g_d, SI
+  rate_to_equilibrium: 0.059984         # s, [0, 0.5], g_d; set G (docs/gait_map.md), SI 0.0204
   rate_to_neuron: 0.0                   # s/rad, [0, 5], derivative feedback on neurons
   stiffness: 195.83                     # N m/rad, [0, 1000], SI
   reset_strength: 1.0                   # -, [0, 1], Taga-style phase reset, 1 = full
   reset_phase: 0.242882                 # rad, [-3.14159, 3.14159], psi, SI
-  washout_gain: 3.0                     # s/rad, [0, 10], closed loop: 2 flips, 4.5 falls
+  washout_gain: 0.306925                # s/rad, [0, 10], set G; 3.0 gave a complex pair
   washout_reference_rate: 1.0           # -, [0.001, 1], 1 = previous step; < 1 = running mean
   equilibrium_min: -0.6                 # rad, [-1.5, 1.5], SP
   equilibrium_max: 0.6                  # rad, [-1.5, 1.5], SP
@@ -46,7 +52,7 @@ knee:
   extension_drive: 0.4809               # -, [0, 10], equilibrium 0 after the gate
   extension_delay: 0.1410496            # s, [0, 2], t_ke, SI
   extension_inter_leg_angle: 0.3921589  # rad, [-1, 1.5], alpha_ke, SI
-  extension_rate_to_equilibrium: 0.0    # s, [0, 0.5], extension damping k g; 0 = SI
+  extension_rate_to_equilibrium: 0.0168 # s, [0, 0.5], extension damping k g; set G
   clearance_gain: 0.0                   # 1/m, [0, 100], SP: 10; SI walks without
   clearance_reference: 0.03             # m, [0, 0.3], SP
   stiffness: 21.461                     # N m/rad, [0, 500], SI
@@ -75,16 +81,16 @@ ankle:
   level_gain: 1.0                       # -, [0, 1], swing foot held level, SI
   level_angle: 0.1550566                # rad, [-0.5, 0.7], delta_f toe-up, SI
   clearance_gain: 0.0                   # 1/m, [0, 100], into the dorsiflexor
-  rate_to_equilibrium: 0.0              # s, [0, 0.5], ankle derivative feedback
+  rate_to_equilibrium: 0.006346         # s, [0, 0.5], ankle derivative feedback; set G
   rate_to_neuron: 0.05                  # s/rad, [0, 5], SP (0 effect if gain 0)
   touchdown_match_gain: 1.0             # -, [0, 1], SI: a_0 = ankle at strike
-  touchdown_match_tau: 0.034            # s, [0.001, 1], SI smoothstep, 0.1135 s
+  touchdown_match_tau: 0.033955         # s, [0.001, 1], set G; SI 0.034
   push_off_offset: 0.0                  # rad, [-1, 0], stance plantarflexion burst; 0 = off
   push_off_stiffness: 0.0               # N m/rad, [0, 1000], added during the burst
   push_off_height: 0.02                 # m, [0, 0.3], swing heel below this: burst on
   push_off_knee_angle: 0.01             # rad, [0, 0.5], and the swing knee this straight
-  dorsiflexion_stiffness: 0.0           # N m/rad^2, [0, 5000], SP: 1000
-  dorsiflexion_rate_stiffness: 0.0      # N m s/rad^2, [0, 500], SP: 50
+  dorsiflexion_stiffness: 49.19289      # N m/rad^2, [0, 5000], set G; SP: 1000
+  dorsiflexion_rate_stiffness: 6.156251 # N m s/rad^2, [0, 500], set G; SP: 50
   equilibrium_min: -0.3                 # rad, [-1, 1], SP, SI clip
   equilibrium_max: 0.7                  # rad, [-1, 1.2], SP, SI clip
   stiffness_min: 5.0                    # N m/rad, [0, 500], SP

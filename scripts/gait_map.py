@@ -302,8 +302,11 @@ def main():
         half, _ = jacobian(finals[(i0, j0)], args.step / 2, args.duration)
         summary['jacobian'] = {'step': args.step, 'rows': ['V m/s', 'f Hz', 'L m'],
                                'columns': ['u_e', 'u_s'], 'value': jac.tolist(),
-                               'value_half_step': half.tolist(), 'runs': runs,
-                               **independence(jac, nominal)}
+                               'value_half_step': half.tolist(), 'runs': runs}
+        if np.all(np.isfinite(jac)):
+            summary['jacobian'].update(independence(jac, nominal))
+        else:  # a differenced run fell: no measures, but keep the map
+            summary['jacobian']['note'] = 'a run behind a difference fell (NaN entries)'
     summary['wall_s'] = time.perf_counter() - wall
     write_csv(out / 'gait_map.csv', u_e, u_s, results)
     (out / 'gait_map.json').write_text(json.dumps(summary, indent=1, default=float) + '\n')

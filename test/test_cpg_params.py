@@ -13,15 +13,30 @@ from cpg_controller.params import CpgParams, load_cpg_params, SECTIONS
 CONFIG = Path(__file__).resolve().parents[1] / 'config' / 'cpg.yaml'
 
 
-def test_shipped_yaml_loads_to_the_documented_defaults():
-    # The shipped file departs from the defaults only by the one-set ankle drive gains of
-    # docs/speed_envelope.md (u_e moves the ankle offsets; nothing changes at u_e nominal).
+#: Every value the shipped file sets differently from the built-in defaults: the one-set
+#: ankle drive gains (docs/speed_envelope.md) and set G (docs/gait_map.md).
+SHIPPED_DEPARTURES = {
+    ('ankle', 'drive_gain_stance'): 0.424,
+    ('ankle', 'drive_gain_trailing'): -0.168,
+    ('hip', 'rate_to_equilibrium'): 0.059984,
+    ('hip', 'washout_gain'): 0.306925,
+    ('knee', 'extension_rate_to_equilibrium'): 0.0168,
+    ('ankle', 'rate_to_equilibrium'): 0.006346,
+    ('ankle', 'touchdown_match_tau'): 0.033955,
+    ('ankle', 'dorsiflexion_stiffness'): 49.19289,
+    ('ankle', 'dorsiflexion_rate_stiffness'): 6.156251,
+}
+
+
+def test_shipped_yaml_departs_from_the_defaults_only_where_documented():
     shipped, defaults = load_cpg_params(CONFIG), CpgParams()
-    assert (shipped.ankle.drive_gain_stance, shipped.ankle.drive_gain_trailing) == (
-        0.424, -0.168)
-    ankle = dataclasses.replace(defaults.ankle, drive_gain_stance=0.424,
-                                drive_gain_trailing=-0.168)
-    assert shipped == dataclasses.replace(defaults, ankle=ankle)
+    departures = {}
+    for group in dataclasses.fields(shipped):
+        a, b = getattr(shipped, group.name), getattr(defaults, group.name)
+        for f in dataclasses.fields(a):
+            if getattr(a, f.name) != getattr(b, f.name):
+                departures[(group.name, f.name)] = getattr(a, f.name)
+    assert departures == SHIPPED_DEPARTURES
 
 
 def test_every_field_has_unit_bounds_and_origin():

@@ -118,21 +118,21 @@ def diagnostic_values(walker):
 
 def test_nan_desired_speed_is_rejected_and_the_last_valid_one_kept(start_process, walker):
     process = start_supervisor(start_process, walker)
-    walker.speed.publish(Float64(data=0.55))   # inside the shipped reachable region
+    walker.speed.publish(Float64(data=0.60))   # inside the shipped reachable region
     assert walker.spin_until(
         lambda: walker.received['diagnostics']
-        and diagnostic_values(walker)['desired_speed'] == '0.55'), process.output()
+        and diagnostic_values(walker)['desired_speed'] == '0.6'), process.output()
     for bad in (math.nan, math.inf, -0.5, 50.0):
         walker.speed.publish(Float64(data=bad))
     assert walker.spin_until(
         lambda: diagnostic_values(walker)['rejected_targets'] == '4'), process.output()
     values = diagnostic_values(walker)
-    assert values['desired_speed'] == '0.55'
-    assert values['requested_speed'] == '0.55'
+    assert values['desired_speed'] == '0.6'
+    assert values['requested_speed'] == '0.6'
     assert walker.received['diagnostics'][-1].status[0].level == DiagnosticStatus.WARN
     log = process.output()
     assert 'desired speed nan m/s rejected' in log
-    assert 'keeping 0.550 m/s' in log
+    assert 'keeping 0.600 m/s' in log
 
 
 def publish_garbage(walker, t):

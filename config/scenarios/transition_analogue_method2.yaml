@@ -3,8 +3,8 @@
 # Here the same share over the largest speed ratio whose four targets lie in the
 # reachable region of config/supervisor.yaml (scripts/experiments.py configure).
 name: transition_analogue_method2
-description: 0.489 m/s at 1.190 Hz, at 20 s to 0.576 m/s at 1.232 Hz (paper method 2, scaled)
+description: 0.558 m/s at 1.219 Hz, at 20 s to 0.628 m/s at 1.250 Hz (paper method 2, scaled)
 end_time: 40.0        # s, sim time
 timeline:
-  - {time: 0.0, speed: 0.4888, step_frequency: 1.1896}   # s, m/s, Hz
-  - {time: 20.0, speed: 0.5761, step_frequency: 1.2322}
+  - {time: 0.0, speed: 0.5584, step_frequency: 1.2194}   # s, m/s, Hz
+  - {time: 20.0, speed: 0.6281, step_frequency: 1.2505}

@@ -3,8 +3,8 @@
 # Here the same share over the largest speed ratio whose four targets lie in the
 # reachable region of config/supervisor.yaml (scripts/experiments.py configure).
 name: transition_analogue_method3
-description: 0.489 m/s at 1.190 Hz, at 20 s to 0.576 m/s at 1.249 Hz (paper method 3, scaled)
+description: 0.558 m/s at 1.219 Hz, at 20 s to 0.628 m/s at 1.263 Hz (paper method 3, scaled)
 end_time: 40.0        # s, sim time
 timeline:
-  - {time: 0.0, speed: 0.4888, step_frequency: 1.1896}   # s, m/s, Hz
-  - {time: 20.0, speed: 0.5761, step_frequency: 1.2494}
+  - {time: 0.0, speed: 0.5584, step_frequency: 1.2194}   # s, m/s, Hz
+  - {time: 20.0, speed: 0.6281, step_frequency: 1.2629}
