@@ -176,4 +176,5 @@ def test_a_short_transition_analogue_in_process_reaches_its_target(tmp_path):
     assert final['step_frequency'] == pytest.approx(end.step_frequency, abs=0.02)   # Hz
     before = speed[(time > 6.0) & (time <= 10.0)].mean()
     assert before == pytest.approx(start.speed, abs=0.015)
-    assert final['speed'] - before > 0.06   # the change itself, not a drift
+    # the change itself, not a drift: most of the requested change, made after the switch
+    assert final['speed'] - before > 0.8 * (end.speed - start.speed)

@@ -64,6 +64,9 @@ def test_killed_nodes_restart_and_the_walk_resynchronises(start_process, ros_env
     try:
         observer.wait_for_sim_time(1.0, 60.0)
         kill(controller)
+        # Let the observer take the states already in flight (on a loaded machine it lags the
+        # walker by a few periods); walker_sim publishes no new one before its first timeout.
+        time.sleep(0.4 * LOCKSTEP_TIMEOUT_S)
         killed_at = observer.last_sim_ns
         gap_s = 4 * LOCKSTEP_TIMEOUT_S
         time.sleep(gap_s)
