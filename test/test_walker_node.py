@@ -367,4 +367,6 @@ def test_lockstep_rate_with_a_fast_fake_controller(start_process, driver_factory
     assert driver.kinds('fall') == []
     rate = 10.0 / (driver.last_state_wall - driver.first_answer_wall)
     print(f'lockstep with a replaying controller: {rate:.1f}x real time')
-    assert rate > 2.0
+    # Liveness, not speed (benchmarks/ measure that): answered at once, the node must run
+    # faster than real time; a node that waited on a timeout per period would run at 0.002x.
+    assert rate > 1.0
