@@ -103,7 +103,7 @@ class CpgController(Node):
         self.stance = 'left'
         self.counts = {'steps': 0, 'frozen': 0, 'rejected_drive': 0, 'rejected_input': 0,
                        'clamped_dt': 0, 'strike_waits': 0, 'resyncs': 0, 'drive_waits': 0,
-                       'drive_timeouts': 0}
+                       'drive_timeouts': 0, 'duplicates': 0}
         self.drives: dict[int, tuple[float, float]] = {}   # stamp ns -> (u_e, u_s)
         self.warned_no_drive = False
         self.last_problem = ''
@@ -204,6 +204,11 @@ class CpgController(Node):
         if self.last_ns is None or self.last_ns - behind < ns <= \
                 self.last_ns + PLAUSIBLE_AHEAD_NS:
             return True
+        if ns == self.last_ns and not behind:
+            # The state just answered, again: walker_sim repeats its initial state while it
+            # waits, and a repeat may cross the first answer. Nothing wrong with it.
+            self.counts['duplicates'] += 1
+            return False
         self.problem('rejected_input', f'{what} ignored: stamped {ns * 1e-9:.6f} s, the last '
                      f'step was at {self.last_ns * 1e-9:.6f} s')
         return False
