@@ -67,12 +67,13 @@ def test_killed_nodes_restart_and_the_walk_resynchronises(start_process, ros_env
         # Let the observer take the states already in flight (on a loaded machine it lags the
         # walker by a few periods); walker_sim publishes no new one before its first timeout.
         time.sleep(0.4 * LOCKSTEP_TIMEOUT_S)
-        killed_at = observer.last_sim_ns
-        gap_s = 4 * LOCKSTEP_TIMEOUT_S
-        time.sleep(gap_s)
-        diag = observer.latest_diagnostics('walker_sim')
-        # walker_sim waited, then held the last command once per timeout and warned.
-        assert int(diag['lockstep_timeouts']) >= 2
+        killed_at, killed_wall = observer.last_sim_ns, time.monotonic()
+        time.sleep(4 * LOCKSTEP_TIMEOUT_S)
+        # walker_sim waited, then held the last command once per timeout and warned (its
+        # diagnostics come at 1 Hz, so the count may need another period to show).
+        observer.wait_for(lambda: int(observer.latest_diagnostics('walker_sim').get(
+            'lockstep_timeouts', '0')) >= 2, 5.0, 'two lockstep timeouts in the diagnostics')
+        gap_s = time.monotonic() - killed_wall
         assert observer.last_sim_ns - killed_at <= 8 * 2_000_000 * gap_s / LOCKSTEP_TIMEOUT_S
         assert 'holding the last command' in walker.output()
         restarted = start_process(node_argv('cpg_controller'))
@@ -112,5 +113,8 @@ def test_killed_nodes_restart_and_the_walk_resynchronises(start_process, ros_env
     gap = [t for name, t in events if name == 'command_timeout'][0]
     assert abs(gap - killed_at * 1e-9) < 0.01
     assert ('fall' in names) == fell   # a fall, if any, is in the bag
-    # The recorder subscribes volatile: it has the drives published while it listened.
-    assert counts['/joint_commands'] >= commands + 100 and counts['/cpg/drive'] >= 1
+    # The recorder subscribes volatile: it has what was published once it had matched each
+    # publisher (a controller that starts fast may send its first commands before that), so
+    # at least every command of the restarted controller, and the drives.
+    after_restart = int(final['commands_received']) - commands
+    assert counts['/joint_commands'] >= after_restart >= 100 and counts['/cpg/drive'] >= 1
