@@ -44,6 +44,11 @@ def three_walkers(start_process, ros_env, tmp_path):
     try:
         for observer in observers.values():
             observer.wait_for_sim_time(1.0, 120.0)
+        # Graph discovery completes at its own pace on a loaded machine: wait (bounded) until
+        # every walker's topics are seen, then take the names (extra ones fail the test).
+        expected = {f'{ns}/{topic}' for ns in observers for topic in WALKER_TOPICS}
+        observers['/w1'].wait_for(lambda: expected <= topic_names(observers['/w1']), 30.0,
+                                  'every walker topic on the graph')
         names = topic_names(observers['/w1'])
         for observer in observers.values():
             observer.wait_for_sim_time(SIM_TIME_S, 120.0)
