@@ -89,6 +89,10 @@ ankle:
   push_off_stiffness: 0.0               # N m/rad, [0, 1000], added during the burst
   push_off_height: 0.02                 # m, [0, 0.3], swing heel below this: burst on
   push_off_knee_angle: 0.01             # rad, [0, 0.5], and the swing knee this straight
+  heel_off_push_offset: 0.0             # rad, [-1, 0], burst from the stance heel lift off; 0 = off
+  heel_off_push_stiffness: 0.0          # N m/rad, [0, 1000], added at full burst
+  heel_off_push_rise_tau: 0.0           # s, [0, 1], first-order onset; 0 = a step
+  heel_off_height: 0.0                  # m, [0, 0.1], stance heel this high, toe on: trigger
   dorsiflexion_stiffness: 49.19289      # N m/rad^2, [0, 5000], set G; SP: 1000
   dorsiflexion_rate_stiffness: 6.156251 # N m s/rad^2, [0, 500], set G; SP: 50
   equilibrium_min: -0.3                 # rad, [-1, 1], SP, SI clip

@@ -64,6 +64,8 @@ def pack_constants(c, p, cycle) -> np.ndarray:
         fk.K_DORSIFLEXION_RATE_STIFFNESS: c.dorsiflexion_rate_stiffness,
         fk.K_PUSH_OFFSET: c.push_off[0], fk.K_PUSH_STIFFNESS: c.push_off[1],
         fk.K_PUSH_HEIGHT: c.push_off[2], fk.K_PUSH_KNEE: c.push_off[3],
+        fk.K_HEEL_PUSH_OFFSET: c.heel_off_push[0], fk.K_HEEL_PUSH_STIFFNESS: c.heel_off_push[1],
+        fk.K_HEEL_PUSH_TAU: c.heel_off_push[2], fk.K_HEEL_OFF_HEIGHT: c.heel_off_push[3],
         fk.K_STIFFNESS_EXPONENT: c.stiffness_exponent,
         fk.K_TOUCHDOWN_TAU: p.ankle.touchdown_match_tau,
         fk.K_TOUCHDOWN_GAIN: p.ankle.touchdown_match_gain,
@@ -135,13 +137,15 @@ class CompiledCore:
         """Copy a CpgState's non-array part into the memory array."""
         ext, td = state.knee_extending, state.touchdown
         self.memory[:] = (state.stance_leg, ext[0], ext[1], td[0][0], td[0][1], td[1][0],
-                          td[1][1], state.hip_factor, state.last_stance_rate)
+                          td[1][1], state.hip_factor, state.last_stance_rate,
+                          state.push_off_latched, state.push_off_level)
 
     def store(self, state) -> None:
         """Copy the memory array back into a CpgState (lists kept, updated in place)."""
         (stance, left_gate, right_gate, left_0, left_1, right_0, right_1, state.hip_factor,
-         state.last_stance_rate) = self.memory.tolist()
+         state.last_stance_rate, latched, state.push_off_level) = self.memory.tolist()
         state.stance_leg = int(stance)
+        state.push_off_latched = latched != 0.0
         state.knee_extending[:] = (left_gate != 0.0, right_gate != 0.0)
         state.touchdown = [[left_0, left_1], [right_0, right_1]]
 

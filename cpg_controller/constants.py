@@ -63,6 +63,8 @@ class NetworkConstants:
         self.dorsiflexion_stiffness = a.dorsiflexion_stiffness
         self.push_off = (a.push_off_offset, a.push_off_stiffness, a.push_off_height,
                          a.push_off_knee_angle)
+        self.heel_off_push = (a.heel_off_push_offset, a.heel_off_push_stiffness,
+                              a.heel_off_push_rise_tau, a.heel_off_height)
         self.dorsiflexion_rate_stiffness = a.dorsiflexion_rate_stiffness
         self.stiffness_exponent, self.rhythm_exponent = (d.stiffness_exponent,
                                                          d.rhythm_exponent)

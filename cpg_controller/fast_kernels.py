@@ -55,9 +55,10 @@ S_STANCE_LEG, S_TIME_SINCE_STRIKE, S_HEEL_STRIKE, S_HEEL_STRIKE_LEG, N_SENSORS =
  R_THIGH, R_SHANK, R_HEEL, R_TOE, R_SLOPE, N_RAW) = _offsets(6, 6, 1, 1, 1, 1, 4, 4,
                                                            1, 1, 1, 1, 1)
 
-# Controller memory: stance leg, knee gates, touchdown lags (leg, lag), washout.
+# Controller memory: stance leg, knee gates, touchdown lags (leg, lag), washout, heel-off
+# burst (latch 1.0 / 0.0, level).
 (M_STANCE_LEG, M_KNEE_EXTENDING, M_TOUCHDOWN, M_HIP_FACTOR, M_LAST_STANCE_RATE,
- N_MEMORY) = _offsets(1, 2, 4, 1, 1)
+ M_PUSH_LATCHED, M_PUSH_LEVEL, N_MEMORY) = _offsets(1, 2, 4, 1, 1, 1, 1)
 
 # Constants: per-neuron (12), per-joint (6), per-role (3) blocks, the hip cycle, scalars.
 (K_TONIC, K_INV_TAU_R, K_OUTPUT_GAIN, K_OFFSET, K_EQ_MIN, K_EQ_MAX, K_STIFF_MIN,
@@ -67,9 +68,10 @@ S_STANCE_LEG, S_TIME_SINCE_STRIKE, S_HEEL_STRIKE, S_HEEL_STRIKE_LEG, N_SENSORS =
  K_KNEE_EXTENSION_ANGLE, K_KNEE_EXTENSION_RATE, K_HIP_RATE_TO_EQ, K_ANKLE_RATE_TO_EQ,
  K_LEVEL_GAIN, K_LEVEL_ANGLE, K_HIP_STIFFNESS, K_KNEE_STIFFNESS, K_DORSIFLEXION_STIFFNESS,
  K_DORSIFLEXION_RATE_STIFFNESS, K_PUSH_OFFSET, K_PUSH_STIFFNESS, K_PUSH_HEIGHT, K_PUSH_KNEE,
+ K_HEEL_PUSH_OFFSET, K_HEEL_PUSH_STIFFNESS, K_HEEL_PUSH_TAU, K_HEEL_OFF_HEIGHT,
  K_STIFFNESS_EXPONENT, K_TOUCHDOWN_TAU, K_TOUCHDOWN_GAIN, K_RESET_STRENGTH, K_HIP_TONIC,
  K_WASHOUT_GAIN, K_WASHOUT_REFERENCE_RATE, K_MAX_SUBSTEP, N_CONSTANTS) = _offsets(
-    12, 12, 6, 6, 6, 6, 6, 6, 6, 3, 3, 8, *[1] * 30)
+    12, 12, 6, 6, 6, 6, 6, 6, 6, 3, 3, 8, *[1] * 34)
 
 # Command block written by cpg_commands: equilibria, stiffnesses, unit outputs, S states.
 C_EQUILIBRIUM, C_STIFFNESS, C_UNIT, C_ACTIVATION, N_COMMANDS = _offsets(6, 6, 6, 6)
@@ -238,6 +240,7 @@ def _on_heel_strike(k, x, mem, sensors, u_e):
     for i in range(4):
         mem[M_TOUCHDOWN + i] = 0.0
     mem[M_TOUCHDOWN + 2 * leg], mem[M_TOUCHDOWN + 2 * leg + 1] = offset, offset
+    mem[M_PUSH_LATCHED], mem[M_PUSH_LEVEL] = 0.0, 0.0
     rate, last = sensors[LEG_BASE[leg] + S_THIGH_RATE], mem[M_LAST_STANCE_RATE]
     if math.isfinite(last):
         eps = -k[K_WASHOUT_GAIN] * (rate - last)
@@ -301,6 +304,23 @@ def _push_off(k, sensors, roles):
 
 
 @njit(cache=True)
+def _update_heel_off_push(k, mem, sensors, stance, dt):
+    """feedback.update_heel_off_push (with feedback.heel_off)."""
+    if k[K_HEEL_PUSH_OFFSET] == 0.0 and k[K_HEEL_PUSH_STIFFNESS] == 0.0:
+        return
+    base = LEG_BASE[stance]
+    if (sensors[base + S_TOE_CONTACT] > 0.5 and not sensors[base + S_HEEL_CONTACT] > 0.5
+            and sensors[base + S_HEEL_HEIGHT] >= k[K_HEEL_OFF_HEIGHT]):
+        mem[M_PUSH_LATCHED] = 1.0
+    target = 1.0 if mem[M_PUSH_LATCHED] != 0.0 else 0.0
+    tau = k[K_HEEL_PUSH_TAU]
+    if tau > 0.0:
+        mem[M_PUSH_LEVEL] = target + (mem[M_PUSH_LEVEL] - target) * math.exp(-dt / tau)
+    else:
+        mem[M_PUSH_LEVEL] = target
+
+
+@njit(cache=True)
 def _equilibria(k, x, mem, sensors, roles, push, out):
     """feedback.equilibria into out[C_EQUILIBRIUM:], the unit outputs into out[C_UNIT:]."""
     e = out[C_EQUILIBRIUM:C_EQUILIBRIUM + 6]
@@ -321,6 +341,8 @@ def _equilibria(k, x, mem, sensors, roles, push, out):
             value += mem[M_TOUCHDOWN + 2 * leg + 1]
             if push:
                 value += k[K_PUSH_OFFSET]
+            if mem[M_PUSH_LEVEL] != 0.0:
+                value += k[K_HEEL_PUSH_OFFSET] * mem[M_PUSH_LEVEL]
         elif role == SWING:
             value += k[K_LEVEL_GAIN] * (k[K_LEVEL_ANGLE] - sensors[base + S_SHANK_ANGLE]
                                         - value)
@@ -330,7 +352,7 @@ def _equilibria(k, x, mem, sensors, roles, push, out):
 
 
 @njit(cache=True)
-def _stiffnesses(k, x, sensors, roles, push, u_s, out):
+def _stiffnesses(k, x, mem, sensors, roles, push, u_s, out):
     """feedback.stiffnesses into out[C_STIFFNESS:], the S states into out[C_ACTIVATION:]."""
     level = u_s ** k[K_STIFFNESS_EXPONENT]
     s = out[C_STIFFNESS:C_STIFFNESS + 6]
@@ -350,6 +372,8 @@ def _stiffnesses(k, x, sensors, roles, push, u_s, out):
                          * max(0.0, sensors[base + S_ANKLE_RATE]))
             if push:
                 s[ankle] += k[K_PUSH_STIFFNESS]
+            if mem[M_PUSH_LEVEL] != 0.0:
+                s[ankle] += k[K_HEEL_PUSH_STIFFNESS] * mem[M_PUSH_LEVEL]
     for j in range(6):
         s[j] = min(max(s[j], k[K_STIFF_MIN + j]), k[K_STIFF_MAX + j])
 
@@ -368,7 +392,7 @@ def cpg_commands(k, x, mem, sensors, u_s, out):
     _roles(sensors, int(sensors[S_STANCE_LEG]), roles)
     push = _push_off(k, sensors, roles)
     _equilibria(k, x, mem, sensors, roles, push, out)
-    _stiffnesses(k, x, sensors, roles, push, u_s, out)
+    _stiffnesses(k, x, mem, sensors, roles, push, u_s, out)
     return OK
 
 
@@ -403,4 +427,5 @@ def cpg_step(k, index, values, b, x, mem, sensors, u_e, u_s, dt, work, saved, ou
         lag = M_TOUCHDOWN + 2 * leg
         mem[lag + 1] = decay * (mem[lag + 1] + mem[lag] * dt / tau)
         mem[lag] *= decay
+    _update_heel_off_push(k, mem, sensors, stance, dt)
     return cpg_commands(k, x, mem, sensors, u_s, out)

@@ -26,12 +26,28 @@ Outputs (rad for equilibria, N m/rad for stiffnesses), then clipped to the joint
     k_j = kappa_j[role] u_s^q (1 + rho_j s_j)
           + stance ankle on the ground: K_phi max(0, phi_a) + K_rate max(0, phi_dot_a)
     push-off burst (push_off_active): stance ankle phi_eq + a_push, k + k_push
+    heel-off burst (level r in [0, 1]): stance ankle phi_eq + a_h r, k + k_h r (k only
+          with the foot on the ground)
 
 eps is the hip washout factor set at heel strike, z_touchdown the decaying offset that makes
 the new stance ankle's equilibrium match the foot at touchdown (network.py).
+
+The heel-off burst is triggered by the stance foot itself, not by the swing leg: its heel
+is off the ground (heel contact flag off, heel at least heel_off_height high) while its toe
+is on it. From the first period in which that holds until the next heel strike the burst's
+target is m = 1 (latched), before it m = 0, and its level follows in first order,
+
+    tau_h dr/dt = m - r,   advanced exactly over each step: r <- m + (r - m) exp(-dt / tau_h)
+
+(tau_h = heel_off_push_rise_tau; 0 gives r = m, a step). Heel strike sets r = 0 and m = 0:
+the leg goes over to the trailing program. r and the latch are CPG state (network.CpgState);
+the commands read r as the last step left it, so Cpg.output does not advance it. With
+a_h = k_h = 0 (the defaults) nothing of this runs.
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -112,9 +128,40 @@ def push_off_active(c, sensors: Sensors, roles) -> bool:
     return data.knee_angle <= knee and data.heel_height < height
 
 
+def heel_off(c, data) -> bool:
+    """True when a foot's heel is off the ground (flag off, heel_off_height high), toe on."""
+    return (data.toe_contact and not data.heel_contact
+            and data.heel_height >= c.heel_off_push[3])
+
+
+def update_heel_off_push(c, sensors: Sensors, stance: int, state, dt: float) -> None:
+    """Latch the heel-off trigger of the stance leg and advance the burst level over dt.
+
+    Args:
+        c: network constants.
+        sensors: this step's sensors.
+        stance: stance leg index.
+        state: the CPG state (push_off_latched and push_off_level updated in place).
+        dt: step (s).
+    """
+    offset, stiffness, tau, _ = c.heel_off_push
+    if offset == 0.0 and stiffness == 0.0:
+        return
+    if heel_off(c, sensors.legs()[stance]):
+        state.push_off_latched = True
+    target = 1.0 if state.push_off_latched else 0.0
+    if tau > 0.0:
+        state.push_off_level = target + (state.push_off_level - target) * math.exp(-dt / tau)
+    else:
+        state.push_off_level = target
+
+
 def equilibria(c, unit_out: list, sensors: Sensors, roles, touchdown: list,
-               hip_factor: float) -> np.ndarray:
-    """Joint equilibria (6, rad) from the E-unit outputs (6, a list of floats)."""
+               hip_factor: float, heel_push: float = 0.0) -> np.ndarray:
+    """Joint equilibria (6, rad) from the E-unit outputs (6, a list of floats).
+
+    heel_push is the heel-off burst level r (0 to 1).
+    """
     out = [g * y + o for g, y, o in zip(c.output_gain_list, unit_out, c.offset_list)]
     push = push_off_active(c, sensors, roles)
     for leg, data in enumerate(sensors.legs()):
@@ -129,6 +176,8 @@ def equilibria(c, unit_out: list, sensors: Sensors, roles, touchdown: list,
             base += touchdown[leg][1]
             if push:
                 base += c.push_off[0]
+            if heel_push != 0.0:
+                base += c.heel_off_push[0] * heel_push
         elif role == SWING:
             base += c.level_gain * (c.level_angle - data.shank_angle - base)
         out[ankle] = base - c.ankle_rate_to_equilibrium * data.ankle_rate
@@ -136,7 +185,8 @@ def equilibria(c, unit_out: list, sensors: Sensors, roles, touchdown: list,
                      zip(out, c.equilibrium_min_list, c.equilibrium_max_list)])
 
 
-def stiffnesses(c, activation: list, sensors: Sensors, roles, u_s: float) -> np.ndarray:
+def stiffnesses(c, activation: list, sensors: Sensors, roles, u_s: float,
+                heel_push: float = 0.0) -> np.ndarray:
     """Joint stiffnesses (6, N m/rad) from the S-unit states (6, a list of floats)."""
     level = u_s ** c.stiffness_exponent
     out = [1.0 + rho * s for rho, s in zip(c.modulation_list, activation)]
@@ -152,10 +202,11 @@ def stiffnesses(c, activation: list, sensors: Sensors, roles, u_s: float) -> np.
                            + c.dorsiflexion_rate_stiffness * max(0.0, data.ankle_rate))
             if push:
                 out[ankle] += c.push_off[1]
+            if heel_push != 0.0:
+                out[ankle] += c.heel_off_push[1] * heel_push
     return np.array([min(max(v, lo), hi) for v, lo, hi in
                      zip(out, c.stiffness_min_list, c.stiffness_max_list)])
 
 
-__all__ = ['neuron', 'leg_roles', 'push_off_active', 'update_knee_gates', 'neuron_inputs',
-           'equilibria',
-           'stiffnesses', 'TRAILING']
+__all__ = ['neuron', 'leg_roles', 'push_off_active', 'heel_off', 'update_heel_off_push',
+           'update_knee_gates', 'neuron_inputs', 'equilibria', 'stiffnesses', 'TRAILING']

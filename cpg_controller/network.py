@@ -26,7 +26,8 @@ Entrainment at heel strike (Taga-style phase reset): the hip pair's state moves 
 fraction reset_strength towards its isolated limit cycle at phase reset_phase for the new
 swing leg (the stance hip gets the mirrored half); the knee gates close; the new stance
 ankle's equilibrium offset is set so that it matches the sensed ankle angle, then decays
-through two cascaded lags (S-shaped, like the stand-in's smoothstep); and the hip washout
+through two cascaded lags (S-shaped, like the stand-in's smoothstep); the heel-off push-off
+burst's latch and level return to 0 (feedback.py); and the hip washout
 factor becomes 1 - washout_gain (w_k - r_k), w the stance thigh's rate just after impact and
 r its remembered reference, which then moves a fraction a = washout_reference_rate towards
 w_k: with a = 1, r_k = w_{k-1} (a step-to-step difference, a discrete derivative); with
@@ -92,6 +93,9 @@ class CpgState:
         hip_factor: hip amplitude factor 1 + eps from the washout.
         last_stance_rate: the washout's reference stance thigh rate (rad/s): the rate just
             after the previous heel strike, or their running mean; NaN before the first.
+        push_off_latched: whether the stance heel has come off since the latest heel strike
+            (the heel-off burst's trigger, feedback.py).
+        push_off_level: the heel-off burst's level r (0 to 1, first-order towards the latch).
     """
 
     x: np.ndarray
@@ -100,6 +104,8 @@ class CpgState:
     touchdown: list = dataclasses.field(default_factory=lambda: [[0.0, 0.0], [0.0, 0.0]])
     hip_factor: float = 1.0
     last_stance_rate: float = math.nan
+    push_off_latched: bool = False
+    push_off_level: float = 0.0
 
     @property
     def membrane(self) -> np.ndarray:
@@ -299,6 +305,7 @@ class Cpg:
         for lag in st.touchdown:  # exact solution of two cascaded lags over dt
             lag[1] = decay * (lag[1] + lag[0] * dt / tau)
             lag[0] *= decay
+        fb.update_heel_off_push(self.constants, sensors, st.stance_leg, st, dt)
         return self._commands(sensors, roles, u_s)
 
     def output(self, sensors: Sensors, u_s: float) -> JointCommands:
@@ -344,8 +351,9 @@ class Cpg:
         y = np.maximum(st.x[U], 0.0)
         unit = (y[0::2] - y[1::2]).tolist()
         activation = st.x[S].tolist()
-        eq = fb.equilibria(c, unit, sensors, roles, st.touchdown, st.hip_factor)
-        k = fb.stiffnesses(c, activation, sensors, roles, u_s)
+        eq = fb.equilibria(c, unit, sensors, roles, st.touchdown, st.hip_factor,
+                           st.push_off_level)
+        k = fb.stiffnesses(c, activation, sensors, roles, u_s, st.push_off_level)
         self.unit_outputs = unit + activation
         return JointCommands(equilibrium=eq, stiffness=k)
 
@@ -395,6 +403,7 @@ class Cpg:
         offset = p.ankle.touchdown_match_gain * float(data.ankle_angle - base)
         st.touchdown = [[0.0, 0.0], [0.0, 0.0]]
         st.touchdown[leg] = [offset, offset]
+        st.push_off_latched, st.push_off_level = False, 0.0
         rate = data.thigh_rate
         if math.isfinite(st.last_stance_rate):
             eps = -p.hip.washout_gain * (rate - st.last_stance_rate)

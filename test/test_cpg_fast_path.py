@@ -22,7 +22,7 @@ TOL = 1e-12
 
 def random_params(rng):
     """A random admissible parameter set with clearance, push-off and reflexes exercised."""
-    push = rng.random() < 0.7
+    push, heel_push = rng.random() < 0.7, rng.random() < 0.7
     return CpgParams().with_values(
         hip={'rate_to_neuron': rng.uniform(0.0, 0.5), 'washout_gain': rng.uniform(0.0, 4.0),
              'washout_reference_rate': 1.0 if rng.random() < 0.5 else rng.uniform(0.1, 0.9),
@@ -37,6 +37,10 @@ def random_params(rng):
                'push_off_stiffness': rng.uniform(0.0, 200.0),
                'push_off_height': rng.uniform(0.05, 0.2),
                'push_off_knee_angle': rng.uniform(0.05, 0.3),
+               'heel_off_push_offset': -rng.uniform(0.05, 0.4) if heel_push else 0.0,
+               'heel_off_push_stiffness': rng.uniform(0.0, 300.0),
+               'heel_off_push_rise_tau': 0.0 if rng.random() < 0.3 else rng.uniform(0.005, 0.1),
+               'heel_off_height': rng.uniform(0.0, 0.05),
                'dorsiflexion_stiffness': rng.uniform(0.0, 1000.0),
                'dorsiflexion_rate_stiffness': rng.uniform(0.0, 50.0),
                'drive_gain_stance': rng.uniform(-0.4, 0.4),
@@ -70,7 +74,8 @@ def random_sensors(rng):
 def state_vector(cpg):
     st = cpg.state
     return np.concatenate((st.x, [st.stance_leg, *st.knee_extending, *st.touchdown[0],
-                                  *st.touchdown[1], st.hip_factor, st.last_stance_rate]))
+                                  *st.touchdown[1], st.hip_factor, st.last_stance_rate,
+                                  st.push_off_latched, st.push_off_level]))
 
 
 def assert_same(cmd, ref_cmd, cpg, ref):
@@ -83,7 +88,7 @@ def assert_same(cmd, ref_cmd, cpg, ref):
 def test_compiled_step_matches_the_reference_at_random_states_and_parameters():
     rng = np.random.default_rng(11)
     seen = {'roles': set(), 'strikes': 0, 'gate_opened': 0, 'push': {True: 0, False: 0},
-            'clearance': 0}
+            'clearance': 0, 'heel_off': 0, 'rising': 0}
     for _ in range(30):
         p = random_params(rng)
         ref, fast, packed = (Cpg(p, reference=True), Cpg(p), Cpg(p))
@@ -107,11 +112,14 @@ def test_compiled_step_matches_the_reference_at_random_states_and_parameters():
             seen['strikes'] += sensors.heel_strike
             seen['gate_opened'] += sum(ref.state.knee_extending) > sum(gates)
             seen['push'][fb.push_off_active(ref.constants, sensors, roles)] += 1
+            seen['heel_off'] += ref.state.push_off_level == 1.0
+            seen['rising'] += 0.0 < ref.state.push_off_level < 1.0
             seen['clearance'] += SWING in roles and min(
                 leg.toe_height for leg in sensors.legs()) < p.knee.clearance_reference
     assert seen['roles'] == {STANCE, TRAILING, SWING}
     assert seen['strikes'] > 100 and seen['gate_opened'] > 50 and seen['clearance'] > 100
     assert seen['push'][True] > 50 and seen['push'][False] > 500
+    assert seen['heel_off'] > 100 and seen['rising'] > 100
 
 
 def random_raw(rng):

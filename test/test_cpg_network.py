@@ -291,3 +291,51 @@ def test_push_off_burst_fires_only_with_the_swing_knee_straight_and_heel_low(
         shift, abs=1e-12)
     assert pushed.stiffness[left_ankle] - plain.stiffness[left_ankle] == pytest.approx(
         100.0 if burst else 0.0, abs=1e-9)
+
+
+@pytest.mark.parametrize('reference', [True, False])
+def test_heel_off_burst_latches_on_the_stance_heel_and_rises_in_first_order(reference):
+    tau, offset, stiffness = 0.03, -0.2, 150.0
+    params = CpgParams().with_values(ankle={
+        'heel_off_push_offset': offset, 'heel_off_push_stiffness': stiffness,
+        'heel_off_push_rise_tau': tau, 'heel_off_height': 0.002})
+    plain, pushed = Cpg(reference=reference), Cpg(params, reference=reference)
+    left_ankle = JOINT_NAMES.index('left_ankle')
+    sensors = Sensors()  # left in stance, flat foot; right foot in the air
+    sensors.left.heel_contact = sensors.left.toe_contact = True
+
+    def step():
+        eq_plain = plain.step(sensors, 0.5, 1.0, DT)
+        eq_pushed = pushed.step(sensors, 0.5, 1.0, DT)
+        return (eq_pushed.equilibrium[left_ankle] - eq_plain.equilibrium[left_ankle],
+                eq_pushed.stiffness[left_ankle] - eq_plain.stiffness[left_ankle])
+
+    assert step() == (0.0, 0.0)  # heel on the ground: no burst
+    sensors.left.heel_contact, sensors.left.heel_height = False, 0.001
+    assert step() == (0.0, 0.0)  # heel off its contact but below heel_off_height
+    sensors.left.heel_height = 0.01
+    shifts = [step() for _ in range(5)]
+    for n, (d_eq, d_k) in enumerate(shifts, start=1):
+        level = 1.0 - math.exp(-n * DT / tau)
+        assert d_eq == pytest.approx(offset * level, abs=1e-12)
+        assert d_k == pytest.approx(stiffness * level, abs=1e-9)
+    sensors.left.heel_contact, sensors.left.heel_height = True, 0.0  # heel back: latched
+    d_eq, _ = step()
+    assert d_eq == pytest.approx(offset * (1.0 - math.exp(-6 * DT / tau)), abs=1e-12)
+    assert pushed.state.push_off_latched
+    sensors.heel_strike, sensors.heel_strike_leg = True, 'left'  # hand over: burst ends
+    assert step() == (0.0, 0.0)
+    assert not pushed.state.push_off_latched and pushed.state.push_off_level == 0.0
+
+
+def test_heel_off_burst_defaults_leave_the_commands_unchanged():
+    sensors = Sensors()
+    sensors.left.toe_contact, sensors.left.heel_height = True, 0.05
+    a = Cpg()
+    b = Cpg(CpgParams().with_values(ankle={'heel_off_push_rise_tau': 0.05,
+                                           'heel_off_height': 0.01}))
+    for _ in range(50):
+        ca, cb = a.step(sensors, 0.5, 1.0, DT), b.step(sensors, 0.5, 1.0, DT)
+        np.testing.assert_array_equal(ca.equilibrium, cb.equilibrium)
+        np.testing.assert_array_equal(ca.stiffness, cb.stiffness)
+    assert b.state.push_off_level == 0.0
