@@ -8,7 +8,6 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from nav_msgs.msg import Odometry as OdometryMsg
 import rclpy
 from rclpy.node import Node
-from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rcl_interfaces.msg import ParameterDescriptor
 from sensor_msgs.msg import JointState
@@ -36,6 +35,9 @@ POLL_S = 0.05   # wall s between checks for states that wait too long
 DRIVE_WAIT_S = 0.3   # wall s a state waits for the drive answering its heel strike
 FIRST_DRIVE_WAIT_S = 3.0   # wall s the first state waits for a (latched) drive
 DRIVES_KEPT = 64   # drives kept by stamp
+#: Wall s a state whose contacts show a landing heel waits for its heel_strike event (it is
+#: published before the state, but on another topic, so it may arrive after it).
+STRIKE_WAIT_S = 0.3
 
 
 def stamp_ns(header) -> int:
@@ -63,8 +65,9 @@ class CpgController(Node):
     """Subscribes to the walker's state, publishes joint_commands, cpg/state, diagnostics."""
 
     def __init__(self) -> None:
-        super().__init__('cpg_controller',
-                         parameter_overrides=[Parameter('use_sim_time', value=True)])
+        # No use_sim_time: every step is timed by the stamp of the state it answers, and
+        # the diagnostics carry the sim time of the last step; /clock is not needed.
+        super().__init__('cpg_controller')
         self.declare_parameter('config', '', ParameterDescriptor(
             description='CPG YAML file (config/cpg.yaml format); empty = built-in defaults',
             read_only=True))
@@ -81,7 +84,13 @@ class CpgController(Node):
         self.declare_parameter('drive_wait', DRIVE_WAIT_S, ParameterDescriptor(
             description='wall s a state holding a heel strike waits for the drive answering '
                         'it (lockstep); 0 never waits (free-running)', read_only=True))
+        self.declare_parameter('latest_only', False, ParameterDescriptor(
+            description='read joint_states, odom and foot_contacts with a queue of one, so '
+                        'that a controller that falls behind answers the newest state and '
+                        'skips the older ones (free-running); lockstep needs every state',
+            read_only=True))
         self.wait_for_drive = bool(self.get_parameter('wait_for_drive').value)
+        self.latest_only = bool(self.get_parameter('latest_only').value)
         self.drive_wait = float(self.get_parameter('drive_wait').value)
         if not 0.0 <= self.drive_wait <= 10.0:
             raise CpgParamError(f'parameter drive_wait = {self.drive_wait} s is outside '
@@ -103,7 +112,9 @@ class CpgController(Node):
         self.stance = 'left'
         self.counts = {'steps': 0, 'frozen': 0, 'rejected_drive': 0, 'rejected_input': 0,
                        'clamped_dt': 0, 'strike_waits': 0, 'resyncs': 0, 'drive_waits': 0,
-                       'drive_timeouts': 0, 'duplicates': 0}
+                       'drive_timeouts': 0, 'duplicates': 0, 'skipped': 0,
+                       'strike_timeouts': 0}
+        self.prev_contacts = None   # foot_contacts of the last state answered
         self.drives: dict[int, tuple[float, float]] = {}   # stamp ns -> (u_e, u_s)
         self.warned_no_drive = False
         self.last_problem = ''
@@ -122,9 +133,10 @@ class CpgController(Node):
         self.create_subscription(JointState, 'cpg/drive', self.on_drive, QoSProfile(
             depth=1, reliability=ReliabilityPolicy.RELIABLE,
             durability=DurabilityPolicy.TRANSIENT_LOCAL))
-        self.create_subscription(JointState, 'joint_states', self.on_joint_states, DEPTH)
-        self.create_subscription(JointState, 'foot_contacts', self.on_contacts, DEPTH)
-        self.create_subscription(OdometryMsg, 'odom', self.on_odom, DEPTH)
+        depth = 1 if self.latest_only else DEPTH
+        self.create_subscription(JointState, 'joint_states', self.on_joint_states, depth)
+        self.create_subscription(JointState, 'foot_contacts', self.on_contacts, depth)
+        self.create_subscription(OdometryMsg, 'odom', self.on_odom, depth)
         wall = rclpy.clock.Clock(clock_type=rclpy.clock.ClockType.STEADY_TIME)
         self.create_timer(1.0, self.publish_diagnostics, clock=wall)
         self.create_timer(POLL_S, self.check_stale, clock=wall)
@@ -271,6 +283,7 @@ class CpgController(Node):
         self.assembler = SensorAssembler(stance_leg=side)
         self.stance, self.strike_sides = side, []
         self.last_ns = None
+        self.prev_contacts = None
 
     def on_odom(self, msg: OdometryMsg) -> None:
         self.sensor_wall = time.monotonic()
@@ -317,7 +330,11 @@ class CpgController(Node):
             self.problem('rejected_input', f'joint_states ignored: {err}')
             return
         for older in [k for k in self.pending if k < ns]:
-            self.answer_frozen(older, 'a newer joint_states arrived first')
+            if self.latest_only:
+                del self.pending[older]   # the walker has moved on: answer the newest
+                self.counts['skipped'] += 1
+            else:
+                self.answer_frozen(older, 'a newer joint_states arrived first')
         self.pending[ns] = (msg, time.monotonic())
         if self.first_state_wall is None:
             self.first_state_wall = time.monotonic()
@@ -367,11 +384,32 @@ class CpgController(Node):
             if side is not None and side != self.expected_stance(ns):
                 self.counts['strike_waits'] += 1   # its heel_strike event is on its way
                 continue
+            if self.awaiting_strike(ns, self.pending[ns][1]):
+                self.counts['strike_waits'] += 1   # its heel_strike event is on its way
+                continue
             if self.awaiting_drive(ns, self.pending[ns][1]):
                 self.counts['drive_waits'] += 1   # the supervisor answers the heel strike
                 continue
             del self.pending[ns]
             self.step_at(ns, msg)
+
+    def awaiting_strike(self, ns: int, received: float) -> bool:
+        """Whether state ns shows a heel strike (a foot that was in the air at the last
+        state now has its heel down) whose gait_events message has not arrived yet; waits
+        at most STRIKE_WAIT_S (not at all with latest_only, where waiting only adds delay)."""
+        before, now = self.prev_contacts, self.contacts[ns]
+        if before is None or self.latest_only or self.last_ns is None:
+            return False
+        landed = [leg for i, leg in enumerate(LEGS)
+                  if now.heel[i] and not (before.heel[i] or before.toe[i])]
+        if not landed or all(any(self.last_ns < t <= ns and side == leg
+                                 for t, side in self.strike_sides) for leg in landed):
+            return False
+        if time.monotonic() - received < STRIKE_WAIT_S:
+            return True
+        self.problem('strike_timeouts', f'foot_contacts at {ns * 1e-9:.4f} s show a heel '
+                     f'landing but no heel_strike event came within {STRIKE_WAIT_S} s')
+        return False
 
     def step_at(self, ns: int, msg: JointState) -> None:
         odom, contacts = self.odom.pop(ns), self.contacts.pop(ns)
@@ -390,6 +428,7 @@ class CpgController(Node):
         self.stance = sensors.stance_leg
         self.strike_sides = [s for s in self.strike_sides if s[0] > ns]
         self.last_ns = ns
+        self.prev_contacts = contacts
         for old in [k for k in (*self.odom, *self.contacts) if k <= ns]:
             self.odom.pop(old, None)
             self.contacts.pop(old, None)
@@ -437,7 +476,8 @@ class CpgController(Node):
                           KeyValue(key='u_s', value=repr(self.u_s))]
         self.last_problem = ''
         msg = DiagnosticArray(status=[status])
-        msg.header.stamp = self.get_clock().now().to_msg()
+        ns = self.last_ns or 0   # sim time of the last step
+        msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(ns, 1_000_000_000)
         self.pub_diag.publish(msg)
 
 

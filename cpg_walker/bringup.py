@@ -99,7 +99,8 @@ def node_specs(scenario: Path, duration_s: float, bag: Path,
         NodeSpec(SIMULATOR, 'walker_sim.walker_sim_node',
                  (('max_sim_time', duration_s + MAX_SIM_TIME_MARGIN_S), ('on_fall', on_fall)),
                  sim_time=False),
-        NodeSpec(CONTROLLER, 'cpg_controller.cpg_controller_node', tuple(cpg)),
+        NodeSpec(CONTROLLER, 'cpg_controller.cpg_controller_node', tuple(cpg),
+                 sim_time=False),   # timed by the stamps of the states it answers
     ]
 
 

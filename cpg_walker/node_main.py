@@ -2,15 +2,33 @@
 
 from __future__ import annotations
 
+import gc
 from typing import Callable
 
 import rclpy
+import rclpy.executors
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 
 
+def spin_events(node: Node) -> None:
+    """Spin one node on rclpy's C++ events executor (a fraction of the Python wait-set loop's
+    cost per callback); the classic single-threaded executor where that is missing."""
+    try:
+        from rclpy.experimental import EventsExecutor
+        executor = EventsExecutor()
+    except ImportError:
+        executor = rclpy.executors.SingleThreadedExecutor()
+    executor.add_node(node)
+    try:
+        while rclpy.ok():
+            executor.spin_once(timeout_sec=0.1)
+    finally:
+        executor.shutdown()
+
+
 def run_node(name: str, factory: Callable[[], Node], startup_errors: tuple,
-             spin: Callable[[Node], None] = rclpy.spin, args=None) -> int:
+             spin: Callable[[Node], None] = spin_events, args=None) -> int:
     """Run one node as the ROS 2 Jazzy examples do.
 
     Args:
@@ -34,6 +52,11 @@ def run_node(name: str, factory: Callable[[], Node], startup_errors: tuple,
     except (KeyboardInterrupt, ExternalShutdownException):
         rclpy.try_shutdown()
         return 0
+    # Everything built so far (modules, compiled kernels, the node) lives as long as the
+    # process: keep it out of the garbage collector's scans, whose full passes over it
+    # otherwise stall a 500 Hz node for tens of milliseconds now and then.
+    gc.collect()
+    gc.freeze()
     try:
         spin(node)
     except (KeyboardInterrupt, ExternalShutdownException):

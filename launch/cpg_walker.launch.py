@@ -66,8 +66,8 @@ def _nodes(context):
     actions.append(node('walker_sim', {
         'params_file': arg['walker_params_file'], 'mode': 'lockstep',
         'on_fall': arg['on_fall'], 'max_sim_time': float(arg['max_sim_time'])}, []))
-    actions.append(node('cpg_controller', {
-        **sim_time, 'config': arg['cpg_config'] or _share_file('config', 'cpg.yaml')}))
+    actions.append(node('cpg_controller', {   # timed by the stamps it answers: no clock
+        'config': arg['cpg_config'] or _share_file('config', 'cpg.yaml')}, []))
     return actions
 
 

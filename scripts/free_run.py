@@ -2,18 +2,19 @@
 
 Starts gait_supervisor, walker_sim (mode free, --rtf, stopping at --sim-time, on_fall stop)
 and cpg_controller as separate processes on an isolated ROS domain, and listens to
-joint_states, joint_commands and gait_events. walker_sim advances on its own clock with the
-latest command it has; each joint_commands message is stamped with the sim time of the state
-it answers, so its lag is the sim time walker_sim has reached when the listener receives it
-(the latest joint_states stamp) minus that stamp: the command delay the walker sees, to
-within the listener's own latency. Prints whether it walked, the steps and speed, and the lag
-(median, p99, max, in ms and control periods); compare with the largest delay the gait
-tolerates (scripts/delay_tolerance.py: 3 periods, 6 ms).
+gait_events and walker_sim's diagnostics only (a listener on the 500 Hz topics would take
+the CPU the nodes need). walker_sim advances on its own clock with the latest command it
+has; each command is stamped with the sim time of the state it answers, so walker_sim
+counts, for every step, the age of the command it runs with (in control periods) and
+reports the histogram in its diagnostics. Prints whether it walked, the steps and speed,
+and the command age (median, p99, max, in ms and control periods); compare with the largest
+delay the gait tolerates (scripts/delay_tolerance.py).
 
     python scripts/free_run.py [--sim-time 30] [--rtf 1.0] [--drive-wait 0]
 
 cpg_controller runs with drive_wait 0 (a heel strike's state does not wait for the
-supervisor's drive, the setting for free-running; lockstep's default is 0.3 s).
+supervisor's drive, the setting for free-running; lockstep's default is 0.3 s) and
+latest_only (when it falls behind it answers the newest state and skips the others).
 """
 
 import argparse
@@ -56,26 +57,26 @@ def seconds(stamp):
 
 
 def listen(sim_time, rtf, env, drive_wait=0.0):
-    """Run the three nodes; returns (lags s, heel strikes [(t, heel m)], falls, wall s)."""
+    """Run the three nodes; returns (command ages s, heel strikes [(t, heel m)], falls,
+    wall s)."""
     import rclpy
     from diagnostic_msgs.msg import DiagnosticArray
     from rclpy.qos import QoSProfile, ReliabilityPolicy
-    from sensor_msgs.msg import JointState
     procs = [start('gait_supervisor.gait_supervisor_node',
                    [('config', 'config/supervisor.yaml')], env)]
     rclpy.init()
     node = rclpy.create_node('free_run_listener')
     qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE)
-    seen = {'state': None, 'lags': [], 'strikes': [], 'falls': [], 'first': None}
+    seen = {'ages': {}, 'strikes': [], 'falls': [], 'first': None}
 
-    def on_state(msg):
-        seen['state'] = seconds(msg.header.stamp)
-
-    def on_command(msg):
-        if seen['state'] is not None:
-            seen['lags'].append(seen['state'] - seconds(msg.header.stamp))
-            if seen['first'] is None:
-                seen['first'] = time.monotonic()
+    def on_diagnostics(msg):
+        for status in msg.status:
+            values = {kv.key: kv.value for kv in status.values}
+            if status.name == 'walker_sim' and 'command_age_histogram' in values:
+                pairs = [item.split(':') for item in values['command_age_histogram'].split()]
+                seen['ages'] = {int(age): int(count) for age, count in pairs}
+                if seen['ages'] and seen['first'] is None:
+                    seen['first'] = time.monotonic()
 
     def on_events(msg):
         for status in msg.status:
@@ -86,8 +87,7 @@ def listen(sim_time, rtf, env, drive_wait=0.0):
             elif status.name == 'fall':
                 seen['falls'].append((seconds(msg.header.stamp), status.message))
 
-    node.create_subscription(JointState, 'joint_states', on_state, qos)
-    node.create_subscription(JointState, 'joint_commands', on_command, qos)
+    node.create_subscription(DiagnosticArray, 'diagnostics', on_diagnostics, qos)
     node.create_subscription(DiagnosticArray, 'gait_events', on_events, qos)
     try:
         procs.append(start('walker_sim.walker_sim_node', [
@@ -95,21 +95,23 @@ def listen(sim_time, rtf, env, drive_wait=0.0):
             ('real_time_factor', rtf), ('max_sim_time', sim_time), ('on_fall', 'stop')], env))
         procs.append(start('cpg_controller.cpg_controller_node', [
             ('config', 'config/cpg.yaml'), ('wait_for_drive', 'true'),
-            ('drive_wait', drive_wait)], env))
+            ('drive_wait', drive_wait), ('latest_only', 'true')], env))
         deadline = time.monotonic() + 180.0 + sim_time / rtf * 2
         while (procs[1].poll() is None and not seen['falls']
                and time.monotonic() < deadline):
             rclpy.spin_once(node, timeout_sec=0.01)
         end = time.monotonic()
-        for _ in range(50):  # the last messages in flight
-            rclpy.spin_once(node, timeout_sec=0.01)
+        linger = time.monotonic() + 1.5   # walker_sim's next diagnostics (1 Hz)
+        while time.monotonic() < linger:
+            rclpy.spin_once(node, timeout_sec=0.05)
     finally:
         for p in reversed(procs):
             stop(p)
         node.destroy_node()
         rclpy.try_shutdown()
     wall = end - seen['first'] if seen['first'] else float('nan')
-    return np.array(seen['lags']), seen['strikes'], seen['falls'], wall
+    ages = np.repeat(list(seen['ages']), list(seen['ages'].values())) * PERIOD_S
+    return ages, seen['strikes'], seen['falls'], wall
 
 
 def main() -> None:
@@ -136,10 +138,10 @@ def main() -> None:
               f'{length / period:.4f} m/s')
     if len(lags):
         ms = lags * 1e3
-        print(f'  command lag (sim ms): median {np.median(ms):.2f}, p99 '
+        print(f'  command age (sim ms): median {np.median(ms):.2f}, p99 '
               f'{np.percentile(ms, 99):.2f}, max {ms.max():.2f}; in control periods: median '
               f'{np.median(lags) / PERIOD_S:.1f}, p99 {np.percentile(lags, 99) / PERIOD_S:.1f}'
-              f', max {lags.max() / PERIOD_S:.1f} ({len(lags)} commands, {wall:.1f} s wall)')
+              f', max {lags.max() / PERIOD_S:.1f} ({len(lags)} steps, {wall:.1f} s wall)')
 
 
 if __name__ == '__main__':

@@ -48,7 +48,7 @@ def node_argv(name, namespace='', params=(), params_file=None):
     argv = [sys.executable, '-m', MODULES[name], '--ros-args']
     if namespace:
         argv += ['-r', f'__ns:={namespace}']
-    if name != 'walker_sim':
+    if name not in ('walker_sim', 'cpg_controller'):   # these two are timed by stamps
         argv += ['-p', 'use_sim_time:=true']
     if name == 'cpg_controller':
         # Up to six nodes share two cores here: 0.5 s (the default) without odom can happen

@@ -31,7 +31,9 @@ def test_node_command_lines_pass_sim_time_and_doubles_with_a_decimal_point(tmp_p
     assert 'use_sim_time:=true' not in sim
     assert sim[sim.index('--ros-args') + 1:] == [
         '-p', 'max_sim_time:=6.0', '-p', 'on_fall:=reset']
-    for name in ('bag_recorder', 'gait_supervisor', 'scenario_player', 'cpg_controller'):
+    # The controller is timed by the stamps of the states it answers: no /clock.
+    assert 'use_sim_time:=true' not in argv['cpg_controller']
+    for name in ('bag_recorder', 'gait_supervisor', 'scenario_player'):
         assert argv[name][argv[name].index('--ros-args') + 1:][:2] == ['-p',
                                                                        'use_sim_time:=true']
     assert f'output:={tmp_path / "bag"}' in argv['bag_recorder']

@@ -133,8 +133,9 @@ def test_namespace_record_and_files_reach_the_nodes(launch_module):
     assert by_name['walker_sim']['parameters'][0]['params_file'] == '/x/walker.yaml'
     assert by_name['scenario_player']['parameters'][0]['scenario'] == 'steady_0.83'
     assert by_name['walker_sim']['parameters'][0]['mode'] == 'lockstep'
-    assert 'use_sim_time' not in by_name['walker_sim']['parameters'][0]
-    for name in ('cpg_controller', 'gait_supervisor', 'scenario_player'):
+    for name in ('walker_sim', 'cpg_controller'):   # timed by stamps, not by /clock
+        assert 'use_sim_time' not in by_name[name]['parameters'][0]
+    for name in ('gait_supervisor', 'scenario_player'):
         assert by_name[name]['parameters'][0]['use_sim_time'] is True
         assert ('/clock', 'clock') in by_name[name]['remappings']
 

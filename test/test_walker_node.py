@@ -297,7 +297,7 @@ def test_free_mode_runs_at_the_real_time_factor(start_process, driver_factory):
     hold = JointCommands(np.array([0.05, 0.0, -0.05, -0.05, 0.0, 0.05]), np.full(6, 300.0))
     driver, executor = driver_factory(lambda *a: hold, full_state=False)
     spin_until(executor, lambda: driver.first_answer_wall is not None, 30.0)
-    spin_until(executor, lambda: max(driver.clock_ns) > 0, 5.0)
+    spin_until(executor, lambda: bool(driver.clock_ns) and max(driver.clock_ns) > 0, 5.0)
     start_wall, start_ns = time.monotonic(), max(driver.clock_ns)
     spin_until(executor, lambda: time.monotonic() - start_wall > 2.0, 10.0)
     sim_s = (max(driver.clock_ns) - start_ns) * 1e-9

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import gc
 import math
 from pathlib import Path
 import time
@@ -105,6 +106,10 @@ class Counters:
     falls: int = 0
     resets: int = 0
     wait_s: float = 0.0
+    #: Free mode: the age of the command each step ran with (its state's stamp behind the
+    #: step's start), in control periods: the largest of the interval, and all since start.
+    lag_max: int = 0
+    lag_hist: dict = dataclasses.field(default_factory=dict)
 
 
 class Outputs:
@@ -149,10 +154,13 @@ class Outputs:
         return MarkerArray(markers=[figure, ground])
 
     def publish_state(self, state, forces, sim, command) -> None:
-        """Publish one control period's state (stamps = state.t); joint_states goes last."""
+        """Publish one control period's state (stamps = state.t).
+
+        The controller's inputs first, joint_states last of them (odom, foot_contacts,
+        joint_states), so that it can start on the step while /clock and the foot wrenches,
+        which no controller waits for, are still being published.
+        """
         stamp = stamp_of(state.t)
-        self.clock.clock = stamp
-        self.clock_pub.publish(self.clock)
         odom = mg.odometry_values(state.q, state.qd)
         pose, twist = self.odom.pose.pose, self.odom.twist.twist
         pose.position.x, pose.position.y = odom.x, odom.y
@@ -165,6 +173,13 @@ class Outputs:
         self.contacts.position, self.contacts.velocity = flags.tolist(), tangential.tolist()
         self.contacts.effort = normal.tolist()
         self.contact_pub.publish(self.contacts)
+        position, velocity, effort = mg.joint_state_values(state, sim, command)
+        self.joints.header.stamp = stamp
+        self.joints.position, self.joints.velocity = position.tolist(), velocity.tolist()
+        self.joints.effort = effort.tolist()
+        self.joint_pub.publish(self.joints)
+        self.clock.clock = stamp
+        self.clock_pub.publish(self.clock)
         for side, wrench in mg.foot_wrenches(self.model, state.q, forces,
                                              state.stance_side).items():
             msg = self.wrenches[side]
@@ -172,11 +187,6 @@ class Outputs:
             msg.wrench.force.x, msg.wrench.force.y = wrench.force_x, wrench.force_y
             msg.wrench.torque.z = wrench.torque_z
             self.wrench_pubs[side].publish(msg)
-        position, velocity, effort = mg.joint_state_values(state, sim, command)
-        self.joints.header.stamp = stamp
-        self.joints.position, self.joints.velocity = position.tolist(), velocity.tolist()
-        self.joints.effort = effort.tolist()
-        self.joint_pub.publish(self.joints)
 
     def publish_markers(self, state) -> None:
         """Stick figure and a ground line 4 m long under the hip."""
@@ -234,9 +244,13 @@ class WalkerSim(Node):
         self._timed_out_at = None   # wall s of the first timeout of a gap in the commands
         self._next_marker = 0.0
         self._free_origin = (0.0, 0.0)
+        self._command_ns = None   # free mode: stamp of the state the held command answers
         self._diag_mark = (time.monotonic(), 0.0, 0)
+        # Lockstep answers every state, in order; free mode runs with the newest command
+        # only, so a queue of one keeps a busy walker from working through stale ones.
+        depth = 1000 if self.settings['mode'] == 'lockstep' else 1
         self.create_subscription(JointState, 'joint_commands', self._on_command,
-                                 QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE))
+                                 QoSProfile(depth=depth, reliability=ReliabilityPolicy.RELIABLE))
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.create_timer(self._poll_period(), self._poll, clock=steady)
         self.create_timer(1.0, self._publish_diagnostics, clock=steady)
@@ -329,6 +343,7 @@ class WalkerSim(Node):
         self.count.commands += 1
         if self.settings['mode'] == 'free':
             self.command = command
+            self._command_ns = nanoseconds(msg.header.stamp)
             if self.phase == 'waiting':
                 self.phase = 'running'
                 self._free_origin = (time.monotonic(), self.walker.t)
@@ -351,6 +366,11 @@ class WalkerSim(Node):
         """One control period with the held command; publish events, then the state."""
         self.count.wait_s += time.monotonic() - self._published_at
         step_before = self.walker.step_index
+        if self.settings['mode'] == 'free' and self._command_ns is not None:
+            lag = round((self.walker.t * 1e9 - self._command_ns)
+                        / (self.sim.control_period * 1e9))
+            self.count.lag_max = max(self.count.lag_max, lag)
+            self.count.lag_hist[lag] = self.count.lag_hist.get(lag, 0) + 1
         try:
             result = self.walker.step(self.command)
             # A sum is finite only when every term is.
@@ -482,6 +502,11 @@ class WalkerSim(Node):
             'commands_rejected': c.rejected, 'commands_stale': c.stale, 'falls': c.falls,
             'resets': c.resets, 'step_index': self.walker.step_index,
         }
+        if self.settings['mode'] == 'free':
+            values['command_age_max_periods'] = c.lag_max
+            values['command_age_histogram'] = ' '.join(
+                f'{age}:{count}' for age, count in sorted(c.lag_hist.items()))
+            c.lag_max = 0
         c.wait_s = 0.0
         msg = DiagnosticArray()
         msg.header.stamp = stamp_of(self.walker.t)
@@ -522,6 +547,8 @@ def main(args=None) -> int:
         return 0
     executor = make_executor(node.settings['executor'])
     executor.add_node(node)
+    gc.collect()
+    gc.freeze()   # as cpg_walker.node_main: no full collections over the startup objects
     try:
         while rclpy.ok() and not node.finished:
             executor.spin_once(timeout_sec=0.1)
