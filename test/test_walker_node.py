@@ -305,6 +305,14 @@ def test_free_mode_runs_at_the_real_time_factor(start_process, driver_factory):
     assert driver.kinds('fall') == [] and node.popen.poll() is None
     stamps = sorted(set(driver.stamps))
     assert set(np.diff(stamps)) == {PERIOD_NS}
+    # The age of the command of every step: 0 through the lockstep start (0.2 s, 100
+    # steps), and counted for every step since.
+    spin_until(executor, lambda: 'command_age_histogram' in driver.diagnostics[-1], 5.0)
+    last = driver.diagnostics[-1]
+    ages = dict(pair.split(':') for pair in last['command_age_histogram'].split())
+    assert int(ages['0']) >= 100
+    assert sum(map(int, ages.values())) <= int(last['steps'])
+    assert int(last['command_age_max_periods']) >= 0
 
 
 def test_a_fall_stops_stepping_and_diagnostics_go_on(start_process, driver_factory):

@@ -245,6 +245,8 @@ class WalkerSim(Node):
         self._next_marker = 0.0
         self._free_origin = (0.0, 0.0)
         self._command_ns = None   # free mode: stamp of the state the held command answers
+        # Free mode: sim s from which the walker runs free (lockstep before, see parameter).
+        self._free_from = self.walker.t + self.settings['free_start_lockstep']
         self._diag_mark = (time.monotonic(), 0.0, 0)
         # Lockstep answers every state, in order; free mode runs with the newest command
         # only, so a queue of one keeps a busy walker from working through stale ones.
@@ -268,6 +270,10 @@ class WalkerSim(Node):
             'advance at real_time_factor with the latest command'))
         self.declare_parameter('real_time_factor', 1.0, _descriptor(
             'free mode: sim seconds per wall second', False, 0.01, 100.0))
+        self.declare_parameter('free_start_lockstep', 0.2, _descriptor(
+            'free mode: sim s stepped in lockstep after the start and after each reset, '
+            'before running free (the CPG start transient needs every command on time)',
+            True, 0.0, 60.0))
         self.declare_parameter('lockstep_timeout', 1.0, _descriptor(
             'lockstep: wall s to wait for a command before holding the last one', False,
             0.001, 3600.0))
@@ -285,7 +291,7 @@ class WalkerSim(Node):
         """The node parameters, checked; ParameterError names the bad one."""
         values = {name: self.get_parameter(name).value for name in (
             'params_file', 'mode', 'real_time_factor', 'lockstep_timeout', 'max_sim_time',
-            'on_fall', 'initial_state', 'executor')}
+            'on_fall', 'initial_state', 'executor', 'free_start_lockstep')}
         for name, allowed in (('mode', MODES), ('on_fall', ON_FALL),
                               ('initial_state', INITIAL_STATES), ('executor', EXECUTORS)):
             if values[name] not in allowed:
@@ -341,7 +347,7 @@ class WalkerSim(Node):
                 self.get_logger().error(text, throttle_duration_sec=1.0)
             return
         self.count.commands += 1
-        if self.settings['mode'] == 'free':
+        if self._free():
             self.command = command
             self._command_ns = nanoseconds(msg.header.stamp)
             if self.phase == 'waiting':
@@ -354,6 +360,7 @@ class WalkerSim(Node):
             self.count.stale += 1   # not the awaited answer: neither held nor stepped
             return
         self.command = command
+        self._command_ns = self._expected_ns
         self.phase = 'running'
         if self._timed_out_at is not None:
             self.get_logger().info(
@@ -362,10 +369,15 @@ class WalkerSim(Node):
             self._timed_out_at = None
         self._advance()
 
+    def _free(self) -> bool:
+        """Whether the walker runs free now (free mode, past its lockstep start)."""
+        return self.settings['mode'] == 'free' and self.walker.t >= self._free_from - 1e-9
+
     def _advance(self) -> None:
         """One control period with the held command; publish events, then the state."""
         self.count.wait_s += time.monotonic() - self._published_at
         step_before = self.walker.step_index
+        was_free = self._free()
         if self.settings['mode'] == 'free' and self._command_ns is not None:
             lag = round((self.walker.t * 1e9 - self._command_ns)
                         / (self.sim.control_period * 1e9))
@@ -384,6 +396,8 @@ class WalkerSim(Node):
         self.count.steps += 1
         self.out.publish_events(result.events, step_before)
         self._publish(result.state, result.forces)
+        if not was_free and self._free():   # the lockstep start is over: the clock runs
+            self._free_origin = (time.monotonic(), self.walker.t)
         if result.fallen:
             self._fallen(self.walker.fallen)
         elif 0.0 < self.settings['max_sim_time'] <= result.state.t + 1e-9:
@@ -417,6 +431,7 @@ class WalkerSim(Node):
         self.walker = Walker(self.params, self.sim, shifted_along_ground(fresh, self.params,
                                                                          distance))
         self.count.resets += 1
+        self._free_from = t + self.settings['free_start_lockstep']
         self.get_logger().warning(f'the walker fell at t = {old.t:.4f} s ({reason}); reset '
                                   f'at t = {t:.4f} s')
         state = self.walker.state
@@ -424,7 +439,7 @@ class WalkerSim(Node):
         self.out.publish_events([Event(t, 'reset', state.stance_side, (reason, at_strike))],
                                 state.step_index)
         self._publish(state, self.walker.forces())
-        if self.settings['mode'] == 'free':
+        if self._free():
             self._free_origin = (time.monotonic(), t)
 
     @staticmethod
@@ -450,7 +465,7 @@ class WalkerSim(Node):
                 self._last_log = now
                 self.get_logger().info(f'waiting for the first joint_commands (stamped '
                                        f'{self._expected_ns * 1e-9:.3f} s in lockstep)')
-        elif self.phase == 'running' and self.settings['mode'] == 'lockstep':
+        elif self.phase == 'running' and not self._free():
             if now - self._published_at > self.settings['lockstep_timeout']:
                 self.count.timeouts += 1
                 if self._timed_out_at is None:
