@@ -61,18 +61,20 @@ def blend_params(start: CpgParams, end: CpgParams, f: float) -> CpgParams:
     return dataclasses.replace(start, **groups)
 
 
-def converge(drive, loop_args, legs=0, origin=None):
+def converge(drive, loop_args, legs=0, origin=None, start_params=None):
     """Section state on the gait at `drive` by continuation from the nominal drive.
 
     The drive moves in legs of at most MOVE (or `legs` legs, if more); loop_args'
-    cpg_params move with it from the defaults (the nominal gait), so a parameter set far
-    from the defaults is reached gradually too. With `origin` (a drive), the walk starts
-    there with the target parameters already set and only the drive moves.
+    cpg_params move with it from the defaults (the nominal gait; `start_params` instead
+    when given, e.g. config/cpg.yaml), so a parameter set far from them is reached
+    gradually too. With `origin` (a drive), the walk starts there with the target
+    parameters already set and only the drive moves.
     """
     if origin is not None:
         return _drive_continuation(tuple(origin), tuple(drive), loop_args, legs)
     target = loop_args['cpg_params']
-    default = dataclasses.replace(CpgParams(), timing=target.timing)
+    start = CpgParams() if start_params is None else start_params
+    default = dataclasses.replace(start, timing=target.timing)
     legs = max(legs, 1, math.ceil(max(abs(d - n) for d, n in zip(drive, NOMINAL)) / MOVE - 1e-9))
     if legs == 1:  # one leg: walk the target from the start
         result = run(SETTLE_S, record_every=0, keep_snapshots=True,

@@ -18,7 +18,9 @@ cost rho + 10 (s^-1) x the step-period range over the last 10 steps (a gait that
 not settled) + 5 |V - V_target| (without --target, no speed term), 10 + the unwalked fraction for a
 fall; with --kicks F1,F2, + 1 for each kick (every walker rate at the section scaled by F)
 that falls within 10 s; with --drives, the worst of that cost (without the speed term) over those u_e. Runs
-are deterministic: the same command gives the same digits.
+are deterministic: the same command gives the same digits. --legs N continues over N legs
+(floquet.converge); --from-config starts those legs from config/cpg.yaml instead of the
+defaults.
 """
 
 import argparse
@@ -62,8 +64,13 @@ def with_values(params, values: dict):
 
 
 def evaluate(values: dict, settle: float = 40.0, config: Path = CONFIG, legs: int = 0,
-             origin=None, kicks=()) -> dict:
-    """Walk a candidate and measure its gait and its largest multiplier."""
+             origin=None, kicks=(), from_config: bool = False) -> dict:
+    """Walk a candidate and measure its gait and its largest multiplier.
+
+    from_config: the legs of the continuation start from `config`'s parameters instead of
+    the defaults (for sets far from the defaults that config's gait reaches, e.g. those of
+    scripts/speed_search.py, which ramps from config/cpg.yaml).
+    """
     wall = time.perf_counter()
     try:
         params = with_values(load_cpg_params(config), values)
@@ -74,7 +81,8 @@ def evaluate(values: dict, settle: float = 40.0, config: Path = CONFIG, legs: in
     out = {'set': values, 'fell': False, 'reason': ''}
     floquet.SETTLE_S = settle
     try:
-        base, walk = floquet.converge(drive, {'cpg_params': params}, legs, origin)
+        start = load_cpg_params(config) if from_config else None
+        base, walk = floquet.converge(drive, {'cpg_params': params}, legs, origin, start)
     except (RuntimeError, IndexError) as err:
         out.update(fell=True, reason=str(err))
         out['wall_s'] = time.perf_counter() - wall
@@ -133,7 +141,7 @@ def cost(r: dict, target: float | None, duration: float) -> float:
 
 
 def optimize(keys, start: dict, target, budget: int, settle: float, out_path, drives=(),
-             kicks=()):
+             kicks=(), legs=0, from_config=False):
     from scipy.optimize import minimize
     x0 = np.array([start.get(k, _default(k)) for k in keys])
     scale = np.where(x0 != 0.0, 0.2 * np.abs(x0), 0.1)
@@ -142,14 +150,15 @@ def optimize(keys, start: dict, target, budget: int, settle: float, out_path, dr
     def f(xs):
         values = {**start, **dict(zip(keys, (x0 + xs * scale).tolist()))}
         if drives:  # the worst of several drives (u_e values), no speed target
-            runs = [evaluate({**values, 'u_e': u}, settle, kicks=kicks) for u in drives]
+            runs = [evaluate({**values, 'u_e': u}, settle, legs=legs, kicks=kicks,
+                             from_config=from_config) for u in drives]
             costs = [cost(one, None, settle) for one in runs]
             r = dict(runs[int(np.argmax(costs))], per_drive=[
                 {k: one.get(k) for k in ('speed', 'rho', 'step_period_range', 'fell')}
                 for one in runs])
             c = max(costs)
         else:
-            r = evaluate(values, settle, kicks=kicks)
+            r = evaluate(values, settle, legs=legs, kicks=kicks, from_config=from_config)
             c = cost(r, target, settle)
         history.append({**r, 'cost': c})
         print(f'[{len(history)}] cost {c:.4f} {summary(r)} '
@@ -193,14 +202,16 @@ def main():
                     'section; +1 in the cost for each that falls within 10 s')
     ap.add_argument('--settle', type=float, default=40.0, help='s walked before the map')
     ap.add_argument('--legs', type=int, default=0,
-                    help='scan: continuation legs from the nominal gait (floquet.converge)')
+                    help='continuation legs from the nominal gait (floquet.converge)')
+    ap.add_argument('--from-config', action='store_true',
+                    help='the continuation starts from config/cpg.yaml, not the defaults')
     ap.add_argument('--origin', type=lambda t: tuple(float(v) for v in t.split(',')),
                     help='scan: u_e,u_s the set walks from the start; the drive moves from there')
     ap.add_argument('--out')
     args = ap.parse_args()
     start = parse_set(args.set)
     if args.mode == 'eval':
-        r = evaluate(start, args.settle)
+        r = evaluate(start, args.settle, legs=args.legs, from_config=args.from_config)
         print(summary(r))
         if args.out:
             Path(args.out).write_text(json.dumps(r, indent=1) + '\n')
@@ -208,7 +219,7 @@ def main():
         rows = []
         for value in (float(v) for v in args.values.split(',')):
             r = evaluate({**start, args.key: value}, args.settle, legs=args.legs,
-                         origin=args.origin)
+                         origin=args.origin, from_config=args.from_config)
             rows.append(r)
             print(f'{args.key}={value:g}: {summary(r)}', flush=True)
         if args.out:
@@ -217,7 +228,7 @@ def main():
         drives = [float(v) for v in args.drives.split(',')] if args.drives else ()
         kicks = [float(v) for v in args.kicks.split(',')] if args.kicks else ()
         best = optimize(args.keys.split(','), start, args.target, args.budget, args.settle,
-                        args.out, drives, kicks)
+                        args.out, drives, kicks, args.legs, args.from_config)
         print('best:', summary(best), best['set'])
 
 
