@@ -23,7 +23,7 @@ from walker_sim import messages as mg
 from walker_sim.errors import CommandError, ParameterError, WalkerError
 from walker_sim.initial_states import INITIAL_STATES, initial_state, shifted_along_ground
 from walker_sim.initial_states import starts_at_heel_strike
-from walker_sim.node_outputs import nanoseconds, Outputs, stamp_of
+from walker_sim.outputs_node import nanoseconds, Outputs, stamp_of
 from walker_sim.params import load_walker_config
 from walker_sim.simulator import Event, JointCommands, Walker
 
