@@ -133,10 +133,13 @@ class CpgController(Node):
         self.create_subscription(JointState, 'cpg/drive', self.on_drive, QoSProfile(
             depth=1, reliability=ReliabilityPolicy.RELIABLE,
             durability=DurabilityPolicy.TRANSIENT_LOCAL))
-        depth = 1 if self.latest_only else DEPTH
-        self.create_subscription(JointState, 'joint_states', self.on_joint_states, depth)
-        self.create_subscription(JointState, 'foot_contacts', self.on_contacts, depth)
-        self.create_subscription(OdometryMsg, 'odom', self.on_odom, depth)
+        # Free-running: the newest sample only, best effort (a lost sample is replaced 2 ms
+        # later by the next, where a reliable reader would wait for its repair).
+        state_qos = QoSProfile(depth=1, reliability=ReliabilityPolicy.BEST_EFFORT) \
+            if self.latest_only else DEPTH
+        self.create_subscription(JointState, 'joint_states', self.on_joint_states, state_qos)
+        self.create_subscription(JointState, 'foot_contacts', self.on_contacts, state_qos)
+        self.create_subscription(OdometryMsg, 'odom', self.on_odom, state_qos)
         wall = rclpy.clock.Clock(clock_type=rclpy.clock.ClockType.STEADY_TIME)
         self.create_timer(1.0, self.publish_diagnostics, clock=wall)
         self.create_timer(POLL_S, self.check_stale, clock=wall)

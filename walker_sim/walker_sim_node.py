@@ -35,7 +35,10 @@ EXECUTORS = ('events', 'single_threaded')
 REPUBLISH_PERIOD_S = 0.5     # wall s between repeats of the first state while waiting
 POLL_PERIOD_S = 0.01         # wall s: lockstep timeouts, waiting, free running
 MARKER_PERIOD_S = 1.0 / 30.0  # sim s
-MAX_FREE_STEPS_PER_TICK = 50
+#: Free mode: periods stepped in one wall tick at most. Behind by more, the walker drops
+#: the lost wall time (its real-time factor dips) rather than catching up in a burst, in
+#: which no command could arrive and every step would run on an older one.
+MAX_FREE_STEPS_PER_TICK = 2
 UNTHROTTLED_REJECTIONS = 10  # then at most one log line per second
 LINGER_S = 0.3               # wall s of spinning after the last step, to deliver it
 
@@ -104,9 +107,11 @@ class WalkerSim(Node):
         self._diag_mark = (time.monotonic(), 0.0, 0)
         # Lockstep answers every state, in order; free mode runs with the newest command
         # only, so a queue of one keeps a busy walker from working through stale ones.
-        depth = 1000 if self.settings['mode'] == 'lockstep' else 1
-        self.create_subscription(JointState, 'joint_commands', self._on_command,
-                                 QoSProfile(depth=depth, reliability=ReliabilityPolicy.RELIABLE))
+        # (and best effort: a lost command is replaced by the next, not repaired late).
+        lockstep = self.settings['mode'] == 'lockstep'
+        self.create_subscription(JointState, 'joint_commands', self._on_command, QoSProfile(
+            depth=1000 if lockstep else 1, reliability=ReliabilityPolicy.RELIABLE if lockstep
+            else ReliabilityPolicy.BEST_EFFORT))
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.create_timer(self._poll_period(), self._poll, clock=steady)
         self.create_timer(1.0, self._publish_diagnostics, clock=steady)
@@ -344,7 +349,7 @@ class WalkerSim(Node):
         wall0, sim0 = self._free_origin
         target = sim0 + self.settings['real_time_factor'] * (now - wall0)
         due = int((target - self.walker.t) / self.sim.control_period + 1e-9)
-        if due > MAX_FREE_STEPS_PER_TICK:  # cannot keep up: run as fast as possible
+        if due > MAX_FREE_STEPS_PER_TICK:  # behind: step the most, drop the rest
             due = MAX_FREE_STEPS_PER_TICK
             self._free_origin = (now, self.walker.t + due * self.sim.control_period)
         for _ in range(due):
