@@ -7,7 +7,8 @@ from pathlib import Path
 import yaml
 
 from gait_supervisor.errors import ConfigError
-from gait_supervisor.params import DriveLimits, FeedForwardTable, InitialTarget, PdGains
+from gait_supervisor.params import DriveLimits, DriveRegion, FeedForwardTable, InitialTarget
+from gait_supervisor.params import PdGains
 from gait_supervisor.params import ReachableRegion, StepLimits, SupervisorParams
 from gait_supervisor.params import TargetLimits, WashoutParams
 
@@ -19,7 +20,8 @@ FLAT_SECTIONS = {
     'target_limits': TargetLimits,
     'initial_target': InitialTarget,
 }
-TOP_LEVEL = ('leg_length', 'gravity', 'reachable_region', 'feed_forward', *FLAT_SECTIONS)
+TOP_LEVEL = ('leg_length', 'gravity', 'reachable_region', 'drive_region', 'feed_forward',
+             *FLAT_SECTIONS)
 
 
 def read_yaml_mapping(path):
@@ -69,7 +71,12 @@ def load_supervisor_params(path):
         sections = {name: _section(name, cls, data.get(name, {}))
                     for name, cls in FLAT_SECTIONS.items()}
         if 'reachable_region' in data:
-            sections['reachable_region'] = _region(data['reachable_region'])
+            sections['reachable_region'] = _region(
+                data['reachable_region'], 'reachable_region', ReachableRegion,
+                '[speed m/s, step frequency Hz]')
+        if 'drive_region' in data:
+            sections['drive_region'] = _region(data['drive_region'], 'drive_region',
+                                               DriveRegion, '[u_e, u_s]')
         if 'feed_forward' in data:
             sections['feed_forward'] = _table(data['feed_forward'])
         for key in ('leg_length', 'gravity'):
@@ -89,17 +96,16 @@ def _section(name, cls, mapping):
         raise ConfigError(f'{name}.{error}') from error
 
 
-def _region(mapping):
-    check_keys('reachable_region', mapping, ('vertices',))
+def _region(mapping, name, cls, pair):
+    check_keys(name, mapping, ('vertices',))
     vertices = mapping.get('vertices')
     if not isinstance(vertices, list):
-        raise ConfigError(f'reachable_region.vertices = {vertices!r} must be a list of '
-                          '[speed m/s, step frequency Hz] pairs')
+        raise ConfigError(f'{name}.vertices = {vertices!r} must be a list of {pair} pairs')
     pairs = tuple(tuple(v) if isinstance(v, list) else (v,) for v in vertices)
     try:
-        return ReachableRegion(vertices=pairs)
+        return cls(vertices=pairs)
     except ConfigError as error:
-        raise ConfigError(f'reachable_region.{error}') from error
+        raise ConfigError(f'{name}.{error}') from error
 
 
 def _table(mapping):

@@ -49,6 +49,8 @@ class NeuralSignalController:
         self._params = params
         self._feed_forward = FeedForwardMap(params.feed_forward)
         self._clipper = RegionClipper(params.reachable_region.vertices)
+        region = params.drive_region.vertices
+        self._drive_region = RegionClipper(region) if region else None
         start = params.initial_target
         self._requested = Target(start.speed, start.step_frequency)
         self._applied, self._clipped = self._clipper.clip(self._requested)
@@ -154,15 +156,27 @@ class NeuralSignalController:
         now = np.array([previous.u_e, previous.u_s])
         return np.clip(drive, now - step, now + step)
 
-    def _compose(self, washout):
+    def _confine(self, drive):
+        """The drive inside the box of drive_limits and, if one is set, the drive region
+        (a point outside it moves to the nearest point of its boundary)."""
         limits = self._params.drive_limits
         low = np.array([limits.u_e_min, limits.u_s_min])
         high = np.array([limits.u_e_max, limits.u_s_max])
+        boxed = np.clip(drive, low, high)
+        if self._drive_region is None:
+            return boxed
+        return np.array(self._drive_region.project(float(boxed[0]), float(boxed[1])))
+
+    def _compose(self, washout):
         nominal = np.array(self.nominal())
-        held = self._rate_limited(np.clip(nominal + self._correction, low, high))
+        wanted = nominal + self._correction
+        inside = self._confine(wanted)
+        held = self._rate_limited(inside)
         self._correction = held - nominal
         raw = held + washout
-        command = np.clip(raw, low, high)
-        saturated = (raw < low) | (raw > high) | (held <= low) | (held >= high)
+        command = self._confine(raw)
+        # A channel is saturated when a limit moved it (the correction is then held there:
+        # no wind-up), whether on the way in or after the washout.
+        saturated = (np.abs(command - raw) > 1e-12) | (np.abs(inside - wanted) > 1e-12)
         return Drive(float(command[0]), float(command[1]),
                      bool(saturated[0]), bool(saturated[1]))

@@ -172,6 +172,27 @@ class ReachableRegion:
             raise ConfigError(f'vertices = {self.vertices!r} enclose no area')
 
 
+@dataclass(frozen=True)
+class DriveRegion:
+    """Optional polygon in (u_e, u_s) the drive is kept inside, within drive_limits' box:
+    the stable region of the gait map where it is not a rectangle. Empty: the box only."""
+
+    vertices: tuple = field(default=(), metadata={'unit': '(-, -)', 'origin': 'config'})
+
+    def __post_init__(self):
+        if not self.vertices:
+            return
+        if len(self.vertices) < 3:
+            raise ConfigError(f'vertices = {self.vertices!r} needs at least 3 points')
+        for i, vertex in enumerate(self.vertices):
+            if len(vertex) != 2:
+                raise ConfigError(f'vertices[{i}] = {vertex!r} is not a (u_e, u_s) pair')
+            check_number(f'vertices[{i}][0]', vertex[0], 0.0, 10.0, '')
+            check_number(f'vertices[{i}][1]', vertex[1], 0.0, 10.0, '')
+        if abs(polygon_area(self.vertices)) < 1e-12:
+            raise ConfigError(f'vertices = {self.vertices!r} enclose no area')
+
+
 def polygon_area(vertices):
     """Signed area of a polygon (positive when counter-clockwise), in m/s * Hz."""
     total = 0.0
@@ -254,6 +275,7 @@ class SupervisorParams:
     target_limits: TargetLimits = field(default_factory=TargetLimits)
     initial_target: InitialTarget = field(default_factory=InitialTarget)
     reachable_region: ReachableRegion = field(default_factory=ReachableRegion)
+    drive_region: DriveRegion = field(default_factory=DriveRegion)
     feed_forward: FeedForwardTable = field(default_factory=FeedForwardTable)
 
     def __post_init__(self):
@@ -262,3 +284,10 @@ class SupervisorParams:
         check_number('initial_target.speed', start.speed, 0.0, limits.max_speed, 'm/s')
         check_number('initial_target.step_frequency', start.step_frequency, 0.01,
                      limits.max_step_frequency, 'Hz')
+        box = self.drive_limits
+        for i, (u_e, u_s) in enumerate(self.drive_region.vertices):
+            if not (box.u_e_min - 1e-9 <= u_e <= box.u_e_max + 1e-9
+                    and box.u_s_min - 1e-9 <= u_s <= box.u_s_max + 1e-9):
+                raise ConfigError(f'drive_region.vertices[{i}] = ({u_e}, {u_s}) lies outside '
+                                  f'drive_limits (u_e {box.u_e_min}-{box.u_e_max}, u_s '
+                                  f'{box.u_s_min}-{box.u_s_max})')

@@ -61,10 +61,13 @@ def validate_desired(name, value, maximum, unit, allow_zero=True):
 
 
 class RegionClipper:
-    """Clips (speed, step frequency) pairs into a polygon.
+    """Clips (speed, step frequency) pairs into a polygon, keeping the speed if it can.
 
-    A point outside is moved to the nearest point of the boundary, distance measured in
-    (m/s, Hz) as they are.
+    A point outside whose speed the polygon reaches at some step frequency keeps its speed
+    and has its frequency moved into the polygon's band at that speed (the walker walks at
+    the speed asked for, at the nearest cadence it can); a point beyond the polygon's speeds
+    is moved to the nearest point of the boundary, distance measured in (m/s, Hz) as they
+    are.
     """
 
     def __init__(self, vertices):
@@ -94,8 +97,31 @@ class RegionClipper:
         """
         if self.contains(target.speed, target.step_frequency):
             return target, False
+        band = self.frequency_band(target.speed)
+        if band is not None:
+            frequency = min(max(target.step_frequency, band[0]), band[1])
+            if self.contains(target.speed, frequency):
+                return Target(target.speed, frequency), True
         _, point = self._boundary_distance(target.speed, target.step_frequency)
         return Target(point[0], point[1]), True
+
+    def project(self, x, y):
+        """(x, y) itself when inside the polygon, else the nearest boundary point."""
+        if self.contains(x, y):
+            return x, y
+        return self._boundary_distance(x, y)[1]
+
+    def frequency_band(self, speed):
+        """(lowest, highest) step frequency (Hz) of the polygon at this speed (m/s), or None
+        when the polygon does not reach the speed."""
+        hits = []
+        for (x0, y0), (x1, y1) in self._edges():
+            if min(x0, x1) <= speed <= max(x0, x1):
+                if x1 == x0:
+                    hits += [y0, y1]
+                else:
+                    hits.append(y0 + (speed - x0) * (y1 - y0) / (x1 - x0))
+        return (min(hits), max(hits)) if hits else None
 
     def _edges(self):
         count = len(self._vertices)

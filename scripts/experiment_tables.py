@@ -64,6 +64,38 @@ def largest_rectangle(ok):
     return box
 
 
+def row_interval_boundary(ok):
+    """Grid cells (i, j) of the polygon around a stable set taken row by row (j): in each
+    row the longest run of True cells in i, joined from row to row; counter-clockwise in
+    (i, j) = (u_e, u_s) index space: up the high-i ends, back down the low-i ends.
+
+    Every grid cell inside the polygon is one of the runs (cells exist only on the rows),
+    so the polygon holds no cell that is not True.
+    """
+    ok = np.asarray(ok, bool)
+    runs = []
+    for j in range(ok.shape[1]):
+        best, start = None, None
+        for i in range(ok.shape[0] + 1):
+            if i < ok.shape[0] and ok[i, j]:
+                start = i if start is None else start
+            elif start is not None:
+                if best is None or i - start > best[1] - best[0] + 1:
+                    best = (start, i - 1)
+                start = None
+        if best is not None:
+            runs.append((j, best))
+    if not runs:
+        raise ValueError('no stable point in the gait map')
+    right = [(hi, j) for j, (lo, hi) in runs]
+    left = [(lo, j) for j, (lo, hi) in reversed(runs)]
+    out = []
+    for cell in right + left:
+        if cell not in out:
+            out.append(cell)
+    return out
+
+
 def rectangle_boundary(box):
     """Grid cells along a rectangle's boundary, in order around it (no repeats)."""
     i0, i1, j0, j1 = box
@@ -102,13 +134,15 @@ def frequency_span(polygon, speed):
     return (min(crossings), max(crossings)) if crossings else (math.nan, math.nan)
 
 
-def transition_analogue(polygon, margin=0.01):
+def transition_analogue(polygon, margin=0.01, start_speed=None):
     """Start and three end targets inside the polygon with the paper's frequency shares.
 
     Each method m ends at f1 = f0 (V1 / V0)^s_m (s_m = frequency_share(m)), so step length
     and step frequency carry the speed change in the paper's proportions. Of all starts
     (V0, f0) and end speeds V1 on a fine grid whose four targets lie inside the polygon
-    shrunk by `margin` (relative), the largest speed ratio V1 / V0 wins.
+    shrunk by `margin` (relative), the largest speed ratio V1 / V0 wins. With
+    `start_speed` (m/s), V0 is that speed (the paper's, when the region reaches it) and
+    only f0 and V1 are searched.
 
     Returns:
         dict with 'start' (V0, f0) and 'end' {method: (V1, f1)}, m/s and Hz.
@@ -119,7 +153,8 @@ def transition_analogue(polygon, margin=0.01):
     v_lo, v_hi = poly[:, 0].min(), poly[:, 0].max()
     f_lo, f_hi = poly[:, 1].min(), poly[:, 1].max()
     best = None
-    for v0 in np.linspace(v_lo, v_hi, 60):
+    starts = [start_speed] if start_speed is not None else np.linspace(v_lo, v_hi, 60)
+    for v0 in starts:
         for f0 in np.linspace(f_lo, f_hi, 60):
             if not inside([(v0, f0)], shrunk)[0]:
                 continue

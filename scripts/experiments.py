@@ -83,24 +83,26 @@ def read_map(path):
 
 
 def region_from_map(u_e, u_s, grid):
-    """Drive box, reachable polygon and the stable points of a gait map.
+    """Drive region, its bounding box, the reachable polygon and the stable points of a
+    gait map.
 
-    The drive box is the largest rectangle of grid points that all walked stably (inside
-    the largest connected stable set); the reachable region is the polygon of the measured
-    (V, f) along that rectangle's boundary, counter-clockwise.
+    The drive region is the polygon around the largest connected stable set taken row by
+    row (for each u_s the longest run of stable u_e; tables.row_interval_boundary): every
+    grid point inside it walked stably. The reachable region is the polygon of the measured
+    (V, f) at its vertices, counter-clockwise.
     """
     stable = tables.stable_component(grid['stable'] > 0.5)
-    box = tables.largest_rectangle(stable)
-    ring = [(float(grid['speed'][c]), float(grid['step_frequency'][c]))
-            for c in tables.rectangle_boundary(box)]
+    cells = tables.row_interval_boundary(stable)
+    drive = [(float(u_e[i]), float(u_s[j])) for i, j in cells]
+    ring = [(float(grid['speed'][c]), float(grid['step_frequency'][c])) for c in cells]
     if tables.signed_area(ring) < 0:
-        ring = ring[::-1]
-    i0, i1, j0, j1 = box
+        ring, drive = ring[::-1], drive[::-1]
     points = [(float(u_e[i]), float(u_s[j]), float(grid['speed'][i, j]),
                float(grid['step_frequency'][i, j]))
               for i in range(len(u_e)) for j in range(len(u_s)) if stable[i, j]]
-    return {'u_e': (float(u_e[i0]), float(u_e[i1])), 'u_s': (float(u_s[j0]), float(u_s[j1])),
-            'vertices': ring, 'points': points}
+    return {'u_e': (min(a for a, _ in drive), max(a for a, _ in drive)),
+            'u_s': (min(b for _, b in drive), max(b for _, b in drive)),
+            'drive_vertices': drive, 'vertices': ring, 'points': points}
 
 
 def feed_forward(region, speed_step=0.005, frequency_step=0.01):
@@ -147,6 +149,7 @@ def _flow(values, fmt, indent):
 def supervisor_yaml(region, table, gains, washout, rates, initial, source):
     """The text of config/supervisor.yaml (every number from the gait map in `source`)."""
     verts = '\n'.join(f'    - [{v:.4f}, {f:.4f}]' for v, f in region['vertices'])
+    drive = '\n'.join(f'    - [{a:.4f}, {b:.4f}]' for a, b in region['drive_vertices'])
     (e0, e1), (s0, s1) = region['u_e'], region['u_s']
     return f"""# Gait supervisor (neural signal controller, DESIGN.md section 5).
 # Every value is validated at load; an error names this file, the key, the value and the
@@ -171,7 +174,7 @@ gains:                   # discrete PD per heel strike; checked in-process, docs
   frequency_p: {gains[2]:<10}# G_ps, u_s per Hz of step frequency error
   frequency_d: {gains[3]:<10}# G_ds, u_s per Hz of step-to-step frequency change
 
-drive_limits:            # the largest rectangle of drives that all walked stably in the map
+drive_limits:            # the box around the drive region below
   u_e_min: {e0}
   u_e_max: {e1}
   u_s_min: {s0}
@@ -190,9 +193,17 @@ step_limits:             # measured steps outside these are discarded, not used
   max_step_length: 1.5   # m
   contact_timeout: 0.5   # s; older foot_contacts are stale (phase fractions become NaN)
 
-# Desired (speed, step frequency) outside this polygon are clipped to its boundary with a
-# warning. Vertices [speed m/s, step frequency Hz], counter-clockwise: the measured gaits
-# along the boundary of the drive rectangle above (u_e {e0}-{e1}, u_s {s0}-{s1}).
+# The drive is kept inside this polygon [u_e, u_s] (counter-clockwise): around the stable
+# gaits of the map taken row by row (for each u_s the longest run of stable u_e), so that
+# every map point inside it walked stably.
+drive_region:
+  vertices:
+{drive}
+
+# Desired (speed, step frequency) outside this polygon are clipped into it with a warning
+# (a reachable speed is kept and the step frequency moved; beyond the reachable speeds, the
+# nearest boundary point). Vertices [speed m/s, step frequency Hz], counter-clockwise: the
+# measured gaits at the drive region's vertices.
 reachable_region:
   vertices:
 {verts}
@@ -224,7 +235,12 @@ def scenario_yaml(name, description, timeline, end_time, comment):
 def analogue_scenarios(region):
     """{name: text} of the six analogue scenarios, and the numbers behind them."""
     ring = region['vertices']
-    trans = tables.transition_analogue(ring)
+    # Start at the paper's 0.56 m/s where the region reaches it (its step frequency moved
+    # into the region), else wherever the largest speed ratio fits.
+    v_start = tables.PAPER_START[0]
+    reachable = tables.frequency_span(ring, v_start) is not None and all(
+        np.isfinite(tables.frequency_span(ring, v_start)))
+    trans = tables.transition_analogue(ring, start_speed=v_start if reachable else None)
     (v0, f0), out = trans['start'], {}
     for m, (v1, f1) in trans['end'].items():
         share = tables.frequency_share(m)
@@ -232,8 +248,9 @@ def analogue_scenarios(region):
             f'Nearest reachable analogue of the paper\'s method-{m} transition (section 3.2).',
             f'Paper: 0.56 -> 1.0 m/s, 1.06 -> {tables.PAPER_END_FREQUENCY[m]} Hz: step '
             f'frequency carries {share:.1%} of ln(V1/V0).',
-            f'Here the same share over the largest speed ratio whose four targets lie in the',
-            'reachable region of config/supervisor.yaml (scripts/experiments.py configure).']
+            f'Here the same share over the largest speed ratio from {v0:.2f} m/s whose four',
+            'targets lie in the reachable region of config/supervisor.yaml',
+            '(scripts/experiments.py configure).']
         desc = (f'{v0:.3f} m/s at {f0:.3f} Hz, at 20 s to {v1:.3f} m/s at {f1:.3f} Hz '
                 f'(paper method {m}, scaled)')
         out[f'transition_analogue_method{m}'] = scenario_yaml(
@@ -279,6 +296,7 @@ def configure(args):
     for name, text in scenarios.items():
         (SCENARIOS / f'{name}.yaml').write_text(text)
     summary = {'map': str(source), 'drive_box': {'u_e': region['u_e'], 'u_s': region['u_s']},
+               'drive_region': region['drive_vertices'],
                'vertices': region['vertices'], 'transition_analogue': {
                    'start': trans['start'], 'end': {str(k): v for k, v in trans['end'].items()},
                    'speed_ratio': trans['end'][1][0] / trans['start'][0]}}

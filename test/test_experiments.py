@@ -88,6 +88,8 @@ def test_transition_analogue_keeps_the_shares_inside_the_region():
             tables.frequency_share(m), rel=1e-9)
         assert tables.inside([(v1, f1)], square)[0]
     assert ends[1][1] < ends[2][1] < ends[3][1]
+    fixed = tables.transition_analogue(square, start_speed=0.52)
+    assert fixed['start'][0] == 0.52 and fixed['end'][1][0] / 0.52 > 1.1
 
 
 def test_region_helpers_on_a_gait_map_grid():
@@ -97,6 +99,9 @@ def test_region_helpers_on_a_gait_map_grid():
     assert tables.largest_rectangle(component) == (0, 2, 0, 1)
     assert tables.rectangle_boundary((0, 2, 0, 1)) == [(0, 0), (1, 0), (2, 0), (2, 1),
                                                         (1, 1), (0, 1)]
+    # Row by row (j): the longest run in i of each; up the high ends, down the low ends.
+    assert tables.row_interval_boundary(component) == [(2, 0), (2, 1), (2, 2), (1, 2),
+                                                       (0, 1), (0, 0)]
     assert tables.frequency_span([(0.5, 1.1), (0.6, 1.1), (0.6, 1.3), (0.5, 1.3)],
                                  0.55) == pytest.approx((1.1, 1.3))
 

@@ -10,6 +10,7 @@ from gait_supervisor.config import load_supervisor_params
 from gait_supervisor.control_law import NeuralSignalController
 from gait_supervisor.errors import ConfigError
 from gait_supervisor.scenarios import load_scenario
+from gait_supervisor.targets import RegionClipper
 
 REPO = Path(__file__).resolve().parents[1]
 CONFIG = REPO / 'config' / 'supervisor.yaml'
@@ -36,15 +37,18 @@ def _gait_map():
     return {(float(r['u_e']), float(r['u_s'])): r for r in rows}
 
 
-def test_shipped_drive_limits_are_a_rectangle_of_stable_gait_map_points():
-    # scripts/experiments.py configure writes them from data/experiments/gait_map.
-    limits = load_supervisor_params(CONFIG).drive_limits
+def test_shipped_drive_region_holds_only_stable_gait_map_points():
+    # scripts/experiments.py configure writes it from data/experiments/gait_map.
+    params = load_supervisor_params(CONFIG)
+    limits, region = params.drive_limits, RegionClipper(params.drive_region.vertices)
     points = _gait_map()
-    inside = [r for (u_e, u_s), r in points.items()
-              if limits.u_e_min <= u_e <= limits.u_e_max
-              and limits.u_s_min <= u_s <= limits.u_s_max]
+    inside = [r for (u_e, u_s), r in points.items() if region.contains(u_e, u_s)]
     assert len(inside) >= 6
     assert all(r['stable'] == 'True' for r in inside)
+    for u_e, u_s in params.drive_region.vertices:   # its corners are map points
+        assert points[(u_e, u_s)]['stable'] == 'True'
+        assert limits.u_e_min <= u_e <= limits.u_e_max
+        assert limits.u_s_min <= u_s <= limits.u_s_max
     assert 0.0 < limits.u_e_max_change <= 0.02 and 0.0 < limits.u_s_max_change <= 0.04
 
 
@@ -78,6 +82,15 @@ def test_the_papers_targets_are_clipped_into_the_measured_region(speed, frequenc
     assert min(speeds) - 1e-9 <= update.applied.speed <= max(speeds) + 1e-9
 
 
+def test_the_papers_slowest_gait_keeps_its_speed_and_moves_its_step_frequency():
+    # 0.46 m/s is inside the region's speeds; 0.96 Hz is below what the walker takes there.
+    controller = NeuralSignalController(load_supervisor_params(CONFIG))
+    controller.set_desired_step_frequency(0.96)
+    update = controller.set_desired_speed(0.46)
+    assert update.clipped and update.applied.speed == 0.46
+    assert 1.0 < update.applied.step_frequency < 1.2
+
+
 def write(tmp_path, data):
     path = tmp_path / 'supervisor.yaml'
     path.write_text(yaml.safe_dump(data) if not isinstance(data, str) else data)
@@ -92,6 +105,9 @@ def write(tmp_path, data):
     ({'drive_limits': {'u_e_min': 1.5}}, r'u_e_min = 1\.5 must be below u_e_max = 1\.0'),
     ({'washout': {'enabled': 'yes'}}, r"washout\.enabled = 'yes' is not a boolean"),
     ({'leg_length': 0.0}, r'leg_length = 0\.0 is outside the allowed range \[0\.1, 3\.0\] m'),
+    ({'drive_region': {'vertices': [[0.3, 0.8], [0.4, 0.8]]}},
+     r'drive_region\.vertices = .* needs at least 3 points'),
+    ({'drive_region': {'vertices': 'square'}}, r'drive_region\.vertices = .* must be a list'),
     ({'reachable_region': {'vertices': [[0.3, 0.8], [1.3, 0.8]]}},
      r'reachable_region\.vertices = .* needs at least 3 points'),
     ({'reachable_region': {'vertices': [[0.3, 0.8], [1.3, 'x'], [1.0, 1.0]]}},

@@ -8,7 +8,8 @@ import pytest
 from gait_supervisor.control_law import NeuralSignalController
 from gait_supervisor.errors import ConfigError, TargetError
 from gait_supervisor.feedforward import FeedForwardMap
-from gait_supervisor.params import FeedForwardTable, PdGains, SupervisorParams, WashoutParams
+from gait_supervisor.params import DriveRegion, FeedForwardTable, PdGains, SupervisorParams
+from gait_supervisor.params import WashoutParams
 from gait_supervisor.steps import Foot, StepMetrics
 from gait_supervisor.targets import RegionClipper, Target
 
@@ -78,6 +79,30 @@ def test_pd_law_saturates_and_recovers_without_windup():
     assert history[-1][1].u_e == pytest.approx(0.625, abs=1e-3)
 
 
+def test_a_drive_region_keeps_the_drive_inside_its_polygon_without_windup():
+    # A triangle inside the default box: u_e + u_s <= 2.0 cuts its top-right corner off.
+    region = DriveRegion(vertices=((0.2, 0.5), (1.0, 0.5), (1.0, 1.0), (0.2, 1.8)))
+    controller = NeuralSignalController(SupervisorParams(drive_region=region))
+    plant = LinearPlant(b=0.2)
+    controller.set_desired_speed(1.2)       # wants u_e 2.5: beyond the box and the region
+    controller.set_desired_step_frequency(1.3)
+    history = run(controller, plant, 60)
+    for _, drive in history:
+        assert drive.u_e + drive.u_s <= 2.0 + 1e-9 and 0.2 <= drive.u_e <= 1.0
+    last = history[-1][1]
+    assert last.saturated_e and last.u_e + last.u_s == pytest.approx(2.0, abs=1e-9)
+    controller.set_desired_speed(0.45)       # reachable again: leaves the boundary at once
+    assert run(controller, plant, 1)[0][1].u_e < last.u_e
+
+
+def test_drive_region_vertices_outside_the_box_are_config_errors():
+    with pytest.raises(ConfigError, match='drive_region.vertices'):
+        SupervisorParams(drive_region=DriveRegion(vertices=((0.2, 0.5), (1.5, 0.5),
+                                                            (0.2, 1.0))))
+    with pytest.raises(ConfigError, match='enclose no area'):
+        DriveRegion(vertices=((0.3, 0.6), (0.4, 0.7), (0.5, 0.8)))
+
+
 def test_first_update_without_a_previous_step_uses_no_derivative():
     gains = PdGains(speed_p=0.0, speed_d=5.0, frequency_p=0.0, frequency_d=5.0)
     controller = NeuralSignalController(SupervisorParams(gains=gains))
@@ -134,6 +159,19 @@ def test_region_clipper_projects_onto_the_nearest_edge():
     assert flag and (clipped.speed, clipped.step_frequency) == pytest.approx((0.3, 1.2))
     clipped, flag = clipper.clip(Target(2.0, 2.0))
     assert flag and (clipped.speed, clipped.step_frequency) == pytest.approx((1.3, 1.6))
+
+
+def test_region_clipper_keeps_a_reachable_speed_and_moves_the_frequency():
+    # A slanted band: at 0.5 m/s the polygon spans 1.0-1.2 Hz.
+    clipper = RegionClipper([(0.3, 0.8), (0.7, 1.2), (0.7, 1.4), (0.3, 1.0)])
+    assert clipper.frequency_band(0.5) == pytest.approx((1.0, 1.2))
+    assert clipper.frequency_band(0.8) is None
+    clipped, flag = clipper.clip(Target(0.5, 0.6))   # nearest edge point would be slower
+    assert flag and (clipped.speed, clipped.step_frequency) == pytest.approx((0.5, 1.0))
+    clipped, flag = clipper.clip(Target(0.5, 2.0))
+    assert flag and (clipped.speed, clipped.step_frequency) == pytest.approx((0.5, 1.2))
+    clipped, flag = clipper.clip(Target(0.9, 1.3))   # beyond its speeds: nearest point
+    assert flag and (clipped.speed, clipped.step_frequency) == pytest.approx((0.7, 1.3))
 
 
 @pytest.mark.parametrize('value', [math.nan, math.inf, -0.1, 3.5, 'fast', True])

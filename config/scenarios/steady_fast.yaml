@@ -1,9 +1,9 @@
 # Nearest reachable analogue of the paper's steady 1.15 m/s (section 3.1):
 # the paper's 0.46-1.15 m/s mapped linearly onto the reachable speeds
-# (0.541-0.646 m/s, 5 % margins), at the middle of the reachable
+# (0.364-0.708 m/s, 5 % margins), at the middle of the reachable
 # step frequencies at that speed (config/supervisor.yaml).
 name: steady_fast
-description: Steady walking at 0.641 m/s and 1.266 Hz for 30 s (analogue of 1.15 m/s).
+description: Steady walking at 0.691 m/s and 1.284 Hz for 30 s (analogue of 1.15 m/s).
 end_time: 30.0        # s, sim time
 timeline:
-  - {time: 0.0, speed: 0.6406, step_frequency: 1.2658}   # s, m/s, Hz
+  - {time: 0.0, speed: 0.6912, step_frequency: 1.2844}   # s, m/s, Hz

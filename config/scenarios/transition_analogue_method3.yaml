@@ -1,10 +1,11 @@
 # Nearest reachable analogue of the paper's method-3 transition (section 3.2).
 # Paper: 0.56 -> 1.0 m/s, 1.06 -> 1.26 Hz: step frequency carries 29.8% of ln(V1/V0).
-# Here the same share over the largest speed ratio whose four targets lie in the
-# reachable region of config/supervisor.yaml (scripts/experiments.py configure).
+# Here the same share over the largest speed ratio from 0.56 m/s whose four
+# targets lie in the reachable region of config/supervisor.yaml
+# (scripts/experiments.py configure).
 name: transition_analogue_method3
-description: 0.558 m/s at 1.219 Hz, at 20 s to 0.628 m/s at 1.263 Hz (paper method 3, scaled)
+description: 0.560 m/s at 1.232 Hz, at 20 s to 0.663 m/s at 1.296 Hz (paper method 3, scaled)
 end_time: 40.0        # s, sim time
 timeline:
-  - {time: 0.0, speed: 0.5584, step_frequency: 1.2194}   # s, m/s, Hz
-  - {time: 20.0, speed: 0.6281, step_frequency: 1.2629}
+  - {time: 0.0, speed: 0.5600, step_frequency: 1.2321}   # s, m/s, Hz
+  - {time: 20.0, speed: 0.6632, step_frequency: 1.2958}
