@@ -6,7 +6,8 @@ from ament_index_python.packages import get_package_share_directory
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.clock import Clock, ClockType
+from rclpy.clock import Clock, ClockType, JumpThreshold
+from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -29,6 +30,7 @@ STAMP_BEHIND_S = 5.0
 STAMP_AHEAD_S = 5.0
 SAMPLE_AHEAD_S = 1.0   # a hip sample may lie this far ahead of the newest one
 FIRST_SAMPLE_S = 1.0   # the first hip sample, and anything before it: this near the clock
+CLOCK_JUMP_S = 1.0   # s: a forward jump of /clock larger than this is logged
 EVENT_SIDES = ('left', 'right')   # of fall and reset (heel strikes: the core checks)
 
 
@@ -71,9 +73,24 @@ class GaitSupervisorNode(Node):
         self.create_subscription(JointState, 'foot_contacts', self._on_contacts, SENSOR_DEPTH)
         self.create_timer(1.0, self._publish_diagnostics,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
+        # /clock is walker_sim's: a jump back (a restarted walker, or a stray publisher) or
+        # of more than CLOCK_JUMP_S ahead is logged and counted; the steps are measured on
+        # the stamps of the walker's own messages, so it changes no measurement.
+        self.clock_jumps = 0
+        self._jump_handle = self.get_clock().create_jump_callback(
+            JumpThreshold(min_forward=Duration(seconds=CLOCK_JUMP_S),
+                          min_backward=Duration(nanoseconds=-1), on_clock_change=False),
+            post_callback=self._on_clock_jump)
         self._publish_drive(self.get_clock().now().nanoseconds * 1e-9)
         self.get_logger().info(f'config {path}; nominal drive u_e={self.core.drive.u_e:.3f} '
                                f'u_s={self.core.drive.u_s:.3f}')
+
+    def _on_clock_jump(self, jump):
+        self.clock_jumps += 1
+        self.get_logger().warning(
+            f'the sim clock (/clock) jumped by {jump.delta.nanoseconds * 1e-9:+.6f} s; the '
+            'steps are measured on the stamps of the walker\'s messages',
+            throttle_duration_sec=5.0)
 
     def _on_speed(self, message):
         self._set_target(self.core.set_desired_speed, message.data)
@@ -194,7 +211,7 @@ class GaitSupervisorNode(Node):
     def diagnostics(self, stamp):
         """The node's health as a DiagnosticArray stamped ``stamp``."""
         problems, values = self.core.health()
-        values = {**values, 'rejected_inputs': self.rejected}
+        values = {**values, 'rejected_inputs': self.rejected, 'clock_jumps': self.clock_jumps}
         level = DiagnosticStatus.WARN if problems else DiagnosticStatus.OK
         status = messages.status_message(
             'gait_supervisor', level, '; '.join(problems) or 'ok', values)

@@ -86,11 +86,18 @@ def drive_message(drive, seconds):
 
 
 def step_metrics_message(step, drive):
-    """gait/step_metrics JointState for a step and the drive in effect during it."""
+    """gait/step_metrics JointState for a step and the drive in effect during it.
+
+    A value that could not be measured for this step (NaN in StepMetrics, e.g. the stance
+    fraction of the first step) is left out, name and value, so no NaN reaches the topic.
+    """
     values = (step.index, int(step.foot), step.step_length, step.step_period,
               step.step_frequency, step.speed, step.froude, step.double_support_fraction,
               drive.u_e, drive.u_s, step.stance_fraction, step.swing_fraction)
-    message = JointState(name=list(STEP_METRICS_NAMES), position=[float(v) for v in values])
+    pairs = [(name, float(v)) for name, v in zip(STEP_METRICS_NAMES, values)
+             if math.isfinite(float(v))]
+    message = JointState(name=[name for name, _ in pairs],
+                         position=[value for _, value in pairs])
     message.header.stamp = to_stamp(step.t_end)
     return message
 

@@ -1,5 +1,6 @@
 """Conversions between supervisor values and ROS messages, and their errors."""
 
+import dataclasses
 import math
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
@@ -77,3 +78,7 @@ def test_drive_and_step_metrics_messages_follow_the_topic_table():
         'double_support_fraction': 0.3, 'u_e': 0.55, 'u_s': 0.9, 'stance_fraction': 0.65,
         'swing_fraction': 0.35}
     assert messages.to_seconds(message.header.stamp) == pytest.approx(4.8)
+    unmeasured = dataclasses.replace(step, stance_fraction=math.nan, swing_fraction=math.nan)
+    message = messages.step_metrics_message(unmeasured, Drive(0.55, 0.9))
+    assert 'stance_fraction' not in message.name and 'swing_fraction' not in message.name
+    assert len(message.name) == len(message.position) == 10

@@ -135,6 +135,21 @@ def test_nan_desired_speed_is_rejected_and_the_last_valid_one_kept(start_process
     assert 'keeping 0.600 m/s' in log
 
 
+def test_clock_jumps_are_logged_and_counted_and_change_nothing(start_process, walker):
+    process = start_supervisor(start_process, walker)
+    assert walker.spin_until(lambda: walker.clock.get_subscription_count() > 0)
+    walker.speed.publish(Float64(data=0.60))
+    for seconds in (0.5, 1.0, 1.0e6, 0.2):   # a far jump ahead, then one back
+        walker.clock.publish(Clock(clock=stamp(seconds)))
+        walker.spin_until(lambda: False, timeout=0.2)
+    assert walker.spin_until(lambda: walker.received['diagnostics'] and int(
+        diagnostic_values(walker).get('clock_jumps', 0)) >= 2), process.output()
+    values = diagnostic_values(walker)
+    assert values['desired_speed'] == '0.6' and values['rejected_inputs'] == '0'
+    assert 'the sim clock (/clock) jumped by +999999.0' in process.output()
+    assert process.popen.poll() is None
+
+
 def publish_garbage(walker, t):
     """A malformed contact message, a NaN hip position and a heel strike of no foot."""
     walker.contacts.publish(JointState(name=['left_heel'], position=[1.0, 0.0]))
@@ -163,7 +178,11 @@ def test_heel_strike_stream_gives_the_expected_step_metrics(start_process, walke
     assert walker.spin_until(lambda: len(walker.received['metrics']) >= 5)
     assert walker.spin_until(lambda: len(walker.received['drive']) >= 1 + len(strikes))
     metrics = [dict(zip(m.name, m.position)) for m in walker.received['metrics']]
-    assert list(walker.received['metrics'][0].name) == list(STEP_METRICS_NAMES)
+    # The first step has no stride yet: its stance and swing fractions are left out.
+    assert list(walker.received['metrics'][0].name) == [
+        n for n in STEP_METRICS_NAMES if n not in ('stance_fraction', 'swing_fraction')]
+    assert list(walker.received['metrics'][-1].name) == list(STEP_METRICS_NAMES)
+    assert all(math.isfinite(v) for m in walker.received['metrics'] for v in m.position)
     assert len(metrics) == 5
     assert [m['step_index'] for m in metrics] == [0, 1, 2, 3, 4]
     assert [m['foot'] for m in metrics] == [1, 0, 1, 0, 1]
@@ -174,7 +193,7 @@ def test_heel_strike_stream_gives_the_expected_step_metrics(start_process, walke
         assert m['speed'] == pytest.approx(0.5, abs=1e-5)
         assert m['froude'] == pytest.approx(0.5 / math.sqrt(9.81 * 0.8), abs=1e-5)
         assert m['double_support_fraction'] == pytest.approx(0.3, abs=2 * SAMPLE / 0.8)
-    assert math.isnan(metrics[0]['stance_fraction'])
+    assert 'stance_fraction' not in metrics[0]
     assert metrics[-1]['stance_fraction'] == pytest.approx(0.65, abs=2 * SAMPLE / 1.6)
     stamps = [m.header.stamp for m in walker.received['metrics']]
     assert [s.sec + s.nanosec * 1e-9 for s in stamps] == pytest.approx(
