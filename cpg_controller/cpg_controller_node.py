@@ -119,8 +119,9 @@ class CpgController(Node):
         self.warned_no_drive = False
         self.last_problem = ''
         self.logged: dict[str, float] = {}   # wall s each kind of problem was last logged
-        self.pub_commands = self.create_publisher(JointState, 'joint_commands', 10)
-        self.pub_state = self.create_publisher(JointState, 'cpg/state', 10)
+        # Deep writer histories: a slow reader (the recorder) loses no sample (2 s of them).
+        self.pub_commands = self.create_publisher(JointState, 'joint_commands', 1000)
+        self.pub_state = self.create_publisher(JointState, 'cpg/state', 1000)
         self.pub_diag = self.create_publisher(DiagnosticArray, 'diagnostics', 10)
         # Events and drives first: of the messages ready in one wait, their callbacks run
         # before the state's, so a heel strike is known to the step it belongs to.

@@ -21,7 +21,7 @@ from gait_supervisor.errors import ConfigError, SupervisorError, TargetError
 from gait_supervisor.steps import parse_foot
 from gait_supervisor.supervisor import GaitSupervisor
 
-SENSOR_DEPTH = 200   # messages; a few hundred ms of 2 ms samples
+SENSOR_DEPTH = 2000   # messages: 4 s of 2 ms samples, so a supervisor that falls behind loses none
 #: Sim s a sample or event may lie behind / ahead of the newest hip sample; others are
 #: rejected (a stamp of 0 in an empty message, a garbage stamp far ahead). Generous, because
 #: topics arrive with their own delays: under load, or in a replay, a heel strike can arrive

@@ -44,9 +44,9 @@ class FakeWalker:
         self.executor.add_node(self.node)
         make = self.node.create_publisher
         self.clock = make(Clock, '/clock', 10)
-        self.odom = make(Odometry, 'odom', 100)
-        self.contacts = make(JointState, 'foot_contacts', 100)
-        self.events = make(DiagnosticArray, 'gait_events', 100)
+        self.odom = make(Odometry, 'odom', 2000)
+        self.contacts = make(JointState, 'foot_contacts', 2000)
+        self.events = make(DiagnosticArray, 'gait_events', 2000)
         self.speed = make(Float64, 'gait/desired_speed', 10)
         self.received = {'drive': [], 'metrics': [], 'diagnostics': [], 'speed': [],
                          'frequency': []}

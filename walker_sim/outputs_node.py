@@ -65,7 +65,9 @@ class Outputs:
     """Publishers and their prebuilt messages; fill and publish one state per call."""
 
     def __init__(self, node: Node, model) -> None:
-        state_qos = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
+        # A reliable KEEP_LAST writer drops a sample once `depth` newer ones are queued, even
+        # if a slow reader (the recorder, the supervisor) has not taken it: 2 s of periods.
+        state_qos = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
                                history=HistoryPolicy.KEEP_LAST)
         self.model = model
         self.clock_pub = node.create_publisher(ClockMsg, 'clock', state_qos)
