@@ -42,14 +42,16 @@ def three_walkers(start_process, ros_env, tmp_path):
         extra = ['-r', '/clock:=clock'] if ns else []
         start_process(node_argv('cpg_controller', ns) + extra)
     try:
-        for observer in observers.values():
-            observer.wait_for_sim_time(1.0, 120.0)
-        # Graph discovery completes at its own pace on a loaded machine: wait (bounded) until
-        # every walker's topics are seen, then take the names (extra ones fail the test).
+        # Graph discovery completes at its own pace on a loaded machine, and a walker leaves
+        # the graph when it reaches max_sim_time: collect every name seen on the graph from
+        # the start (bounded) until each walker's topics are among them (extra ones fail).
         expected = {f'{ns}/{topic}' for ns in observers for topic in WALKER_TOPICS}
-        observers['/w1'].wait_for(lambda: expected <= topic_names(observers['/w1']), 30.0,
-                                  'every walker topic on the graph')
-        names = topic_names(observers['/w1'])
+        names = set()
+
+        def all_seen():
+            names.update(topic_names(observers['/w1']))
+            return expected <= names
+        observers['/w1'].wait_for(all_seen, 60.0, 'every walker topic on the graph')
         for observer in observers.values():
             observer.wait_for_sim_time(SIM_TIME_S, 120.0)
         yield observers, sims, names
@@ -79,7 +81,8 @@ def test_namespaced_walkers_walk_the_same_steps_without_cross_talk(three_walkers
     expected = {f'{ns}/{topic}' for ns in ('', '/w1', '/w2') for topic in WALKER_TOPICS}
     assert expected - names == set()
     assert names - expected - GLOBAL_TOPICS == set()
-    # The namespaced controllers follow their own walker's clock (-r /clock:=clock).
+    # The namespaced controllers' diagnostics carry the sim time of their own walker's
+    # states (they are timed by the stamps they answer).
     for ns in ('/w1', '/w2'):
         stamp = observers[ns].latest_diagnostics('cpg_controller').get('_stamp_ns', 0)
         assert 0 < stamp <= int(SIM_TIME_S * 1e9), ns
