@@ -125,7 +125,11 @@ class CpgController(Node):
         self.pub_diag = self.create_publisher(DiagnosticArray, 'diagnostics', 10)
         # Events and drives first: of the messages ready in one wait, their callbacks run
         # before the state's, so a heel strike is known to the step it belongs to.
-        self.create_subscription(DiagnosticArray, 'gait_events', self.on_events, DEPTH)
+        self.events_sub = self.create_subscription(DiagnosticArray, 'gait_events',
+                                                   self.on_events, DEPTH)
+        # Wall s at which gait_events first had a publisher: until then no start event can
+        # have come, whatever the states say (topics are matched one by one in discovery).
+        self.events_matched_wall = None
         # Two readers of cpg/drive: a volatile one that matches any publisher (a person's
         # `ros2 topic pub` too), and a transient-local one that also receives the drive the
         # supervisor latched before this node started. Drives are kept by stamp, so a drive
@@ -347,8 +351,9 @@ class CpgController(Node):
     def check_stale(self) -> None:
         self.try_step()   # states that waited for a drive go on after DRIVE_WAIT_S
         now = time.monotonic()
-        if not self.started and self.pending and \
-                now - self.first_state_wall > self.start_timeout:
+        if self.events_matched_wall is None and self.events_sub.get_publisher_count() > 0:
+            self.events_matched_wall = now
+        if not self.started and self.pending and self.start_event_overdue(now):
             self.resynchronise(self.pending[max(self.pending)][0])
         if not self.started:
             return   # nothing to hold yet: the state waits for the start or the resync
@@ -358,6 +363,16 @@ class CpgController(Node):
             if now - received > self.stale_timeout:
                 self.answer_frozen(ns, f'no odom/foot_contacts/heel strike with its stamp '
                                        f'within {self.stale_timeout} s')
+
+    def start_event_overdue(self, now: float) -> bool:
+        """Whether a start event should have come by now: start_timeout after the first
+        state and after gait_events was matched (or 10 x start_timeout after the first state
+        if it never is)."""
+        if now - self.first_state_wall > 10.0 * self.start_timeout:
+            return True
+        return (self.events_matched_wall is not None
+                and now - max(self.first_state_wall, self.events_matched_wall)
+                > self.start_timeout)
 
     def resynchronise(self, msg: JointState) -> None:
         """No start event came: join a walk in progress, stance leg from the rigid knee;
