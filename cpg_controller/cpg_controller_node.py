@@ -37,7 +37,10 @@ FIRST_DRIVE_WAIT_S = 3.0   # wall s the first state waits for a (latched) drive
 DRIVES_KEPT = 64   # drives kept by stamp
 #: Wall s a state whose contacts show a landing heel waits for its heel_strike event (it is
 #: published before the state, but on another topic, so it may arrive after it).
-STRIKE_WAIT_S = 0.3
+#: Wall s after which a repeat of the state just answered is answered again: walker_sim
+#: repeats its initial state every 0.5 s while it waits, so a repeat that late means the
+#: first answer was lost (published before walker_sim's reader was matched).
+REANSWER_S = 0.25
 
 
 def stamp_ns(header) -> int:
@@ -113,7 +116,8 @@ class CpgController(Node):
         self.counts = {'steps': 0, 'frozen': 0, 'rejected_drive': 0, 'rejected_input': 0,
                        'clamped_dt': 0, 'strike_waits': 0, 'resyncs': 0, 'drive_waits': 0,
                        'drive_timeouts': 0, 'duplicates': 0, 'skipped': 0,
-                       'strike_timeouts': 0}
+                       'strike_timeouts': 0, 'reanswers': 0}
+        self.answered_wall = 0.0   # wall s of the last answer
         self.prev_contacts = None   # foot_contacts of the last state answered
         self.drives: dict[int, tuple[float, float]] = {}   # stamp ns -> (u_e, u_s)
         self.warned_no_drive = False
@@ -329,6 +333,12 @@ class CpgController(Node):
 
     def on_joint_states(self, msg: JointState) -> None:
         ns = stamp_ns(msg.header)
+        if ns == self.last_ns and self.commands is not None and \
+                time.monotonic() - self.answered_wall > REANSWER_S:
+            self.answered_wall = time.monotonic()
+            self.counts['reanswers'] += 1
+            self.publish(msg.header, frozen=True)   # the same command; no oscillator step
+            return
         if not self.plausible(ns, 'joint_states'):
             return
         try:
@@ -415,7 +425,7 @@ class CpgController(Node):
     def awaiting_strike(self, ns: int, received: float) -> bool:
         """Whether state ns shows a heel strike (a foot that was in the air at the last
         state now has its heel down) whose gait_events message has not arrived yet; waits
-        at most STRIKE_WAIT_S (not at all with latest_only, where waiting only adds delay)."""
+        at most stale_timeout (not at all with latest_only, where waiting only adds delay)."""
         before, now = self.prev_contacts, self.contacts[ns]
         if before is None or self.latest_only or self.last_ns is None:
             return False
@@ -424,10 +434,10 @@ class CpgController(Node):
         if not landed or all(any(self.last_ns < t <= ns and side == leg
                                  for t, side in self.strike_sides) for leg in landed):
             return False
-        if time.monotonic() - received < STRIKE_WAIT_S:
+        if time.monotonic() - received < self.stale_timeout:
             return True
         self.problem('strike_timeouts', f'foot_contacts at {ns * 1e-9:.4f} s show a heel '
-                     f'landing but no heel_strike event came within {STRIKE_WAIT_S} s')
+                     f'landing but no heel_strike event came within {self.stale_timeout} s')
         return False
 
     def step_at(self, ns: int, msg: JointState) -> None:
@@ -453,6 +463,7 @@ class CpgController(Node):
             self.contacts.pop(old, None)
         self.counts['steps'] += 1
         self.publish(msg.header)
+        self.answered_wall = time.monotonic()
 
     def step_dt(self, ns: int) -> float:
         dt = (ns - self.last_ns) * 1e-9

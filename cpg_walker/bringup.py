@@ -166,7 +166,12 @@ def new_run_directory(root: Path, scenario_name: str) -> Path:
 
 
 def _say(line: str) -> None:
-    print(line, flush=True)
+    """Print a progress line; a closed stdout (the reader went away) must not end the run
+    before its nodes are stopped, so the line is then dropped."""
+    try:
+        print(line, flush=True)
+    except (BrokenPipeError, ValueError):
+        pass
 
 
 def _positive(text: str) -> float:

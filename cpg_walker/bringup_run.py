@@ -177,9 +177,11 @@ def _run_nodes(processes: Sequence[NodeProcess], env: Mapping[str, str], limits:
             try:
                 outcome = _walk(processes, env, monitor, limits, signals, say)
             finally:
-                say('stopping the nodes')
-                _, killed = stop_all(processes, cfg.STOP_TIMEOUT_S, last=(cfg.RECORDER,),
-                                     drain_s=cfg.DRAIN_S)
+                try:
+                    say('stopping the nodes')
+                finally:   # whatever saying it does, the nodes are stopped
+                    _, killed = stop_all(processes, cfg.STOP_TIMEOUT_S,
+                                         last=(cfg.RECORDER,), drain_s=cfg.DRAIN_S)
     finally:
         executor.shutdown(timeout_sec=1.0)
         monitor.destroy_node()
