@@ -28,6 +28,10 @@ MODULES = {
     'bag_recorder': 'cpg_walker.bag_recorder_node',
 }
 STALE_TIMEOUT_S = 5.0   # wall s, cpg_controller's wait for a state's odom and contacts
+#: Wall s cpg_controller waits for the supervisor's drive answering a heel strike: the 0.3 s
+#: default can pass on the loaded test machine (the run then differs from the in-process
+#: one); below walker_sim's default lockstep_timeout of 1 s.
+DRIVE_WAIT_S = 0.8
 RELIABLE = QoSProfile(depth=500, reliability=ReliabilityPolicy.RELIABLE)
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -53,7 +57,8 @@ def node_argv(name, namespace='', params=(), params_file=None):
     if name == 'cpg_controller':
         # Up to six nodes share two cores here: 0.5 s (the default) without odom can happen
         # under load alone, and a frozen answer changes the walk.
-        argv += ['-p', f'config:={CPG_CONFIG}', '-p', f'stale_timeout:={STALE_TIMEOUT_S}']
+        argv += ['-p', f'config:={CPG_CONFIG}', '-p', f'stale_timeout:={STALE_TIMEOUT_S}',
+                 '-p', f'drive_wait:={DRIVE_WAIT_S}']
     for key, value in params:
         argv += ['-p', f'{key}:={value}']
     if params_file is not None:

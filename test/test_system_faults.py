@@ -12,7 +12,8 @@ from rosbags.highlevel import AnyReader
 from system_harness import node_argv, Observer, SUPERVISOR_CONFIG
 
 MAX_SIM_S = 4.0
-LOCKSTEP_TIMEOUT_S = 0.5   # above the controller's 0.3 s wait for a drive after a heel strike
+LOCKSTEP_TIMEOUT_S = 0.5   # above the controller's wait for a drive after a heel strike
+DRIVE_WAIT = [('drive_wait', 0.3)]   # below LOCKSTEP_TIMEOUT_S (the harness sets 0.8 s)
 FLOAT_FIELDS = {
     'sensor_msgs/msg/JointState': lambda m: [*m.position, *m.velocity, *m.effort],
     'nav_msgs/msg/Odometry': lambda m: [m.pose.pose.position.x, m.pose.pose.position.y,
@@ -60,7 +61,7 @@ def test_killed_nodes_restart_and_the_walk_resynchronises(start_process, ros_env
     supervisor.wait_for_output('nominal drive', 30.0)
     walker.wait_for_output('waiting for the first', 30.0)
     time.sleep(1.0)
-    controller = start_process(node_argv('cpg_controller'))
+    controller = start_process(node_argv('cpg_controller', params=DRIVE_WAIT))
     try:
         observer.wait_for_sim_time(1.0, 60.0)
         kill(controller)
@@ -76,7 +77,7 @@ def test_killed_nodes_restart_and_the_walk_resynchronises(start_process, ros_env
         gap_s = time.monotonic() - killed_wall
         assert observer.last_sim_ns - killed_at <= 8 * 2_000_000 * gap_s / LOCKSTEP_TIMEOUT_S
         assert 'holding the last command' in walker.output()
-        restarted = start_process(node_argv('cpg_controller'))
+        restarted = start_process(node_argv('cpg_controller', params=DRIVE_WAIT))
         match = restarted.wait_for_output(r'joining the walk at [0-9.]+ s, stance leg (\w+)',
                                           30.0)
         assert match.group(1) in ('left', 'right')
