@@ -161,15 +161,7 @@ class ReachableRegion:
                             metadata={'unit': '(m/s, Hz)', 'origin': 'config'})
 
     def __post_init__(self):
-        if len(self.vertices) < 3:
-            raise ConfigError(f'vertices = {self.vertices!r} needs at least 3 points')
-        for i, vertex in enumerate(self.vertices):
-            if len(vertex) != 2:
-                raise ConfigError(f'vertices[{i}] = {vertex!r} is not a (speed, frequency) pair')
-            check_number(f'vertices[{i}][0]', vertex[0], 0.0, 20.0, 'm/s')
-            check_number(f'vertices[{i}][1]', vertex[1], 0.0, 20.0, 'Hz')
-        if abs(polygon_area(self.vertices)) < 1e-9:
-            raise ConfigError(f'vertices = {self.vertices!r} enclose no area')
+        check_polygon(self.vertices, '(speed, frequency)', 20.0, ('m/s', 'Hz'), 1e-9)
 
 
 @dataclass(frozen=True)
@@ -180,17 +172,22 @@ class DriveRegion:
     vertices: tuple = field(default=(), metadata={'unit': '(-, -)', 'origin': 'config'})
 
     def __post_init__(self):
-        if not self.vertices:
-            return
-        if len(self.vertices) < 3:
-            raise ConfigError(f'vertices = {self.vertices!r} needs at least 3 points')
-        for i, vertex in enumerate(self.vertices):
-            if len(vertex) != 2:
-                raise ConfigError(f'vertices[{i}] = {vertex!r} is not a (u_e, u_s) pair')
-            check_number(f'vertices[{i}][0]', vertex[0], 0.0, 10.0, '')
-            check_number(f'vertices[{i}][1]', vertex[1], 0.0, 10.0, '')
-        if abs(polygon_area(self.vertices)) < 1e-12:
-            raise ConfigError(f'vertices = {self.vertices!r} enclose no area')
+        if self.vertices:
+            check_polygon(self.vertices, '(u_e, u_s)', 10.0, ('', ''), 1e-12)
+
+
+def check_polygon(vertices, pair, high, units, min_area):
+    """Raise ConfigError unless vertices are at least 3 pairs of numbers in [0, high]
+    enclosing at least min_area."""
+    if len(vertices) < 3:
+        raise ConfigError(f'vertices = {vertices!r} needs at least 3 points')
+    for i, vertex in enumerate(vertices):
+        if len(vertex) != 2:
+            raise ConfigError(f'vertices[{i}] = {vertex!r} is not a {pair} pair')
+        for k, unit in enumerate(units):
+            check_number(f'vertices[{i}][{k}]', vertex[k], 0.0, high, unit)
+    if abs(polygon_area(vertices)) < min_area:
+        raise ConfigError(f'vertices = {vertices!r} enclose no area')
 
 
 def polygon_area(vertices):
