@@ -11,14 +11,22 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 
 
+def make_executor(kind: str = 'events'):
+    """The executor that spins a node: 'events' (rclpy's C++ event queue, a fraction of the
+    Python wait-set loop's cost per callback; the classic one where it is missing) or
+    'single_threaded' (the classic Python wait-set loop)."""
+    if kind == 'events':
+        try:
+            from rclpy.experimental import EventsExecutor
+            return EventsExecutor()
+        except ImportError:
+            pass
+    return rclpy.executors.SingleThreadedExecutor()
+
+
 def spin_events(node: Node) -> None:
-    """Spin one node on rclpy's C++ events executor (a fraction of the Python wait-set loop's
-    cost per callback); the classic single-threaded executor where that is missing."""
-    try:
-        from rclpy.experimental import EventsExecutor
-        executor = EventsExecutor()
-    except ImportError:
-        executor = rclpy.executors.SingleThreadedExecutor()
+    """Spin one node on the events executor until shutdown."""
+    executor = make_executor('events')
     executor.add_node(node)
     try:
         while rclpy.ok():

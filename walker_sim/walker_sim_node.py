@@ -14,11 +14,12 @@ from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParam
 import rclpy
 from rclpy.clock import Clock, ClockType
 from rclpy.exceptions import ParameterException
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 
+from cpg_walker.node_main import make_executor
 from walker_sim import messages as mg
 from walker_sim.errors import CommandError, ParameterError, WalkerError
 from walker_sim.initial_states import INITIAL_STATES, initial_state, shifted_along_ground
@@ -389,18 +390,6 @@ class WalkerSim(Node):
             message=f'{self.phase}, {rate:.2f}x real time',
             values=[KeyValue(key=k, value=str(v)) for k, v in values.items()]))
         self.out.diag_pub.publish(msg)
-
-
-def make_executor(kind: str):
-    """The executor that spins the node: 'events' (C++ event queue, lowest latency per
-    lockstep round trip) or 'single_threaded' (the classic Python wait-set loop)."""
-    if kind == 'events':
-        try:
-            from rclpy.experimental import EventsExecutor
-            return EventsExecutor()
-        except ImportError:
-            pass
-    return SingleThreadedExecutor()
 
 
 def main(args=None) -> int:
