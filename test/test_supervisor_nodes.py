@@ -175,6 +175,7 @@ def test_heel_strike_stream_gives_the_expected_step_metrics(start_process, walke
             publish_garbage(walker, t)
         walker.publish_sample(t, x, left, right)
         walker.executor.spin_once(timeout_sec=0.001)
+        time.sleep(0.002)   # paced: a loaded supervisor otherwise takes odom far ahead of contacts
     assert walker.spin_until(lambda: len(walker.received['metrics']) >= 5)
     assert walker.spin_until(lambda: len(walker.received['drive']) >= 1 + len(strikes))
     metrics = [dict(zip(m.name, m.position)) for m in walker.received['metrics']]
