@@ -6,7 +6,13 @@ cycle time (wall time between consecutive joint_states, which holds one simulato
 controller step and the DDS round trip; median and p99), and the CPU time of each node; then
 the same walk through the pure cores (cpg_walker.closed_loop) for comparison.
 
-    python benchmarks/bench_system.py [--sim-time 20]
+    python benchmarks/bench_system.py [--sim-time 20] [--profile DIR] [--no-supervisor]
+
+--no-supervisor runs walker_sim and cpg_controller alone (the nominal drive): what the
+supervisor's 500 Hz subscriptions cost the two on two cores.
+
+--profile runs each node under cProfile and writes DIR/<node>.prof (slower: for finding where
+a period's time goes, e.g. `python -m pstats DIR/cpg_controller.prof`, not for the numbers).
 """
 
 import argparse
@@ -25,8 +31,14 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 
+PROFILE_DIR = None   # set by --profile
+
+
 def start(module, params, env):
     argv = [sys.executable, '-m', module, '--ros-args']
+    if PROFILE_DIR is not None:
+        out = Path(PROFILE_DIR) / (module.split('.')[-1].removesuffix('_node') + '.prof')
+        argv[1:1] = ['-m', 'cProfile', '-o', str(out)]
     for key, value in params:
         argv += ['-p', f'{key}:={value}']
     return subprocess.Popen(argv, env=env, cwd=ROOT, stdout=subprocess.DEVNULL,
@@ -45,12 +57,12 @@ def cpu_seconds(process):
     return reap(process, block=True)
 
 
-def dds_run(sim_time, env):
+def dds_run(sim_time, env, supervisor=True):
     import rclpy
     from sensor_msgs.msg import JointState
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     sup = start('gait_supervisor.gait_supervisor_node', [('config', 'config/supervisor.yaml')],
-                env)
+                env) if supervisor else None
     walker = start('walker_sim.walker_sim_node', [('params_file', 'config/walker.yaml'),
                                                   ('max_sim_time', sim_time)], env)
     rclpy.init()
@@ -64,7 +76,7 @@ def dds_run(sim_time, env):
         rclpy.spin_once(node, timeout_sec=0.05)
     arrivals.clear()
     cpg = start('cpg_controller.cpg_controller_node', [('config', 'config/cpg.yaml'),
-                                                       ('wait_for_drive', 'true')], env)
+                                                       ('wait_for_drive', str(supervisor).lower())], env)
     walker_cpu = None
     while walker_cpu is None and time.monotonic() < deadline + 600.0:
         rclpy.spin_once(node, timeout_sec=0.01)
@@ -72,14 +84,21 @@ def dds_run(sim_time, env):
     node.destroy_node()
     rclpy.try_shutdown()
     cpu = {'walker_sim': walker_cpu, 'cpg_controller': cpu_seconds(cpg),
-           'gait_supervisor': cpu_seconds(sup)}
+           **({'gait_supervisor': cpu_seconds(sup)} if supervisor else {})}
     return np.array(arrivals), cpu
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--sim-time', type=float, default=20.0, help='s of sim time')
+    ap.add_argument('--profile', metavar='DIR', help='write a cProfile file per node here')
+    ap.add_argument('--no-supervisor', action='store_true',
+                    help='walker_sim and cpg_controller only (the nominal drive)')
     args = ap.parse_args()
+    global PROFILE_DIR
+    if args.profile:
+        PROFILE_DIR = Path(args.profile).resolve()
+        PROFILE_DIR.mkdir(parents=True, exist_ok=True)
     env = dict(os.environ, ROS_DOMAIN_ID=str(os.getpid() % 90 + 10),
                ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
                ROS_LOG_DIR=tempfile.mkdtemp(prefix='bench_system_'),
@@ -88,7 +107,7 @@ def main() -> None:
     env.pop('LD_LIBRARY_PATH', None)
     os.environ.update({k: env[k] for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE',
                                            'ROS_LOG_DIR')})
-    arrivals, cpu = dds_run(args.sim_time, env)
+    arrivals, cpu = dds_run(args.sim_time, env, supervisor=not args.no_supervisor)
     cycle = np.diff(arrivals)
     wall = arrivals[-1] - arrivals[0]
     sim = (len(arrivals) - 1) * 0.002

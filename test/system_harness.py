@@ -32,6 +32,10 @@ STALE_TIMEOUT_S = 5.0   # wall s, cpg_controller's wait for a state's odom and c
 #: default can pass on the loaded test machine (the run then differs from the in-process
 #: one); below walker_sim's default lockstep_timeout of 1 s.
 DRIVE_WAIT_S = 0.8
+#: Wall s cpg_controller waits for walker_sim's start event (repeated every 0.5 s while the
+#: walker waits) before joining from the published state: on the loaded test machine the
+#: 1 s default can pass, and a joined walk differs from a started one.
+START_TIMEOUT_S = 5.0
 RELIABLE = QoSProfile(depth=500, reliability=ReliabilityPolicy.RELIABLE)
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -58,7 +62,7 @@ def node_argv(name, namespace='', params=(), params_file=None):
         # Up to six nodes share two cores here: 0.5 s (the default) without odom can happen
         # under load alone, and a frozen answer changes the walk.
         argv += ['-p', f'config:={CPG_CONFIG}', '-p', f'stale_timeout:={STALE_TIMEOUT_S}',
-                 '-p', f'drive_wait:={DRIVE_WAIT_S}']
+                 '-p', f'drive_wait:={DRIVE_WAIT_S}', '-p', f'start_timeout:={START_TIMEOUT_S}']
     for key, value in params:
         argv += ['-p', f'{key}:={value}']
     if params_file is not None:

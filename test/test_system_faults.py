@@ -13,7 +13,8 @@ from system_harness import node_argv, Observer, SUPERVISOR_CONFIG
 
 MAX_SIM_S = 4.0
 LOCKSTEP_TIMEOUT_S = 0.5   # above the controller's wait for a drive after a heel strike
-DRIVE_WAIT = [('drive_wait', 0.3)]   # below LOCKSTEP_TIMEOUT_S (the harness sets 0.8 s)
+DRIVE_WAIT = [('drive_wait', 0.3),   # below LOCKSTEP_TIMEOUT_S (the harness sets 0.8 s)
+              ('start_timeout', 1.0)]   # the restarted one joins soon (the harness sets 5 s)
 FLOAT_FIELDS = {
     'sensor_msgs/msg/JointState': lambda m: [*m.position, *m.velocity, *m.effort],
     'nav_msgs/msg/Odometry': lambda m: [m.pose.pose.position.x, m.pose.pose.position.y,

@@ -167,7 +167,9 @@ def test_garbage_on_every_topic_is_refused_counted_and_changes_nothing(hostile_r
     # ~10 kHz asked; the test process shares two loaded cores, so at least half of it.
     assert count / seconds > 0.5 * BURST_RATE_HZ and seconds >= BURST_S
     reference = ref.strikes_until(SIM_TIME_S)
-    assert len(reference) >= 3, [(e[0], e[1]) for e in ref.events][:20]
+    assert len(reference) >= 3, ([(e[0], e[1]) for e in ref.events if e[1] != 'start'][:12],
+                                 ref.latest_diagnostics('cpg_controller'),
+                                 ref.latest_diagnostics('walker_sim'))
     # The same heel strikes (sides, and times to 0.1 ms), and the walker stepped through the
     # burst. Mostly they agree to the nanosecond; in about one run in six on two loaded
     # cores the first strike in the burst moved by 0.44 us (cause not found, docs/system.md).
