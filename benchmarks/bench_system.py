@@ -19,6 +19,7 @@ import argparse
 import os
 import resource
 import signal
+import struct
 import subprocess
 import sys
 import tempfile
@@ -32,6 +33,7 @@ sys.path.insert(0, str(ROOT))
 
 
 PROFILE_DIR = None   # set by --profile
+STAMP = struct.Struct('<iI')   # header.stamp of a CDR message, after its 4-byte header
 
 
 def start(module, params, env):
@@ -49,6 +51,15 @@ def reap(process, block):
     """CPU time (user + system, s) of a child that has ended, else None (when not blocking)."""
     pid, _, usage = os.wait4(process.pid, 0 if block else os.WNOHANG)
     return None if pid == 0 else usage.ru_utime + usage.ru_stime
+
+
+def proc_cpu(process):
+    """CPU time (user + system, s) of a running child so far (Linux /proc), else 0."""
+    try:
+        fields = Path(f'/proc/{process.pid}/stat').read_text().rsplit(')', 1)[1].split()
+    except OSError:
+        return 0.0
+    return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
 
 
 def cpu_seconds(process):
@@ -69,22 +80,33 @@ def dds_run(sim_time, env, supervisor=True):
     node = rclpy.create_node('bench_system_listener')
     arrivals = []
     node.create_subscription(JointState, 'joint_states',
-                             lambda msg: arrivals.append(time.perf_counter()),
-                             QoSProfile(depth=10000, reliability=ReliabilityPolicy.RELIABLE))
+                             lambda data: arrivals.append((time.perf_counter(),
+                                                           STAMP.unpack_from(data, 4))),
+                             QoSProfile(depth=10000, reliability=ReliabilityPolicy.RELIABLE),
+                             raw=True)   # bytes: the listener costs the nodes little CPU
     deadline = time.monotonic() + 180.0
     while not arrivals and time.monotonic() < deadline:   # walker_sim is up and waiting
         rclpy.spin_once(node, timeout_sec=0.05)
     arrivals.clear()
     cpg = start('cpg_controller.cpg_controller_node', [('config', 'config/cpg.yaml'),
                                                        ('wait_for_drive', str(supervisor).lower())], env)
-    walker_cpu = None
+    walker_cpu, started_cpu = None, None
+    children = {'walker_sim': walker, 'cpg_controller': cpg, 'gait_supervisor': sup}
     while walker_cpu is None and time.monotonic() < deadline + 600.0:
         rclpy.spin_once(node, timeout_sec=0.01)
+        if started_cpu is None and arrivals and arrivals[-1][1] != arrivals[0][1]:
+            # the walk has begun: the CPU spent so far (imports, compiling) is not the walk's
+            started_cpu = {name: proc_cpu(p) for name, p in children.items() if p}
         walker_cpu = reap(walker, block=False)
     node.destroy_node()
     rclpy.try_shutdown()
+    # walker_sim repeats its initial state every 0.5 s until the controller answers: time
+    # the walk from the last repeat on.
+    first = max(i for i, (_, stamp) in enumerate(arrivals) if stamp == arrivals[0][1])
+    arrivals = [wall for wall, _ in arrivals[first:]]
     cpu = {'walker_sim': walker_cpu, 'cpg_controller': cpu_seconds(cpg),
            **({'gait_supervisor': cpu_seconds(sup)} if supervisor else {})}
+    cpu = {name: seconds - (started_cpu or {}).get(name, 0.0) for name, seconds in cpu.items()}
     return np.array(arrivals), cpu
 
 
@@ -111,12 +133,19 @@ def main() -> None:
     cycle = np.diff(arrivals)
     wall = arrivals[-1] - arrivals[0]
     sim = (len(arrivals) - 1) * 0.002
-    print(f'three processes over DDS, lockstep: {len(arrivals)} states in {wall:.2f} s wall')
+    print(f'{len(cpu)} processes over DDS, lockstep: {len(arrivals)} states in {wall:.2f} s '
+          f'wall (from the first step on)')
     print(f'  real-time factor     {sim / wall:8.2f}')
     print(f'  control cycle        median {np.median(cycle) * 1e3:.2f} ms, '
           f'p99 {np.percentile(cycle, 99) * 1e3:.2f} ms')
+    slow = cycle > 2 * np.median(cycle)
+    print(f'  cycle percentiles    p75 {np.percentile(cycle, 75) * 1e3:.2f}, p90 '
+          f'{np.percentile(cycle, 90) * 1e3:.2f}, p95 {np.percentile(cycle, 95) * 1e3:.2f} ms; '
+          f'{slow.mean() * 100:.1f} % of cycles over twice the median take '
+          f'{cycle[slow].sum() / cycle.sum() * 100:.0f} % of the wall time')
     for name, seconds in cpu.items():
-        print(f'  CPU {name:16s} {seconds:6.2f} s ({seconds / wall * 100:5.1f} % of wall)')
+        print(f'  CPU {name:16s} {seconds:6.2f} s ({seconds / wall * 100:5.1f} % of wall, '
+              f'{seconds / (len(arrivals) - 1) * 1e6:4.0f} us per period)')
     from cpg_controller.params import load_cpg_params
     from cpg_walker.closed_loop import run
     from gait_supervisor.config import load_supervisor_params

@@ -19,6 +19,7 @@ from cpg_controller.network import Cpg
 from cpg_controller.params import CpgParams, load_cpg_params
 from cpg_controller.signals import JOINT_NAMES, LEGS, Sensors, UNIT_NAMES
 from cpg_walker.node_main import run_node
+from cpg_walker.wire import JointStateReader, JointStateWire, OdometryReader, WireError
 
 
 #: Sim s a state, sensor or heel strike may lie ahead of the last step (further: rejected).
@@ -127,6 +128,8 @@ class CpgController(Node):
         self.pub_commands = self.create_publisher(JointState, 'joint_commands', 1000)
         self.pub_state = self.create_publisher(JointState, 'cpg/state', 1000)
         self.pub_diag = self.create_publisher(DiagnosticArray, 'diagnostics', 10)
+        self.command_wire = JointStateWire(JOINT_NAMES, (6, 0, 6))
+        self.state_wire = JointStateWire(UNIT_NAMES, (len(UNIT_NAMES), 0, 12))
         # Events and drives first: of the messages ready in one wait, their callbacks run
         # before the state's, so a heel strike is known to the step it belongs to.
         self.events_sub = self.create_subscription(DiagnosticArray, 'gait_events',
@@ -146,9 +149,15 @@ class CpgController(Node):
         # later by the next, where a reliable reader would wait for its repair).
         state_qos = QoSProfile(depth=1, reliability=ReliabilityPolicy.BEST_EFFORT) \
             if self.latest_only else DEPTH
-        self.create_subscription(JointState, 'joint_states', self.on_joint_states, state_qos)
-        self.create_subscription(JointState, 'foot_contacts', self.on_contacts, state_qos)
-        self.create_subscription(OdometryMsg, 'odom', self.on_odom, state_qos)
+        # The walker's state as raw bytes, read in place (cpg_walker.wire), and the commands
+        # written as bytes: no message objects built per period.
+        self.readers = {'joint_states': JointStateReader(), 'foot_contacts': JointStateReader(),
+                        'odom': OdometryReader()}
+        self.create_subscription(JointState, 'joint_states', self.on_joint_states, state_qos,
+                                 raw=True)
+        self.create_subscription(JointState, 'foot_contacts', self.on_contacts, state_qos,
+                                 raw=True)
+        self.create_subscription(OdometryMsg, 'odom', self.on_odom, state_qos, raw=True)
         wall = rclpy.clock.Clock(clock_type=rclpy.clock.ClockType.STEADY_TIME)
         self.create_timer(1.0, self.publish_diagnostics, clock=wall)
         self.create_timer(POLL_S, self.check_stale, clock=wall)
@@ -297,24 +306,36 @@ class CpgController(Node):
         self.last_ns = None
         self.prev_contacts = None
 
-    def on_odom(self, msg: OdometryMsg) -> None:
+    def read(self, topic: str, data: bytes):
+        """The values of a raw message of topic, or None (logged, counted) if malformed."""
+        try:
+            return self.readers[topic].read(data)
+        except WireError as err:
+            self.problem('rejected_input', f'{topic} ignored: {err}')
+            return None
+
+    def on_odom(self, data: bytes) -> None:
         self.sensor_wall = time.monotonic()
-        pose, twist = msg.pose.pose, msg.twist.twist
-        ns = stamp_ns(msg.header)
+        msg = self.read('odom', data)
+        if msg is None:
+            return
+        ns, pose = msg.stamp_ns, msg.pose
         if not self.plausible(ns, 'odom'):
             return
         try:
-            odom = parse_odometry(ns, pose.position.x, pose.position.y,
-                                  pose.orientation.z, pose.orientation.w, twist.angular.z)
+            odom = parse_odometry(ns, pose[0], pose[1], pose[5], pose[6], msg.twist[5])
         except CpgError as err:
             self.problem('rejected_input', f'odom ignored: {err}')
             return
         self.keep(self.odom, ns, odom)
         self.try_step()
 
-    def on_contacts(self, msg: JointState) -> None:
+    def on_contacts(self, data: bytes) -> None:
         self.sensor_wall = time.monotonic()
-        ns = stamp_ns(msg.header)
+        msg = self.read('foot_contacts', data)
+        if msg is None:
+            return
+        ns = msg.stamp_ns
         if not self.plausible(ns, 'foot_contacts'):
             return
         try:
@@ -331,13 +352,16 @@ class CpgController(Node):
         for old in sorted(buffer)[:-BUFFERED]:
             del buffer[old]
 
-    def on_joint_states(self, msg: JointState) -> None:
-        ns = stamp_ns(msg.header)
+    def on_joint_states(self, data: bytes) -> None:
+        msg = self.read('joint_states', data)
+        if msg is None:
+            return
+        ns = msg.stamp_ns
         if ns == self.last_ns and self.commands is not None and \
                 time.monotonic() - self.answered_wall > REANSWER_S:
             self.answered_wall = time.monotonic()
             self.counts['reanswers'] += 1
-            self.publish(msg.header, frozen=True)   # the same command; no oscillator step
+            self.publish(ns, frozen=True)   # the same command; no oscillator step
             return
         if not self.plausible(ns, 'joint_states'):
             return
@@ -394,7 +418,7 @@ class CpgController(Node):
         self.counts['resyncs'] += 1
         self.get_logger().warning(
             f'no start event within {self.start_timeout} s: joining the walk at '
-            f'{stamp_ns(msg.header) * 1e-9:.4f} s, stance leg {side or self.stance} '
+            f'{msg.stamp_ns * 1e-9:.4f} s, stance leg {side or self.stance} '
             f"({'rigid knee' if side else 'default'}); step clock from the next heel strike")
         self.try_step()
 
@@ -452,7 +476,7 @@ class CpgController(Node):
                 self.commands = self.cpg.step(sensors, u_e, u_s, self.step_dt(ns))
         except CpgError as err:
             self.problem('rejected_input', f'step at {ns} ns frozen: {err}')
-            self.publish(msg.header, frozen=True)
+            self.publish(ns, frozen=True)
             return
         self.stance = sensors.stance_leg
         self.strike_sides = [s for s in self.strike_sides if s[0] > ns]
@@ -462,7 +486,7 @@ class CpgController(Node):
             self.odom.pop(old, None)
             self.contacts.pop(old, None)
         self.counts['steps'] += 1
-        self.publish(msg.header)
+        self.publish(ns)
         self.answered_wall = time.monotonic()
 
     def step_dt(self, ns: int) -> float:
@@ -480,22 +504,19 @@ class CpgController(Node):
         self.counts['frozen'] += 1
         self.last_problem = f'frozen: {why}'
         self.get_logger().warning(f'oscillators frozen: {why}', throttle_duration_sec=1.0)
-        self.publish(msg.header, frozen=True)
+        self.publish(ns, frozen=True)
 
-    def publish(self, header, frozen: bool = False) -> None:
+    def publish(self, ns: int, frozen: bool = False) -> None:
+        """joint_commands (and, after a step, cpg/state) stamped ns, the state answered."""
         if self.commands is None:
             return  # nothing valid to hold yet
-        out = JointState(header=header, name=list(JOINT_NAMES))
-        out.header.frame_id = ''
-        out.position = self.commands.equilibrium.tolist()
-        out.effort = self.commands.stiffness.tolist()
-        self.pub_commands.publish(out)
+        equilibrium = self.commands.equilibrium.tolist()
+        stiffness = self.commands.stiffness.tolist()
+        self.pub_commands.publish(self.command_wire.encode(ns, equilibrium, (), stiffness))
         if frozen:
             return
-        state = JointState(header=out.header, name=list(UNIT_NAMES))
-        state.position = list(self.cpg.unit_outputs)
-        state.effort = out.position + out.effort
-        self.pub_state.publish(state)
+        self.pub_state.publish(self.state_wire.encode(ns, list(self.cpg.unit_outputs), (),
+                                                      equilibrium + stiffness))
 
     def publish_diagnostics(self) -> None:
         status = DiagnosticStatus(name='cpg_controller', hardware_id='cpg')

@@ -15,6 +15,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 from cpg_walker.node_main import run_node
+from cpg_walker.wire import JointStateReader, OdometryReader, WireError
 from gait_supervisor import messages
 from gait_supervisor.config import load_supervisor_params
 from gait_supervisor.errors import ConfigError, SupervisorError, TargetError
@@ -69,8 +70,11 @@ class GaitSupervisorNode(Node):
         self.create_subscription(Float64, 'gait/desired_step_frequency', self._on_frequency,
                                  10)
         self.create_subscription(DiagnosticArray, 'gait_events', self._on_events, 50)
-        self.create_subscription(Odometry, 'odom', self._on_odom, SENSOR_DEPTH)
-        self.create_subscription(JointState, 'foot_contacts', self._on_contacts, SENSOR_DEPTH)
+        # 500 Hz streams as raw bytes, read in place (cpg_walker.wire).
+        self._odom_reader, self._contacts_reader = OdometryReader(), JointStateReader()
+        self.create_subscription(Odometry, 'odom', self._on_odom, SENSOR_DEPTH, raw=True)
+        self.create_subscription(JointState, 'foot_contacts', self._on_contacts, SENSOR_DEPTH,
+                                 raw=True)
         self.create_timer(1.0, self._publish_diagnostics,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
         # /clock is walker_sim's: a jump back (a restarted walker, or a stray publisher) or
@@ -169,25 +173,28 @@ class GaitSupervisorNode(Node):
             self._publish_drive(time)
             self.get_logger().info(f'walker reset at {time:.3f} s: nominal drive')
 
-    def _on_odom(self, message):
+    def _on_odom(self, data):
         try:
-            sample = messages.hip_sample(message)
+            message = self._odom_reader.read(data)
+            sample = (messages.ns_to_seconds(message.stamp_ns), message.pose[0])
             if not self._in_window(sample[0], 'odom', SAMPLE_AHEAD_S):
                 return
             self.core.add_hip_sample(*sample)
             self._newest = max(sample[0], self._newest or sample[0])
-        except SupervisorError as error:
+        except (SupervisorError, WireError) as error:
             self.rejected += 1
             self.get_logger().error(f'odom: {error}', throttle_duration_sec=5.0)
             return
         self._poll()
 
-    def _on_contacts(self, message):
+    def _on_contacts(self, data):
         try:
-            sample = messages.foot_contacts(message)
+            message = self._contacts_reader.read(data)
+            sample = messages.contact_sample(messages.ns_to_seconds(message.stamp_ns),
+                                             message.name, message.position)
             if self._in_window(sample[0], 'foot_contacts'):
                 self.core.add_contacts(*sample)
-        except SupervisorError as error:
+        except (SupervisorError, WireError) as error:
             self.rejected += 1
             self.get_logger().error(f'foot_contacts: {error}', throttle_duration_sec=5.0)
             return

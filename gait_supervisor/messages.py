@@ -59,23 +59,34 @@ def foot_contacts(message):
         MeasurementError: A contact name is missing, the arrays differ in length or a flag
             is not finite.
     """
-    if len(message.position) != len(message.name):
-        raise MeasurementError(f'foot_contacts has {len(message.name)} names but '
-                               f'{len(message.position)} positions')
-    flags = dict(zip(message.name, message.position))
-    missing = [name for name in CONTACT_NAMES if name not in flags]
+    return contact_sample(to_seconds(message.header.stamp), message.name, message.position)
+
+
+def contact_sample(seconds, names, flags):
+    """foot_contacts from its values: time s, names and position (the contact flags)."""
+    if len(flags) != len(names):
+        raise MeasurementError(f'foot_contacts has {len(names)} names but '
+                               f'{len(flags)} positions')
+    by_name = dict(zip(names, flags))
+    missing = [name for name in CONTACT_NAMES if name not in by_name]
     if missing:
         raise MeasurementError(f'foot_contacts lacks {missing}')
-    if not all(math.isfinite(flags[name]) for name in CONTACT_NAMES):
+    if not all(math.isfinite(by_name[name]) for name in CONTACT_NAMES):
         raise MeasurementError('foot_contacts holds a non-finite contact flag')
-    down = {name: flags[name] > 0.5 for name in CONTACT_NAMES}
-    return (to_seconds(message.header.stamp), down['left_heel'] or down['left_toe'],
+    down = {name: by_name[name] > 0.5 for name in CONTACT_NAMES}
+    return (seconds, down['left_heel'] or down['left_toe'],
             down['right_heel'] or down['right_toe'])
 
 
 def hip_sample(message):
     """(time s, hip forward position m) from an odom Odometry message."""
     return to_seconds(message.header.stamp), message.pose.pose.position.x
+
+
+def ns_to_seconds(ns):
+    """Integer nanoseconds of a stamp to float seconds, as to_seconds computes them."""
+    sec, nanosec = divmod(ns, 1_000_000_000)
+    return sec + nanosec * 1e-9
 
 
 def drive_message(drive, seconds):

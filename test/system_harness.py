@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import struct
 from pathlib import Path
 import sys
 import threading
@@ -16,6 +17,8 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
+
+from cpg_walker.wire import JointStateReader, OdometryReader, WireError
 
 REPO = Path(__file__).resolve().parents[1]
 CPG_CONFIG = REPO / 'config' / 'cpg.yaml'
@@ -36,6 +39,7 @@ DRIVE_WAIT_S = 0.8
 #: walker waits) before joining from the published state: on the loaded test machine the
 #: 1 s default can pass, and a joined walk differs from a started one.
 START_TIMEOUT_S = 5.0
+CLOCK = struct.Struct('<iI')   # rosgraph_msgs/Clock's stamp after the CDR header
 RELIABLE = QoSProfile(depth=500, reliability=ReliabilityPolicy.RELIABLE)
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -68,6 +72,20 @@ def node_argv(name, namespace='', params=(), params_file=None):
     if params_file is not None:
         argv += ['--params-file', str(params_file)]
     return argv
+
+
+def wait_ended(processes, timeout_s=60.0):
+    """Wait for processes that end by themselves, such as walker_sim at max_sim_time.
+
+    walker_sim exits only once every reliable reader has acknowledged all its samples (or
+    after 5 s): Fast DDS repairs a sample lost to a slow reader up to a heartbeat period
+    later, so an observer that has the clock at the end may still lack an event before it.
+    After this, and a moment for the observers' callbacks, they hold the whole walk.
+    """
+    deadline = time.monotonic() + timeout_s
+    for process in processes:
+        process.popen.wait(timeout=max(deadline - time.monotonic(), 0.1))
+    time.sleep(0.5)
 
 
 def ns_of(stamp):
@@ -103,11 +121,15 @@ class Observer:
         sub = self.node.create_subscription
         sub(DiagnosticArray, 'gait_events', self._on_events, RELIABLE)
         sub(DiagnosticArray, 'diagnostics', self._on_diagnostics, RELIABLE)
-        sub(JointState, 'joint_states', self._on_joint_states, RELIABLE)
-        sub(JointState, 'joint_commands', self._on_commands, RELIABLE)
-        sub(Odometry, 'odom', self._on_odom, RELIABLE)
+        # The 500 Hz streams as bytes, read in place: several observers share the test
+        # process, and a slow reader makes Fast DDS drop and later repair samples.
+        self._readers = {'joint_states': JointStateReader(), 'joint_commands': JointStateReader(),
+                         'odom': OdometryReader()}
+        sub(JointState, 'joint_states', self._on_joint_states, RELIABLE, raw=True)
+        sub(JointState, 'joint_commands', self._on_commands, RELIABLE, raw=True)
+        sub(Odometry, 'odom', self._on_odom, RELIABLE, raw=True)
         sub(JointState, 'cpg/drive', self._on_drive, LATCHED)
-        sub(Clock, 'clock', self._on_clock, RELIABLE)
+        sub(Clock, 'clock', self._on_clock, RELIABLE, raw=True)
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
         self._thread = threading.Thread(target=self._spin, daemon=True)
@@ -126,6 +148,14 @@ class Observer:
         if not all_finite(values):
             self.non_finite.append((topic, ns_of(stamp)))
 
+    def _read(self, topic, data):
+        """The values of a raw message (None, recorded as non-finite, if malformed)."""
+        try:
+            return self._readers[topic].read(data)
+        except WireError:
+            self.non_finite.append((topic, -1))
+            return None
+
     def _on_events(self, msg):
         stamp = ns_of(msg.header.stamp)
         with self.lock:
@@ -143,25 +173,34 @@ class Observer:
                 values['_stamp_ns'] = ns_of(msg.header.stamp)
                 self.diagnostics.setdefault(status.name, []).append(values)
 
-    def _on_joint_states(self, msg):
-        self._check('joint_states', msg.header.stamp,
-                    [*msg.position, *msg.velocity, *msg.effort])
+    def _check_values(self, topic, stamp_ns, values):
+        if not all_finite(values):
+            self.non_finite.append((topic, stamp_ns))
 
-    def _on_clock(self, msg):
+    def _on_joint_states(self, data):
+        msg = self._read('joint_states', data)
+        if msg is not None:
+            self._check_values('joint_states', msg.stamp_ns,
+                               [*msg.position, *msg.velocity, *msg.effort])
+
+    def _on_clock(self, data):
+        sec, nanosec = CLOCK.unpack_from(data, 4)
         with self.lock:
-            self.last_sim_ns = ns_of(msg.clock)
+            self.last_sim_ns = sec * 1_000_000_000 + nanosec
             self.state_walls.append((time.monotonic(), self.last_sim_ns))
 
-    def _on_commands(self, msg):
-        self._check('joint_commands', msg.header.stamp, [*msg.position, *msg.effort])
+    def _on_commands(self, data):
+        msg = self._read('joint_commands', data)
+        if msg is None:
+            return
+        self._check_values('joint_commands', msg.stamp_ns, [*msg.position, *msg.effort])
         with self.lock:
             self.commands += 1
 
-    def _on_odom(self, msg):
-        p, v = msg.pose.pose, msg.twist.twist
-        self._check('odom', msg.header.stamp, [p.position.x, p.position.y, p.orientation.z,
-                                               p.orientation.w, v.linear.x, v.linear.y,
-                                               v.angular.z])
+    def _on_odom(self, data):
+        msg = self._read('odom', data)
+        if msg is not None:
+            self._check_values('odom', msg.stamp_ns, [*msg.pose, *msg.twist])
 
     def _on_drive(self, msg):
         self._check('cpg/drive', msg.header.stamp, list(msg.position))

@@ -17,7 +17,7 @@ from sensor_msgs.msg import JointState
 from rclpy.serialization import serialize_message
 from std_msgs.msg import Float64
 
-from system_harness import node_argv, Observer, SUPERVISOR_CONFIG
+from system_harness import node_argv, Observer, SUPERVISOR_CONFIG, wait_ended
 
 SIM_TIME_S = 3.0
 BURST_RATE_HZ = 10_000.0
@@ -152,6 +152,7 @@ def hostile_run(start_process, ros_env):
         after = (hostile.last_sim_ns, time.monotonic())
         for observer in (ref, hostile):
             observer.wait_for_sim_time(SIM_TIME_S, 120.0)
+        wait_ended([processes['/ref/walker_sim'], processes['/hostile/walker_sim']])
         time.sleep(1.2)   # one more diagnostics period
         yield {'ref': ref, 'hostile': hostile, 'sup': sup, 'processes': processes,
                'sent': sent, 'singles': len(singles), 'during': (before, after)}
@@ -166,10 +167,10 @@ def test_garbage_on_every_topic_is_refused_counted_and_changes_nothing(hostile_r
     count, seconds = hostile_run['sent']
     # ~10 kHz asked; the test process shares two loaded cores, so at least half of it.
     assert count / seconds > 0.5 * BURST_RATE_HZ and seconds >= BURST_S
-    reference = ref.strikes_until(SIM_TIME_S)
-    assert len(reference) >= 3, ([(e[0], e[1]) for e in ref.events if e[1] != 'start'][:12],
-                                 ref.latest_diagnostics('cpg_controller'),
-                                 ref.latest_diagnostics('walker_sim'))
+    reference = ref.strikes_until(SIM_TIME_S)   # 0.85, 1.69 and 2.53 s in one process
+    assert len(reference) >= 3, (
+        [(e[0], e[1]) for e in ref.events if e[1] not in ('start', 'slip')][:30],
+        ref.latest_diagnostics('cpg_controller'), ref.latest_diagnostics('walker_sim'))
     # The same heel strikes (sides, and times to 0.1 ms), and the walker stepped through the
     # burst. Mostly they agree to the nanosecond; in about one run in six on two loaded
     # cores the first strike in the burst moved by 0.44 us (cause not found, docs/system.md).

@@ -3,7 +3,7 @@ in lockstep: each walks exactly the same steps, and every topic stays in its nam
 
 import pytest
 
-from system_harness import node_argv, Observer, topic_names
+from system_harness import node_argv, Observer, topic_names, wait_ended
 
 SIM_TIME_S = 3.0
 WALKER_TOPICS = {'clock', 'joint_states', 'odom', 'foot_contacts', 'left_foot/wrench',
@@ -54,6 +54,7 @@ def three_walkers(start_process, ros_env, tmp_path):
         observers['/w1'].wait_for(all_seen, 60.0, 'every walker topic on the graph')
         for observer in observers.values():
             observer.wait_for_sim_time(SIM_TIME_S, 120.0)
+        wait_ended(sims.values())
         yield observers, sims, names
     finally:
         for observer in observers.values():
@@ -68,7 +69,9 @@ def test_namespaced_walkers_walk_the_same_steps_without_cross_talk(three_walkers
     assert [side for _, side in reference[:2]] == ['right', 'left']
     for ns in ('/w1', '/w2'):
         # Exactly the same stamps (integer ns) and sides: no message crossed namespaces.
-        assert observers[ns].strikes_until(SIM_TIME_S) == reference, ns
+        assert observers[ns].strikes_until(SIM_TIME_S) == reference, (
+            ns, [(e[0], e[1]) for e in observers[ns].events if e[1] not in ('start', 'slip')],
+            observers[ns].latest_diagnostics('walker_sim'))
     for ns, sim in sims.items():
         # max_sim_time came from -p, the fully qualified key or '/**': each one stopped.
         assert sim.popen.wait(timeout=10.0) == 0, sim.output()

@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import math
+import time
 
 from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import Point, WrenchStamped
 from nav_msgs.msg import Odometry
 import numpy as np
+from rclpy.duration import Duration
 from rclpy.node import Node
 from rclpy.qos import HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock as ClockMsg
@@ -16,6 +18,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
+from cpg_walker.wire import ClockWire, JointStateWire, OdometryWire, WrenchWire
 from walker_sim import messages as mg
 from walker_sim.simulator import JOINT_NAMES
 
@@ -80,14 +83,30 @@ class Outputs:
         self.marker_pub = node.create_publisher(MarkerArray, 'markers', 10)
         self.diag_pub = node.create_publisher(DiagnosticArray, 'diagnostics', 10)
         self.clock = ClockMsg()
-        self.joints = JointState(name=list(JOINT_NAMES))
-        self.contacts = JointState(name=list(mg.CONTACT_NAMES))
-        self.odom = Odometry(child_frame_id='hip')
-        self.odom.header.frame_id = 'world'
-        self.wrenches = {side: WrenchStamped() for side in ('left', 'right')}
-        for msg in self.wrenches.values():
-            msg.header.frame_id = 'world'
+        # The 500 Hz messages go out as prebuilt CDR bytes (cpg_walker.wire): the same bytes
+        # as rclpy's messages, without building and converting message objects each period.
+        self.joints = JointStateWire(JOINT_NAMES, (6, 6, 6))
+        self.contacts = JointStateWire(mg.CONTACT_NAMES, (4, 4, 4))
+        self.odom = OdometryWire(frame_id='world', child_frame_id='hip')
+        self.wrench = WrenchWire(frame_id='world')
         self.markers = self._build_markers()
+
+    def wait_acknowledged(self, timeout_s: float) -> list[str]:
+        """Block until every reliable reader has acknowledged every state and event sample
+        (a reader that lags, such as a recorder, would otherwise lose the last ones when the
+        process exits), at most timeout_s wall s in all.
+
+        Returns:
+            The topics with samples still unacknowledged.
+        """
+        deadline = time.monotonic() + timeout_s
+        late = []
+        for pub in (self.event_pub, self.odom_pub, self.contact_pub, self.joint_pub,
+                    self.clock_pub, *self.wrench_pubs.values()):
+            left = max(deadline - time.monotonic(), 0.0)
+            if not pub.wait_for_all_acked(Duration(nanoseconds=int(left * 1e9))):
+                late.append(pub.topic_name)
+        return late
 
     @staticmethod
     def _build_markers() -> MarkerArray:
@@ -112,32 +131,23 @@ class Outputs:
         which no controller waits for, are still being published.
         """
         stamp = stamp_of(state.t)
+        ns = nanoseconds(stamp)
         odom = mg.odometry_values(state.q, state.qd)
-        pose, twist = self.odom.pose.pose, self.odom.twist.twist
-        pose.position.x, pose.position.y = odom.x, odom.y
-        pose.orientation.z, pose.orientation.w = odom.quaternion_zw
-        twist.linear.x, twist.linear.y, twist.angular.z = odom.vx, odom.vy, odom.pitch_rate
-        self.odom.header.stamp = stamp
-        self.odom_pub.publish(self.odom)
+        self.odom_pub.publish(self.odom.encode(
+            ns, (odom.x, odom.y, 0.0), (0.0, 0.0, *odom.quaternion_zw), (odom.vx, odom.vy, 0.0),
+            (0.0, 0.0, odom.pitch_rate)))
         flags, tangential, normal = mg.contact_values(state.mode, forces, state.stance_side)
-        self.contacts.header.stamp = stamp
-        self.contacts.position, self.contacts.velocity = flags.tolist(), tangential.tolist()
-        self.contacts.effort = normal.tolist()
-        self.contact_pub.publish(self.contacts)
+        self.contact_pub.publish(self.contacts.encode(ns, flags.tolist(), tangential.tolist(),
+                                                      normal.tolist()))
         position, velocity, effort = mg.joint_state_values(state, sim, command)
-        self.joints.header.stamp = stamp
-        self.joints.position, self.joints.velocity = position.tolist(), velocity.tolist()
-        self.joints.effort = effort.tolist()
-        self.joint_pub.publish(self.joints)
+        self.joint_pub.publish(self.joints.encode(ns, position.tolist(), velocity.tolist(),
+                                                  effort.tolist()))
         self.clock.clock = stamp
-        self.clock_pub.publish(self.clock)
+        self.clock_pub.publish(ClockWire.encode(ns))
         for side, wrench in mg.foot_wrenches(self.model, state.q, forces,
                                              state.stance_side).items():
-            msg = self.wrenches[side]
-            msg.header.stamp = stamp
-            msg.wrench.force.x, msg.wrench.force.y = wrench.force_x, wrench.force_y
-            msg.wrench.torque.z = wrench.torque_z
-            self.wrench_pubs[side].publish(msg)
+            self.wrench_pubs[side].publish(self.wrench.encode(
+                ns, (wrench.force_x, wrench.force_y, 0.0), (0.0, 0.0, wrench.torque_z)))
 
     def publish_markers(self, state) -> None:
         """Stick figure and a ground line 4 m long under the hip."""

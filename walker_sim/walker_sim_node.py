@@ -20,6 +20,7 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 
 from cpg_walker.node_main import make_executor
+from cpg_walker.wire import JointStateReader, WireError
 from walker_sim import messages as mg
 from walker_sim.errors import CommandError, ParameterError, WalkerError
 from walker_sim.initial_states import INITIAL_STATES, initial_state, shifted_along_ground
@@ -42,6 +43,9 @@ MARKER_PERIOD_S = 1.0 / 30.0  # sim s
 MAX_FREE_STEPS_PER_TICK = 2
 UNTHROTTLED_REJECTIONS = 10  # then at most one log line per second
 LINGER_S = 0.3               # wall s of spinning after the last step, to deliver it
+#: Wall s, at most, that walker_sim waits at max_sim_time for its readers to acknowledge
+#: every sample before it exits (a slow recorder still gets the end of the run).
+ACK_WAIT_S = 5.0
 
 
 def default_params_file() -> Path:
@@ -110,9 +114,11 @@ class WalkerSim(Node):
         # only, so a queue of one keeps a busy walker from working through stale ones.
         # (and best effort: a lost command is replaced by the next, not repaired late).
         lockstep = self.settings['mode'] == 'lockstep'
+        # Raw bytes, read in place (cpg_walker.wire): no message object per period.
+        self._command_reader = JointStateReader()
         self.create_subscription(JointState, 'joint_commands', self._on_command, QoSProfile(
             depth=1000 if lockstep else 1, reliability=ReliabilityPolicy.RELIABLE if lockstep
-            else ReliabilityPolicy.BEST_EFFORT))
+            else ReliabilityPolicy.BEST_EFFORT), raw=True)
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.create_timer(self._poll_period(), self._poll, clock=steady)
         self.create_timer(1.0, self._publish_diagnostics, clock=steady)
@@ -195,10 +201,11 @@ class WalkerSim(Node):
         self._expected_ns = nanoseconds(self.out.clock.clock)
         self._published_at = time.monotonic()
 
-    def _on_command(self, msg: JointState) -> None:
+    def _on_command(self, data: bytes) -> None:
         try:
+            msg = self._command_reader.read(data)
             command = mg.command_from_joint_state(msg.name, msg.position, msg.effort, self.sim)
-        except CommandError as err:
+        except (CommandError, WireError) as err:
             self.count.rejected += 1
             text = f'joint_commands rejected (keeping the last valid command): {err}'
             if self.count.rejected <= UNTHROTTLED_REJECTIONS:
@@ -209,14 +216,14 @@ class WalkerSim(Node):
         self.count.commands += 1
         if self._free():
             self.command = command
-            self._command_ns = nanoseconds(msg.header.stamp)
+            self._command_ns = msg.stamp_ns
             if self.phase == 'waiting':
                 self.phase = 'running'
                 self._free_origin = (time.monotonic(), self.walker.t)
             return
         if self.phase not in ('waiting', 'running'):
             return
-        if nanoseconds(msg.header.stamp) != self._expected_ns:
+        if msg.stamp_ns != self._expected_ns:
             self.count.stale += 1   # not the awaited answer: neither held nor stepped
             return
         self.command = command
@@ -415,6 +422,11 @@ def main(args=None) -> int:
     try:
         while rclpy.ok() and not node.finished:
             executor.spin_once(timeout_sec=0.1)
+        if rclpy.ok():
+            late = node.out.wait_acknowledged(ACK_WAIT_S)
+            if late:
+                node.get_logger().warning(f'ending with samples not acknowledged within '
+                                          f'{ACK_WAIT_S} s by every reader of {late}')
         deadline = time.monotonic() + LINGER_S
         while rclpy.ok() and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.05)
