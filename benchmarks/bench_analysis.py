@@ -5,7 +5,6 @@ The synthetic bag is generated once into DIR (default: the system temp dir) and 
 """
 
 import argparse
-import shutil
 import sys
 import tempfile
 import time

@@ -88,8 +88,9 @@ def dds_run(sim_time, env, supervisor=True):
     while not arrivals and time.monotonic() < deadline:   # walker_sim is up and waiting
         rclpy.spin_once(node, timeout_sec=0.05)
     arrivals.clear()
-    cpg = start('cpg_controller.cpg_controller_node', [('config', 'config/cpg.yaml'),
-                                                       ('wait_for_drive', str(supervisor).lower())], env)
+    cpg = start('cpg_controller.cpg_controller_node',
+                [('config', 'config/cpg.yaml'), ('wait_for_drive', str(supervisor).lower())],
+                env)
     walker_cpu, started_cpu = None, None
     children = {'walker_sim': walker, 'cpg_controller': cpg, 'gait_supervisor': sup}
     while walker_cpu is None and time.monotonic() < deadline + 600.0:
@@ -160,7 +161,8 @@ def main() -> None:
     in_process = time.perf_counter() - t0
     print(f'the same walk in one process: {result.t[-1]:.2f} s sim in {in_process:.2f} s wall, '
           f'real-time factor {result.t[-1] / in_process:.1f}')
-    print(f'peak memory of this process  {resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024:.0f} MiB')
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    print(f'peak memory of this process  {peak:.0f} MiB')
 
 
 if __name__ == '__main__':

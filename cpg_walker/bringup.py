@@ -11,7 +11,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
-from cpg_walker.bringup_processes import NodeProcess, child_environment, stop_all
+from cpg_walker.bringup_processes import NodeProcess, child_environment
 from cpg_walker.errors import CpgWalkerError
 
 __all__ = ['BringupError', 'NodeSpec', 'command_line', 'node_specs', 'register',

@@ -27,7 +27,7 @@ from cpg_controller.network import Cpg  # noqa: E402
 
 def probe(candidate: dict, duration: float, ramp: int) -> tuple[list, ss.Outcome]:
     """Per-step records of the stance foot (see the module doc) and the run's outcome."""
-    steps, events = [], []
+    steps = []
     current = {}
     step_cpg, step_loop = Cpg.step, ss.ClosedLoop.step
 

@@ -8,7 +8,6 @@ from typing import Optional
 
 import numpy as np
 
-from walker_sim import contacts as ct
 from walker_sim import kernels as kn
 from walker_sim.dynamics import Foot, Mode, Model
 from walker_sim.errors import CommandError, SimulationEnded, StateError
