@@ -5,6 +5,7 @@ from __future__ import annotations
 import importlib
 import time
 
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
@@ -20,7 +21,7 @@ from cpg_walker.bags import (
     stamp_from_cdr,
 )
 from cpg_walker.errors import CpgWalkerError
-from cpg_walker.node_main import run_node
+from cpg_walker.node_main import ClockJumps, run_node
 
 __all__ = ['BagRecorderNode', 'main', 'message_class']
 
@@ -63,8 +64,14 @@ class BagRecorderNode(Node):
                 self._subscribe(topic, TOPIC_TYPES[name])
             else:
                 self._pending[topic] = name
+        # Messages without a stamp are stamped with /clock at reception.
+        self.clock_jumps = ClockJumps(self, 'unstamped messages are stamped with it')
         wall = Clock(clock_type=ClockType.STEADY_TIME)
         self.create_timer(FLUSH_PERIOD_S / 2.0, self._tick, clock=wall)
+        self.write_errors = 0
+        self._diag_pub = self.create_publisher(DiagnosticArray, 'diagnostics', 10)
+        self._diag_mark = (time.monotonic(), 0)
+        self.create_timer(1.0, self._publish_diagnostics, clock=wall)
         self.get_logger().info(f'recording {len(self.recorder.topics)} topics into '
                                f'{self.recorder.path} ({self.recorder.storage})')
 
@@ -79,6 +86,7 @@ class BagRecorderNode(Node):
             try:
                 self.recorder.write(topic, stamp, data)
             except (OSError, WriterError) as err:
+                self.write_errors += 1
                 self.get_logger().error(f'{topic}: cannot write to the bag: {err}',
                                         throttle_duration_sec=5.0)
 
@@ -92,6 +100,24 @@ class BagRecorderNode(Node):
                     self._subscribe(topic, types[0])
                     self.get_logger().info(f'recording {topic} ({types[0]})')
         self.recorder.flush()
+
+    def _publish_diagnostics(self) -> None:
+        """Health at 1 Hz wall time: messages written (and their rate), topics, errors."""
+        now, count = time.monotonic(), self.recorder.message_count
+        rate = (count - self._diag_mark[1]) / max(now - self._diag_mark[0], 1e-9)
+        self._diag_mark = (now, count)
+        values = {'bag': str(self.recorder.path), 'messages': count,
+                  'messages_per_s': f'{rate:.1f}', 'topics': len(self.recorder.topics),
+                  'topics_not_seen_yet': len(self._pending), 'write_errors': self.write_errors,
+                  'clock_jumps': self.clock_jumps.count}
+        status = DiagnosticStatus(
+            name='bag_recorder', hardware_id='bag_recorder',
+            level=DiagnosticStatus.WARN if self.write_errors else DiagnosticStatus.OK,
+            message='write errors' if self.write_errors else 'recording',
+            values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])
+        msg = DiagnosticArray(status=[status])
+        msg.header.stamp = self.get_clock().now().to_msg()
+        self._diag_pub.publish(msg)
 
     def destroy_node(self) -> None:
         """Close the bag (summary, footer, metadata.yaml), then the node."""

@@ -11,6 +11,39 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 
 
+class ClockJumps:
+    """Logs (at most once a second) and counts jumps of a node's sim clock (/clock): any
+    jump back, and forward jumps larger than min_forward_s.
+
+    A use_sim_time node follows the one /clock publisher, walker_sim; a jump back means a
+    restarted walker or a stray publisher, a large one ahead a stray publisher. What the
+    node does with its time is its own; this makes the jump visible (log, diagnostics).
+
+    Attributes:
+        count: jumps seen so far.
+    """
+
+    def __init__(self, node: Node, consequence: str, min_forward_s: float = 1.0) -> None:
+        """Watch node's clock; consequence is the log's second half (what the jump does)."""
+        from rclpy.clock import JumpThreshold
+        from rclpy.duration import Duration
+        self.count = 0
+        self._node, self._consequence = node, consequence
+        self._handle = node.get_clock().create_jump_callback(
+            JumpThreshold(min_forward=Duration(nanoseconds=int(min_forward_s * 1e9)),
+                          min_backward=Duration(nanoseconds=-1), on_clock_change=False),
+            post_callback=self._on_jump)
+
+    def _on_jump(self, jump) -> None:
+        before = self._node.get_clock().now().nanoseconds - jump.delta.nanoseconds
+        if before == 0:
+            return   # the first /clock message: sim time was not set yet
+        self.count += 1
+        self._node.get_logger().warning(
+            f'the sim clock (/clock) jumped by {jump.delta.nanoseconds * 1e-9:+.6f} s; '
+            f'{self._consequence}', throttle_duration_sec=1.0)
+
+
 def make_executor(kind: str = 'events'):
     """The executor that spins a node: 'events' (rclpy's C++ event queue, a fraction of the
     Python wait-set loop's cost per callback; the classic one where it is missing) or

@@ -6,15 +6,14 @@ from ament_index_python.packages import get_package_share_directory
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.clock import Clock, ClockType, JumpThreshold
-from rclpy.duration import Duration
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
-from cpg_walker.node_main import run_node
+from cpg_walker.node_main import ClockJumps, run_node
 from cpg_walker.wire import JointStateReader, OdometryReader, WireError
 from gait_supervisor import messages
 from gait_supervisor.config import load_supervisor_params
@@ -80,21 +79,11 @@ class GaitSupervisorNode(Node):
         # /clock is walker_sim's: a jump back (a restarted walker, or a stray publisher) or
         # of more than CLOCK_JUMP_S ahead is logged and counted; the steps are measured on
         # the stamps of the walker's own messages, so it changes no measurement.
-        self.clock_jumps = 0
-        self._jump_handle = self.get_clock().create_jump_callback(
-            JumpThreshold(min_forward=Duration(seconds=CLOCK_JUMP_S),
-                          min_backward=Duration(nanoseconds=-1), on_clock_change=False),
-            post_callback=self._on_clock_jump)
+        self.clock_jumps = ClockJumps(self, "the steps are measured on the stamps of the "
+                                      "walker's messages", CLOCK_JUMP_S)
         self._publish_drive(self.get_clock().now().nanoseconds * 1e-9)
         self.get_logger().info(f'config {path}; nominal drive u_e={self.core.drive.u_e:.3f} '
                                f'u_s={self.core.drive.u_s:.3f}')
-
-    def _on_clock_jump(self, jump):
-        self.clock_jumps += 1
-        self.get_logger().warning(
-            f'the sim clock (/clock) jumped by {jump.delta.nanoseconds * 1e-9:+.6f} s; the '
-            'steps are measured on the stamps of the walker\'s messages',
-            throttle_duration_sec=5.0)
 
     def _on_speed(self, message):
         self._set_target(self.core.set_desired_speed, message.data)
@@ -218,7 +207,7 @@ class GaitSupervisorNode(Node):
     def diagnostics(self, stamp):
         """The node's health as a DiagnosticArray stamped ``stamp``."""
         problems, values = self.core.health()
-        values = {**values, 'rejected_inputs': self.rejected, 'clock_jumps': self.clock_jumps}
+        values = {**values, 'rejected_inputs': self.rejected, 'clock_jumps': self.clock_jumps.count}
         level = DiagnosticStatus.WARN if problems else DiagnosticStatus.OK
         status = messages.status_message(
             'gait_supervisor', level, '; '.join(problems) or 'ok', values)

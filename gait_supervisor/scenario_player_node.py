@@ -12,7 +12,7 @@ from rclpy.parameter import Parameter
 from rclpy.task import Future
 from std_msgs.msg import Float64
 
-from cpg_walker.node_main import run_node
+from cpg_walker.node_main import ClockJumps, run_node
 from gait_supervisor import messages
 from gait_supervisor.errors import ConfigError
 from gait_supervisor.params import check_number
@@ -62,6 +62,10 @@ class ScenarioPlayerNode(Node):
         self._speed_pub = self.create_publisher(Float64, 'gait/desired_speed', 10)
         self._frequency_pub = self.create_publisher(Float64, 'gait/desired_step_frequency', 10)
         self._diag_pub = self.create_publisher(DiagnosticArray, 'diagnostics', 10)
+        # The timeline follows /clock: a jump back restarts it (a walker reset), one ahead
+        # skips targets; either is logged and counted.
+        self.clock_jumps = ClockJumps(self, 'the timeline follows it (back: restarts)',
+                                      min_forward_s=1.0)
         self.create_timer(tick, self._tick)
         self.create_timer(1.0, self._publish_diagnostics,
                           clock=Clock(clock_type=ClockType.STEADY_TIME))
@@ -89,7 +93,7 @@ class ScenarioPlayerNode(Node):
             {'scenario': scenario.name, 'end_time': scenario.end_time,
              'speed': current.speed if current else nan,
              'step_frequency': current.step_frequency if current else nan,
-             'restarts': self.player.restarts})
+             'restarts': self.player.restarts, 'clock_jumps': self.clock_jumps.count})
         array = DiagnosticArray(status=[status])
         array.header.stamp = self.get_clock().now().to_msg()
         self._diag_pub.publish(array)

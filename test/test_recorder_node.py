@@ -9,6 +9,7 @@ import pytest
 import rclpy
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rosbags.highlevel import AnyReader
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 
@@ -82,6 +83,40 @@ def test_recorder_stores_every_message_stamped_with_sim_time(
     assert [t for t, _ in bag['/clock']] == stamps
     assert [len(m.velocity) for _, m in bag['/joint_states']] == [0] * 600
     assert bag['/joint_states'][599][1].position.tolist() == [0.599] * 6
+
+
+def test_recorder_reports_its_health_and_clock_jumps_on_diagnostics(
+        publisher_node, start_process, tmp_path):
+    node, pubs = publisher_node
+    received = []
+    node.create_subscription(DiagnosticArray, 'diagnostics', received.append, 10)
+    recorder = start_recorder(start_process, tmp_path / 'bag')
+    recorder.wait_for_output('recording 2 topics')
+    wait_for_subscribers(node, pubs)
+    for i in range(200):
+        publish(pubs, i)
+        time.sleep(0.002)
+    jump = Clock()
+    jump.clock.sec = 1_000_000   # far ahead, then back with the next sample
+    pubs[0].publish(jump)
+    time.sleep(0.3)
+    publish(pubs, 200)
+
+    def values():
+        for msg in reversed(received):
+            for status in msg.status:
+                if status.name == 'bag_recorder':
+                    return {kv.key: kv.value for kv in status.values}, status.level
+        return {}, None
+    deadline = time.monotonic() + 10.0
+    while values()[0].get('clock_jumps') != '2' or int(values()[0]['messages']) < 403:
+        assert time.monotonic() < deadline, (values(), recorder.output())
+        rclpy.spin_once(node, timeout_sec=0.05)
+    health, level = values()
+    assert level == DiagnosticStatus.OK and health['write_errors'] == '0'
+    assert health['topics'] == '2' and health['bag'] == str(tmp_path / 'bag')
+    assert 'the sim clock (/clock) jumped by +999989.6' in recorder.output()
+    assert recorder.stop() == 0
 
 
 def test_recorder_killed_with_sigkill_leaves_a_recoverable_bag(

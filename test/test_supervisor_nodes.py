@@ -261,6 +261,33 @@ def test_scenario_player_publishes_targets_at_their_sim_times(start_process, wal
     assert 'scenario ended' in process.output()
 
 
+def test_scenario_player_logs_clock_jumps_and_restarts_its_timeline_after_one_back(
+        start_process, walker):
+    process = start_process([sys.executable, '-m', 'gait_supervisor.scenario_player_node',
+                             '--ros-args', '-p', 'scenario:=transition_method1'])
+    assert walker.spin_until(lambda: walker.node.count_subscribers('/clock') >= 1)
+    assert walker.spin_until(lambda: walker.node.count_publishers('gait/desired_speed') >= 2)
+    for t in (0.0, 0.01):
+        walker.clock.publish(Clock(clock=stamp(t)))
+    assert walker.spin_until(lambda: (walker.clock.publish(Clock(clock=stamp(0.02))) or
+                                      bool(walker.received['speed'])), timeout=20.0)
+    # Far ahead (past the scenario's end: the last target), then back to its start.
+    for seconds in (1.0e6, 1.0e6 + 0.05, 0.5, 0.55, 0.6):
+        walker.clock.publish(Clock(clock=stamp(seconds)))
+        walker.spin_until(lambda: False, timeout=0.6)   # jumps 1.2 s apart: both logged
+    assert walker.spin_until(lambda: any(
+        s.name == 'scenario_player' and {v.key: v.value for v in s.values}.get(
+            'clock_jumps') == '2' for m in walker.received['diagnostics'] for s in m.status),
+        timeout=10.0), process.output()
+    log = process.output()
+    assert 'the sim clock (/clock) jumped by +999999.98' in log
+    assert 'jumped by -999999.5' in log
+    speeds = [m.data for m in walker.received['speed']]
+    assert speeds[0] == 0.56 and 1.0 in speeds   # the last target after the jump ahead
+    assert speeds[-1] == 0.56   # the timeline restarted: its first target again
+    assert process.popen.poll() is None
+
+
 def test_scenario_player_refuses_a_bad_file_with_a_clear_error(start_process, tmp_path):
     bad = tmp_path / 'bad.yaml'
     bad.write_text('end_time: 10.0\ntimeline:\n  - {time: 0.0, speed: -1.0, '
