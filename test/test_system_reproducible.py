@@ -61,9 +61,10 @@ class Recorder:
         self.node.destroy_node()
 
 
-def dds_run(start_process, supervised=False):
+def dds_run(start_process, supervised=False, walker_last=False):
     """walker_sim and cpg_controller (and gait_supervisor) as processes in lockstep; returns
-    the recording."""
+    the recording. walker_last: the controller is up before walker_sim starts (else it starts
+    once the walker waits for it)."""
     rclpy.init()
     rec = Recorder()
     try:
@@ -73,18 +74,23 @@ def dds_run(start_process, supervised=False):
                                         'gait_supervisor.gait_supervisor_node', '--ros-args',
                                         '-p', f'config:={SUPERVISOR_CONFIG}'])
             supervisor.wait_for_output('nominal drive', 120.0)
+        controller_argv = [sys.executable, '-m', 'cpg_controller.cpg_controller_node',
+                           '--ros-args', '-p', f'config:={CPG_CONFIG}',
+                           '-p', f'wait_for_drive:={str(supervised).lower()}']
+        if walker_last:
+            controller = start_process(controller_argv)
+            controller.wait_for_output('cpg_controller ready', 120.0)
         walker = start_process([sys.executable, '-m', 'walker_sim.walker_sim_node',
                                 '--ros-args', '-p', f'params_file:={WALKER_CONFIG}',
                                 '-p', f'max_sim_time:={SIM_TIME_S}'])
         # The walker repeats its initial state while it waits for a first command: once
         # that has arrived here, nothing of the walk can be missed.
         deadline = time.monotonic() + 180.0
-        while not (rec.joints and rec.odom) and time.monotonic() < deadline:
+        while not (walker_last or (rec.joints and rec.odom)) and time.monotonic() < deadline:
             rec.executor.spin_once(timeout_sec=0.05)
-        assert rec.joints and rec.odom, walker.output()
-        controller = start_process([sys.executable, '-m', 'cpg_controller.cpg_controller_node',
-                                    '--ros-args', '-p', f'config:={CPG_CONFIG}',
-                                    '-p', f'wait_for_drive:={str(supervised).lower()}'])
+        assert walker_last or (rec.joints and rec.odom), walker.output()
+        if not walker_last:
+            controller = start_process(controller_argv)
         deadline = time.monotonic() + 180.0
         while walker.popen.poll() is None and time.monotonic() < deadline:
             rec.executor.spin_once(timeout_sec=0.05)
@@ -127,17 +133,24 @@ def stance_sides(result):
     return sides
 
 
-def assert_same_walk(reference, recording):
+def assert_same_walk(reference, recording, from_first_recorded=False):
     """Every joint state and hip state of the in-process run within 1e-9 of the DDS run,
-    and the same events at the same times."""
+    and the same events at the same times; from_first_recorded: from the first joint state
+    the recording holds on (its subscriptions may have matched after the walk began)."""
     joints, odom, events = recording
-    expected = sorted((int(round(t * 1e9)), kind, side) for t, kind, side in reference.events)
+    start = min(joints) if from_first_recorded else 0
+    assert start <= 500_000_000, f'recorded only from {start * 1e-9} s'
+    expected = sorted((int(round(t * 1e9)), kind, side) for t, kind, side in reference.events
+                      if int(round(t * 1e9)) >= start)
+    events = [e for e in events if e[0] >= start]
     strikes = [e for e in expected if e[1] == 'heel_strike']
     assert [e for e in events if e[1] == 'heel_strike'] == strikes
     assert len(reference.t) == int(round(SIM_TIME_S / 0.002)) + 1
     worst = 0.0
     for t, q, qd, side in zip(reference.t, reference.q, reference.qd, stance_sides(reference)):
         ns = int(round(t * 1e9))
+        if ns < start:
+            continue
         assert ns in joints and ns in odom, f'no joint_states/odom stamped {t} s'
         phi, phid = kn.joint_angles(q, qd)
         position, velocity = joints[ns]
@@ -174,3 +187,13 @@ def test_three_processes_with_the_supervisor_equal_the_in_process_run(start_proc
     runs = [dds_run(start_process, supervised=True) for _ in range(2)]
     assert_same_walk(reference, runs[0])
     assert_identical(runs[0], runs[1])
+
+
+@pytest.mark.slow
+def test_the_same_walk_when_the_controller_and_supervisor_start_before_the_walker(
+        start_process):
+    """Start order: gait_supervisor, cpg_controller, then walker_sim (the other tests start
+    the controller once the walker waits for it)."""
+    assert_same_walk(in_process_run(supervised=True),
+                     dds_run(start_process, supervised=True, walker_last=True),
+                     from_first_recorded=True)
