@@ -17,6 +17,8 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
+from cpg_walker.wire import OdometryReader, WireError
+
 __all__ = ['Progress', 'RunMonitor']
 
 # odom comes every control period: keep only the newest, never block the sender.
@@ -84,14 +86,21 @@ class RunMonitor(Node):
         """Create the node; node_options go to rclpy's Node (e.g. context)."""
         super().__init__('bringup_monitor', **node_options)
         self.progress = Progress()
-        self.create_subscription(Odometry, 'odom', self._on_odom, _LATEST)
+        # 500 Hz: as bytes, read in place (an rclpy Odometry object costs ~60 us to build)
+        self._odom_reader = OdometryReader()
+        self.create_subscription(Odometry, 'odom', self._on_odom, _LATEST, raw=True)
         self.create_subscription(DiagnosticArray, 'gait_events', self._on_events,
                                  _EVENTS_DEPTH)
         self.create_subscription(JointState, 'gait/step_metrics', self._on_step, _EVENTS_DEPTH)
         self.create_subscription(Float64, 'gait/desired_speed', self._on_desired, 10)
 
-    def _on_odom(self, message: Odometry) -> None:
-        sample = (_seconds(message.header.stamp), float(message.pose.pose.position.x))
+    def _on_odom(self, data: bytes) -> None:
+        try:
+            message = self._odom_reader.read(data)
+        except WireError:
+            return
+        sec, nanosec = divmod(message.stamp_ns, 1_000_000_000)
+        sample = (sec + nanosec * 1e-9, message.pose[0])
         if not all(math.isfinite(v) for v in sample):
             return
         if self.progress.hip_start is None:

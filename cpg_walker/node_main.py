@@ -68,6 +68,17 @@ def spin_events(node: Node) -> None:
         executor.shutdown()
 
 
+def spin_events_until(node: Node, future) -> None:
+    """Spin one node on the events executor until future is done or shutdown."""
+    executor = make_executor('events')
+    executor.add_node(node)
+    try:
+        while rclpy.ok() and not future.done():
+            executor.spin_once(timeout_sec=0.1)
+    finally:
+        executor.shutdown()
+
+
 def run_node(name: str, factory: Callable[[], Node], startup_errors: tuple,
              spin: Callable[[Node], None] = spin_events, args=None) -> int:
     """Run one node as the ROS 2 Jazzy examples do.

@@ -5,14 +5,13 @@ from pathlib import Path
 from ament_index_python.packages import get_package_share_directory
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rcl_interfaces.msg import ParameterDescriptor
-import rclpy
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.task import Future
 from std_msgs.msg import Float64
 
-from cpg_walker.node_main import ClockJumps, run_node
+from cpg_walker.node_main import ClockJumps, run_node, spin_events_until
 from gait_supervisor import messages
 from gait_supervisor.errors import ConfigError
 from gait_supervisor.params import check_number
@@ -102,7 +101,7 @@ class ScenarioPlayerNode(Node):
 def main(args=None) -> int:
     """Run scenario_player until the scenario ends (on_end 'exit'), SIGINT or SIGTERM."""
     return run_node('scenario_player', ScenarioPlayerNode, (ConfigError,),
-                    spin=lambda node: rclpy.spin_until_future_complete(node, node.done),
+                    spin=lambda node: spin_events_until(node, node.done),
                     args=args)
 
 
