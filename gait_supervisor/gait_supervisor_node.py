@@ -1,6 +1,7 @@
 """gait_supervisor node: measures each step and drives the CPG towards the desired gait."""
 
 from pathlib import Path
+import time
 
 from ament_index_python.packages import get_package_share_directory
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
@@ -31,6 +32,10 @@ STAMP_AHEAD_S = 5.0
 SAMPLE_AHEAD_S = 1.0   # a hip sample may lie this far ahead of the newest one
 FIRST_SAMPLE_S = 1.0   # the first hip sample, and anything before it: this near the clock
 CLOCK_JUMP_S = 1.0   # s: a forward jump of /clock larger than this is logged
+#: Wall s without any foot_contacts message after which the stream counts as stopped and
+#: heel strikes resolve without it. Longer than Fast DDS takes to repair a lost sample (a
+#: reliable reader holds every later one until then), so that a repair is waited for.
+CONTACTS_SILENCE_S = 5.0
 EVENT_SIDES = ('left', 'right')   # of fall and reset (heel strikes: the core checks)
 
 
@@ -71,6 +76,7 @@ class GaitSupervisorNode(Node):
         self.create_subscription(DiagnosticArray, 'gait_events', self._on_events, 50)
         # 500 Hz streams as raw bytes, read in place (cpg_walker.wire).
         self._odom_reader, self._contacts_reader = OdometryReader(), JointStateReader()
+        self._contacts_wall = None   # wall s of the last foot_contacts message
         self.create_subscription(Odometry, 'odom', self._on_odom, SENSOR_DEPTH, raw=True)
         self.create_subscription(JointState, 'foot_contacts', self._on_contacts, SENSOR_DEPTH,
                                  raw=True)
@@ -135,32 +141,32 @@ class GaitSupervisorNode(Node):
             self.rejected += 1
             self.get_logger().error(f'gait_events: {error}', throttle_duration_sec=5.0)
             return
-        for kind, foot, time in events:
+        for kind, foot, seconds in events:
             if kind in ('fall', 'reset') and foot not in EVENT_SIDES:
                 self.rejected += 1
                 self.get_logger().error(f'gait_events {kind} ignored: hardware_id {foot!r} '
                                         f'is not one of {EVENT_SIDES}',
                                         throttle_duration_sec=5.0)
                 continue
-            if not self._in_window(time, f'gait_events {kind}'):
+            if not self._in_window(seconds, f'gait_events {kind}'):
                 continue
             try:
-                self._handle_event(kind, foot, time)
+                self._handle_event(kind, foot, seconds)
             except SupervisorError as error:
-                self.get_logger().error(f'gait_events: {kind} at {time:.3f} s ignored: '
+                self.get_logger().error(f'gait_events: {kind} at {seconds:.3f} s ignored: '
                                         f'{error}', throttle_duration_sec=5.0)
         self._poll()
 
-    def _handle_event(self, kind, foot, time):
+    def _handle_event(self, kind, foot, seconds):
         if kind == 'heel_strike':
-            self.core.add_heel_strike(time, parse_foot(foot))
+            self.core.add_heel_strike(seconds, parse_foot(foot))
         elif kind == 'fall':
             self.core.fall()
-            self.get_logger().warning(f'fall at {time:.3f} s: holding the drive')
+            self.get_logger().warning(f'fall at {seconds:.3f} s: holding the drive')
         elif kind == 'reset':
             self.core.reset()
-            self._publish_drive(time)
-            self.get_logger().info(f'walker reset at {time:.3f} s: nominal drive')
+            self._publish_drive(seconds)
+            self.get_logger().info(f'walker reset at {seconds:.3f} s: nominal drive')
 
     def _on_odom(self, data):
         try:
@@ -177,6 +183,7 @@ class GaitSupervisorNode(Node):
         self._poll()
 
     def _on_contacts(self, data):
+        self._contacts_wall = time.monotonic()
         try:
             message = self._contacts_reader.read(data)
             sample = messages.contact_sample(messages.ns_to_seconds(message.stamp_ns),
@@ -192,7 +199,9 @@ class GaitSupervisorNode(Node):
         self._poll()
 
     def _poll(self):
-        for update in self.core.poll():
+        lost = (self._contacts_wall is not None
+                and time.monotonic() - self._contacts_wall > CONTACTS_SILENCE_S)
+        for update in self.core.poll(contacts_lost=lost):
             if update.step is not None:
                 self._metrics_pub.publish(
                     messages.step_metrics_message(update.step, update.drive_during_step))

@@ -208,25 +208,35 @@ class StepMeter:
             self.counts['dropped'] += 1
         return True
 
-    def poll(self):
+    def poll(self, contacts_lost=None):
         """Resolve every queued heel strike whose hip and contact data have arrived.
+
+        Args:
+            contacts_lost: whether the foot_contacts stream has stopped, as the caller
+                judges it (a node: by wall time since the last message); a strike then
+                resolves without waiting for contacts past it (its phase fractions are
+                NaN). None: judged here, stale once the hip runs more than
+                step_limits.contact_timeout s of sim time ahead of the contacts.
 
         Returns:
             A list of StrikeOutcome, oldest first.
         """
         outcomes = []
-        while self._pending and self._ready(self._pending[0][0]):
+        while self._pending and self._ready(self._pending[0][0], contacts_lost):
             time, foot = self._pending.popleft()
             outcome = self._resolve(HeelStrike(time, foot, self._hip_x_at(time)))
             self.counts[outcome.note] += 1
             outcomes.append(outcome)
         return outcomes
 
-    def _ready(self, time):
+    def _ready(self, time, contacts_lost):
         if not self._hip or self._hip[-1][0] < time - TIME_EPS:
             return False
         contacts = self._contacts
-        stale = self._hip[-1][0] - contacts.last_time > self._limits.contact_timeout
+        if contacts_lost is None:
+            stale = self._hip[-1][0] - contacts.last_time > self._limits.contact_timeout
+        else:
+            stale = contacts_lost
         return not contacts.seen() or stale or contacts.last_time >= time - TIME_EPS
 
     def _hip_x_at(self, time):

@@ -111,14 +111,17 @@ class GaitSupervisor:
         self.meter.reset()
         return self.controller.reset()
 
-    def poll(self):
+    def poll(self, contacts_lost=None):
         """Resolve waiting heel strikes and update the drive once for each.
+
+        Args:
+            contacts_lost: see StepMeter.poll.
 
         Returns:
             A list of HeelStrikeUpdate, oldest first.
         """
         updates = []
-        for outcome in self.meter.poll():
+        for outcome in self.meter.poll(contacts_lost):
             during = self.controller.drive if outcome.step is not None else None
             drive = self.controller.update(outcome.step)
             update = HeelStrikeUpdate(outcome.strike.time, outcome.strike.foot, outcome.step,

@@ -192,8 +192,8 @@ step_limits:             # measured steps outside these are discarded, not used
   max_step_period: 3.0   # s
   max_step_length: 1.5   # m
   contact_timeout: 2.0   # s of sim time the hip may run ahead of foot_contacts before these
-                         # count as stale (phase fractions then left out); 0.5 s was
-                         # exceeded by a loaded supervisor taking the two streams unevenly
+                         # count as stale (phase fractions then left out), in one process;
+                         # the node judges by 5 s of wall time without a contacts message
 
 # The drive is kept inside this polygon [u_e, u_s] (counter-clockwise): around the stable
 # gaits of the map taken row by row (for each u_s the longest run of stable u_e), so that

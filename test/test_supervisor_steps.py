@@ -186,3 +186,37 @@ def test_foot_names_parse_and_bad_names_raise():
     assert parse_foot(' Right ') is Foot.RIGHT
     with pytest.raises(MeasurementError, match="'middle'"):
         parse_foot('middle')
+
+
+def test_told_the_contacts_are_still_coming_a_strike_waits_for_them_however_far_behind(meter):
+    # The hip stream runs 3 s of sim time ahead of foot_contacts (a sample in repair holds
+    # the reliable stream back): past contact_timeout, which alone would give up on them.
+    strikes, hip, contacts = synthetic_gait([0.8] * 4, double_support=0.3)
+    meter.add_contacts(*contacts[0])
+    for t, foot in strikes:
+        meter.add_heel_strike(t, foot)
+    for t, x in hip:
+        meter.add_hip_sample(t, x)
+    assert hip[-1][0] - contacts[0][0] > 2 * SupervisorParams().step_limits.contact_timeout
+    assert meter.poll(contacts_lost=False) == []
+    outcomes = []
+    for tc, left, right in contacts[1:]:
+        meter.add_contacts(tc, left, right)
+        outcomes += meter.poll(contacts_lost=False)
+    steps = steps_of(outcomes)
+    assert len(steps) == 4
+    for step in steps:
+        assert step.double_support_fraction == pytest.approx(0.3, abs=2 * SAMPLE_PERIOD / 0.8)
+
+
+def test_told_the_contacts_stopped_strikes_resolve_without_their_phase_fractions(meter):
+    strikes, hip, contacts = synthetic_gait([0.8] * 3)
+    meter.add_contacts(*contacts[0])   # one message, then the stream stops
+    for t, foot in strikes:
+        meter.add_heel_strike(t, foot)
+    for t, x in hip:
+        meter.add_hip_sample(t, x)
+    assert meter.poll(contacts_lost=False) == []
+    steps = steps_of(meter.poll(contacts_lost=True))
+    assert [s.step_length for s in steps] == pytest.approx([0.4] * 3)
+    assert all(math.isnan(s.double_support_fraction) for s in steps)
