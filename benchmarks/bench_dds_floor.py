@@ -19,6 +19,9 @@ import subprocess
 import sys
 import tempfile
 import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 JOINTS = ['left_hip', 'left_knee', 'left_ankle', 'right_hip', 'right_knee', 'right_ankle']
 
@@ -95,11 +98,10 @@ def main() -> None:
     if args.role:
         run(args.role, args.topics, args.raw, args.rounds)
         return
-    env = dict(os.environ, ROS_DOMAIN_ID=str(os.getpid() % 90 + 10),
-               ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
-               ROS_LOG_DIR=tempfile.mkdtemp(prefix='bench_dds_floor_'))
-    env.pop('_ROS_WHEELS_BOOTSTRAP_COMPLETE', None)
-    env.pop('LD_LIBRARY_PATH', None)
+    from cpg_walker.bringup_processes import child_environment
+    env = child_environment(os.environ, {
+        'ROS_DOMAIN_ID': str(os.getpid() % 90 + 10), 'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST',
+        'ROS_LOG_DIR': tempfile.mkdtemp(prefix='bench_dds_floor_')})
     for topics, raw in ((1, False), (1, True), (3, False), (3, True)):
         extra = ['--topics', str(topics), '--rounds', str(args.rounds)] + (['--raw'] if raw
                                                                            else [])

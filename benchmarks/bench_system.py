@@ -19,7 +19,6 @@ import argparse
 import os
 import resource
 import signal
-import struct
 import subprocess
 import sys
 import tempfile
@@ -31,9 +30,11 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from cpg_walker.bringup_processes import child_environment  # noqa: E402
+from cpg_walker.wire import stamp_from_cdr  # noqa: E402
+
 
 PROFILE_DIR = None   # set by --profile
-STAMP = struct.Struct('<iI')   # header.stamp of a CDR message, after its 4-byte header
 
 
 def start(module, params, env):
@@ -81,7 +82,7 @@ def dds_run(sim_time, env, supervisor=True):
     arrivals = []
     node.create_subscription(JointState, 'joint_states',
                              lambda data: arrivals.append((time.perf_counter(),
-                                                           STAMP.unpack_from(data, 4))),
+                                                           stamp_from_cdr(data))),
                              QoSProfile(depth=10000, reliability=ReliabilityPolicy.RELIABLE),
                              raw=True)   # bytes: the listener costs the nodes little CPU
     deadline = time.monotonic() + 180.0
@@ -122,12 +123,9 @@ def main() -> None:
     if args.profile:
         PROFILE_DIR = Path(args.profile).resolve()
         PROFILE_DIR.mkdir(parents=True, exist_ok=True)
-    env = dict(os.environ, ROS_DOMAIN_ID=str(os.getpid() % 90 + 10),
-               ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
-               ROS_LOG_DIR=tempfile.mkdtemp(prefix='bench_system_'),
-               PYTHONPATH=str(ROOT))
-    env.pop('_ROS_WHEELS_BOOTSTRAP_COMPLETE', None)
-    env.pop('LD_LIBRARY_PATH', None)
+    env = child_environment(os.environ, {
+        'ROS_DOMAIN_ID': str(os.getpid() % 90 + 10), 'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST',
+        'ROS_LOG_DIR': tempfile.mkdtemp(prefix='bench_system_'), 'PYTHONPATH': str(ROOT)})
     os.environ.update({k: env[k] for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE',
                                            'ROS_LOG_DIR')})
     arrivals, cpu = dds_run(args.sim_time, env, supervisor=not args.no_supervisor)

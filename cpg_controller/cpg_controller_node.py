@@ -36,8 +36,6 @@ POLL_S = 0.05   # wall s between checks for states that wait too long
 DRIVE_WAIT_S = 0.3   # wall s a state waits for the drive answering its heel strike
 FIRST_DRIVE_WAIT_S = 3.0   # wall s the first state waits for a (latched) drive
 DRIVES_KEPT = 64   # drives kept by stamp
-#: Wall s a state whose contacts show a landing heel waits for its heel_strike event (it is
-#: published before the state, but on another topic, so it may arrive after it).
 #: Wall s after which a repeat of the state just answered is answered again: walker_sim
 #: repeats its initial state every 0.5 s while it waits, so a repeat that late means the
 #: first answer was lost (published before walker_sim's reader was matched).

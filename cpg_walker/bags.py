@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import struct
 import time
 from collections.abc import Callable, Iterable
 from pathlib import Path
@@ -18,6 +17,7 @@ from cpg_walker.errors import (
     EmptyBagError,
     ForeignBagError,
 )
+from cpg_walker.wire import stamp_from_cdr  # noqa: F401 - part of this module's API
 
 __all__ = [
     'FLUSH_PERIOD_S',
@@ -65,24 +65,7 @@ STORAGES = {'mcap': StoragePlugin.MCAP, 'sqlite3': StoragePlugin.SQLITE3}
 #: Wall-clock period (s) between flushes of the bag to disk; at most this much is lost on a kill.
 FLUSH_PERIOD_S = 0.5
 
-_STAMP = struct.Struct('<iI')
 _MCAP_MAGIC = b'\x89MCAP0\r\n'
-
-
-def stamp_from_cdr(data: bytes | memoryview) -> int | None:
-    """Read the leading time stamp of a little-endian CDR message.
-
-    Args:
-        data: Serialized message of a type in STAMP_FIRST_TYPES, with its 4-byte
-            encapsulation header.
-
-    Returns:
-        The stamp in integer nanoseconds, or None when the bytes are too short or big-endian.
-    """
-    if len(data) < 12 or data[1] != 1:
-        return None
-    sec, nanosec = _STAMP.unpack_from(data, 4)
-    return sec * 1_000_000_000 + nanosec
 
 
 def check_output_path(path: Path | str) -> Path:

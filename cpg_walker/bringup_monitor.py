@@ -18,6 +18,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 from cpg_walker.wire import OdometryReader, WireError
+from gait_supervisor.messages import ns_to_seconds
 
 __all__ = ['Progress', 'RunMonitor']
 
@@ -99,8 +100,7 @@ class RunMonitor(Node):
             message = self._odom_reader.read(data)
         except WireError:
             return
-        sec, nanosec = divmod(message.stamp_ns, 1_000_000_000)
-        sample = (sec + nanosec * 1e-9, message.pose[0])
+        sample = (ns_to_seconds(message.stamp_ns), message.pose[0])
         if not all(math.isfinite(v) for v in sample):
             return
         if self.progress.hip_start is None:

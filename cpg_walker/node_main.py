@@ -57,23 +57,13 @@ def make_executor(kind: str = 'events'):
     return rclpy.executors.SingleThreadedExecutor()
 
 
-def spin_events(node: Node) -> None:
-    """Spin one node on the events executor until shutdown."""
+def spin_events(node: Node, until=None) -> None:
+    """Spin one node on the events executor until shutdown, or until the future `until`
+    is done."""
     executor = make_executor('events')
     executor.add_node(node)
     try:
-        while rclpy.ok():
-            executor.spin_once(timeout_sec=0.1)
-    finally:
-        executor.shutdown()
-
-
-def spin_events_until(node: Node, future) -> None:
-    """Spin one node on the events executor until future is done or shutdown."""
-    executor = make_executor('events')
-    executor.add_node(node)
-    try:
-        while rclpy.ok() and not future.done():
+        while rclpy.ok() and not (until is not None and until.done()):
             executor.spin_once(timeout_sec=0.1)
     finally:
         executor.shutdown()

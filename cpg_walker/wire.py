@@ -28,7 +28,8 @@ from dataclasses import dataclass
 from cpg_walker.analysis.cdr import joint_state_layout, Layout, odometry_layout
 
 __all__ = ['ClockWire', 'JointStateReader', 'JointStateWire', 'OdometryReader',
-           'OdometryWire', 'WireError', 'WireJointState', 'WireOdometry', 'WrenchWire']
+           'OdometryWire', 'WireError', 'WireJointState', 'WireOdometry', 'WrenchWire',
+           'stamp_from_cdr']
 
 HEADER = b'\x00\x01\x00\x00'   # CDR_LE encapsulation
 _STAMP = struct.Struct('<iI')
@@ -226,7 +227,14 @@ class _CachedLayout:
         return unpacker.unpack_from(data, offset)
 
 
-def _stamp_ns(data: bytes) -> int:
+def stamp_from_cdr(data: bytes | memoryview) -> int | None:
+    """The leading time stamp (header.stamp, or Clock.clock) of a little-endian CDR message.
+
+    Returns:
+        The stamp in integer nanoseconds, or None when the bytes are too short or big-endian.
+    """
+    if len(data) < 12 or data[1] != 1:
+        return None
     sec, nanosec = _STAMP.unpack_from(data, 4)
     return sec * _NS + nanosec
 
@@ -245,7 +253,7 @@ class JointStateReader:
         """
         layout = self._cache.layout(data)
         v = self._cache.values
-        return WireJointState(_stamp_ns(data), layout.names, v(data, 'position'),
+        return WireJointState(stamp_from_cdr(data), layout.names, v(data, 'position'),
                               v(data, 'velocity'), v(data, 'effort'))
 
 
@@ -263,4 +271,4 @@ class OdometryReader:
         """
         self._cache.layout(data)
         v = self._cache.values
-        return WireOdometry(_stamp_ns(data), v(data, 'pose'), v(data, 'twist'))
+        return WireOdometry(stamp_from_cdr(data), v(data, 'pose'), v(data, 'twist'))

@@ -11,7 +11,7 @@ from rclpy.parameter import Parameter
 from rclpy.task import Future
 from std_msgs.msg import Float64
 
-from cpg_walker.node_main import ClockJumps, run_node, spin_events_until
+from cpg_walker.node_main import ClockJumps, run_node, spin_events
 from gait_supervisor import messages
 from gait_supervisor.errors import ConfigError
 from gait_supervisor.params import check_number
@@ -101,7 +101,7 @@ class ScenarioPlayerNode(Node):
 def main(args=None) -> int:
     """Run scenario_player until the scenario ends (on_end 'exit'), SIGINT or SIGTERM."""
     return run_node('scenario_player', ScenarioPlayerNode, (ConfigError,),
-                    spin=lambda node: spin_events_until(node, node.done),
+                    spin=lambda node: spin_events(node, until=node.done),
                     args=args)
 
 

@@ -31,6 +31,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from cpg_walker.bringup_processes import child_environment  # noqa: E402
+
 PERIOD_S = 0.002
 
 
@@ -121,11 +123,9 @@ def main() -> None:
     ap.add_argument('--drive-wait', type=float, default=0.0,
                     help="cpg_controller's drive_wait (wall s; 0: never wait for a drive)")
     args = ap.parse_args()
-    env = dict(os.environ, ROS_DOMAIN_ID=str(os.getpid() % 90 + 110),
-               ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
-               ROS_LOG_DIR=tempfile.mkdtemp(prefix='free_run_'), PYTHONPATH=str(ROOT))
-    env.pop('_ROS_WHEELS_BOOTSTRAP_COMPLETE', None)
-    env.pop('LD_LIBRARY_PATH', None)
+    env = child_environment(os.environ, {
+        'ROS_DOMAIN_ID': str(os.getpid() % 90 + 110), 'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST',
+        'ROS_LOG_DIR': tempfile.mkdtemp(prefix='free_run_'), 'PYTHONPATH': str(ROOT)})
     os.environ.update({k: env[k] for k in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE',
                                            'ROS_LOG_DIR')})
     lags, strikes, falls, wall = listen(args.sim_time, args.rtf, env, args.drive_wait)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import struct
 from pathlib import Path
 import sys
 import threading
@@ -18,7 +17,7 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 
-from cpg_walker.wire import JointStateReader, OdometryReader, WireError
+from cpg_walker.wire import JointStateReader, OdometryReader, stamp_from_cdr, WireError
 
 REPO = Path(__file__).resolve().parents[1]
 CPG_CONFIG = REPO / 'config' / 'cpg.yaml'
@@ -39,7 +38,6 @@ DRIVE_WAIT_S = 0.8
 #: walker waits) before joining from the published state: on the loaded test machine the
 #: 1 s default can pass, and a joined walk differs from a started one.
 START_TIMEOUT_S = 5.0
-CLOCK = struct.Struct('<iI')   # rosgraph_msgs/Clock's stamp after the CDR header
 RELIABLE = QoSProfile(depth=500, reliability=ReliabilityPolicy.RELIABLE)
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -184,9 +182,8 @@ class Observer:
                                [*msg.position, *msg.velocity, *msg.effort])
 
     def _on_clock(self, data):
-        sec, nanosec = CLOCK.unpack_from(data, 4)
         with self.lock:
-            self.last_sim_ns = sec * 1_000_000_000 + nanosec
+            self.last_sim_ns = stamp_from_cdr(data)
             self.state_walls.append((time.monotonic(), self.last_sim_ns))
 
     def _on_commands(self, data):

@@ -82,7 +82,7 @@ class Outputs:
         self.event_pub = node.create_publisher(DiagnosticArray, 'gait_events', 100)
         self.marker_pub = node.create_publisher(MarkerArray, 'markers', 10)
         self.diag_pub = node.create_publisher(DiagnosticArray, 'diagnostics', 10)
-        self.clock = ClockMsg()
+        self.last_ns = 0   # stamp of the last state published, ns
         # The 500 Hz messages go out as prebuilt CDR bytes (cpg_walker.wire): the same bytes
         # as rclpy's messages, without building and converting message objects each period.
         self.joints = JointStateWire(JOINT_NAMES, (6, 6, 6))
@@ -130,8 +130,7 @@ class Outputs:
         joint_states), so that it can start on the step while /clock and the foot wrenches,
         which no controller waits for, are still being published.
         """
-        stamp = stamp_of(state.t)
-        ns = nanoseconds(stamp)
+        ns = nanoseconds(stamp_of(state.t))
         odom = mg.odometry_values(state.q, state.qd)
         self.odom_pub.publish(self.odom.encode(
             ns, (odom.x, odom.y, 0.0), (0.0, 0.0, *odom.quaternion_zw), (odom.vx, odom.vy, 0.0),
@@ -142,7 +141,7 @@ class Outputs:
         position, velocity, effort = mg.joint_state_values(state, sim, command)
         self.joint_pub.publish(self.joints.encode(ns, position.tolist(), velocity.tolist(),
                                                   effort.tolist()))
-        self.clock.clock = stamp
+        self.last_ns = ns
         self.clock_pub.publish(ClockWire.encode(ns))
         for side, wrench in mg.foot_wrenches(self.model, state.q, forces,
                                              state.stance_side).items():

@@ -25,7 +25,7 @@ from walker_sim import messages as mg
 from walker_sim.errors import CommandError, ParameterError, WalkerError
 from walker_sim.initial_states import INITIAL_STATES, initial_state, shifted_along_ground
 from walker_sim.initial_states import starts_at_heel_strike
-from walker_sim.outputs_node import nanoseconds, Outputs, stamp_of
+from walker_sim.outputs_node import Outputs, stamp_of
 from walker_sim.params import load_walker_config
 from walker_sim.simulator import Event, JointCommands, Walker
 
@@ -198,7 +198,7 @@ class WalkerSim(Node):
         if state.t >= self._next_marker - 1e-9:
             self.out.publish_markers(state)
             self._next_marker = max(self._next_marker + MARKER_PERIOD_S, state.t)
-        self._expected_ns = nanoseconds(self.out.clock.clock)
+        self._expected_ns = self.out.last_ns
         self._published_at = time.monotonic()
 
     def _on_command(self, data: bytes) -> None:
