@@ -32,7 +32,7 @@ STAMP_AHEAD_S = 5.0
 SAMPLE_AHEAD_S = 1.0   # a hip sample may lie this far ahead of the newest one
 FIRST_SAMPLE_S = 1.0   # the first hip sample, and anything before it: this near the clock
 CLOCK_JUMP_S = 1.0   # s: a forward jump of /clock larger than this is logged
-#: Wall s without any foot_contacts message after which the stream counts as stopped and
+#: Wall s without a foot_contacts sample taken after which the stream counts as stopped and
 #: heel strikes resolve without it. Longer than Fast DDS takes to repair a lost sample (a
 #: reliable reader holds every later one until then), so that a repair is waited for.
 CONTACTS_SILENCE_S = 5.0
@@ -76,7 +76,7 @@ class GaitSupervisorNode(Node):
         self.create_subscription(DiagnosticArray, 'gait_events', self._on_events, 50)
         # 500 Hz streams as raw bytes, read in place (cpg_walker.wire).
         self._odom_reader, self._contacts_reader = OdometryReader(), JointStateReader()
-        self._contacts_wall = None   # wall s of the last foot_contacts message
+        self._contacts_wall = None   # wall s of the last foot_contacts sample taken
         self.create_subscription(Odometry, 'odom', self._on_odom, SENSOR_DEPTH, raw=True)
         self.create_subscription(JointState, 'foot_contacts', self._on_contacts, SENSOR_DEPTH,
                                  raw=True)
@@ -183,13 +183,15 @@ class GaitSupervisorNode(Node):
         self._poll()
 
     def _on_contacts(self, data):
-        self._contacts_wall = time.monotonic()
         try:
             message = self._contacts_reader.read(data)
             sample = messages.contact_sample(messages.ns_to_seconds(message.stamp_ns),
                                              message.name, message.position)
             if self._in_window(sample[0], 'foot_contacts'):
                 self.core.add_contacts(*sample)
+                # Only a sample the measurement took counts as contacts still coming:
+                # refused ones (malformed, or stamped outside the hip's window) do not.
+                self._contacts_wall = time.monotonic()
         except (SupervisorError, WireError) as error:
             self.rejected += 1
             self.get_logger().error(f'foot_contacts: {error}', throttle_duration_sec=5.0)

@@ -212,6 +212,42 @@ def test_heel_strike_stream_gives_the_expected_step_metrics(start_process, walke
     assert "heel_strike at" in log and "foot 'middle' is neither left nor right" in log
 
 
+def test_refused_contacts_do_not_hold_heel_strikes_back_for_ever(start_process, walker):
+    # Every foot_contacts sample after the first is stamped 6 s behind the hip (outside the
+    # accepted window, so refused): after 5 s of wall time without a sample taken the steps
+    # resolve, without their phase fractions.
+    process = start_supervisor(start_process, walker)
+    strikes, hip, contacts = synthetic_gait([0.8] * 4, speed=0.5, start=1.0, sample=SAMPLE)
+    names = ['left_heel', 'left_toe', 'right_heel', 'right_toe']
+
+    def publish(t, x, contacts_t):
+        walker.clock.publish(Clock(clock=stamp(t)))
+        odom = Odometry()
+        odom.header.stamp, odom.pose.pose.position.x = stamp(t), x
+        walker.odom.publish(odom)
+        msg = JointState(name=names, position=[1.0] * 4, velocity=[0.0] * 4, effort=[0.0] * 4)
+        msg.header.stamp = stamp(contacts_t)
+        walker.contacts.publish(msg)
+    pending = list(strikes)
+    for i, (t, x) in enumerate(hip):
+        while pending and pending[0][0] <= t:
+            walker.publish_heel_strike(*pending.pop(0))
+        publish(t, x, t if i == 0 else t - 6.0)
+        walker.executor.spin_once(timeout_sec=0.001)
+        time.sleep(0.001)
+    t, x = hip[-1]
+    deadline = time.monotonic() + 8.0
+    while len(walker.received['metrics']) < 4 and time.monotonic() < deadline:
+        t, x = t + SAMPLE, x + 0.5 * SAMPLE   # the hip goes on; the contacts stay refused
+        publish(t, x, t - 6.0)
+        walker.spin_until(lambda: False, timeout=0.05)
+    assert len(walker.received['metrics']) == 4, process.output()
+    metrics = [dict(zip(m.name, m.position)) for m in walker.received['metrics']]
+    assert [m['step_length'] for m in metrics] == pytest.approx([0.4] * 4, abs=1e-6)
+    assert not any('double_support_fraction' in m for m in metrics)
+    assert 'foot_contacts stamped' in process.output()
+
+
 def expected_drives(strikes, hip, contacts):
     """The drives the pure cores give for the same streams, one per heel strike."""
     params = load_supervisor_params(CONFIG)
