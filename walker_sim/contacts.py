@@ -64,7 +64,7 @@ def normal_acceleration(model: Model, q, qd, eq, k, c, mode: Mode, foot: int, po
     qdd, _ = model.accelerations(q, qd, eq, k, c, mode)
     pt = (kn.PT_HEEL1 if point == 'heel' else kn.PT_TOE1) + 2 * (foot - 1)
     _, jac, conv = kn.kinematics(model.arms, q, qd)
-    acc = qdd[:2] + jac[pt] @ qdd[2:] + conv[pt]
+    acc = qdd[:2] + kn.matvec(np.ascontiguousarray(jac[pt]), qdd[2:]) + conv[pt]
     g = model.params.slope
     return float(acc[0] * np.sin(g) + acc[1] * np.cos(g))
 

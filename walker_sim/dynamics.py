@@ -165,7 +165,7 @@ class Model:
     def point_velocities(self, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
         """World velocities (13, 2) of the kernels.PT_* points, m/s."""
         _, jac, _ = kn.kinematics(self.arms, q, qd)
-        return qd[:2][None, :] + np.einsum('pij,j->pi', jac, qd[2:])
+        return kn.point_velocities(jac, np.asarray(qd, float))
 
     def heights(self, q: np.ndarray) -> np.ndarray:
         """Signed normal distance of heel1, toe1, heel2, toe2 above the ground under each

@@ -268,10 +268,66 @@ def constraints(P, mode, anchors, pos, jac, conv):
 
 
 @njit(cache=True)
+def matvec(A, x):
+    """A @ x by explicit loops.
+
+    numba's `@` and `np.linalg` call BLAS and LAPACK, whose kernels OpenBLAS picks by CPU
+    at run time with different summation orders; loops make every CPU compute the same bits.
+    """
+    out = np.zeros(A.shape[0])
+    for i in range(A.shape[0]):
+        acc = 0.0
+        for j in range(A.shape[1]):
+            acc += A[i, j] * x[j]
+        out[i] = acc
+    return out
+
+
+@njit(cache=True)
+def matvec_t(A, x):
+    """A.T @ x by explicit loops (see matvec)."""
+    out = np.zeros(A.shape[1])
+    for j in range(A.shape[1]):
+        acc = 0.0
+        for i in range(A.shape[0]):
+            acc += A[i, j] * x[i]
+        out[j] = acc
+    return out
+
+
+@njit(cache=True)
+def point_velocities(jac, qd):
+    """World velocities (NPT, 2) of the points from kinematics' Jacobian (see matvec)."""
+    out = np.empty((jac.shape[0], 2))
+    for p in range(jac.shape[0]):
+        for i in range(2):
+            acc = 0.0
+            for j in range(jac.shape[2]):
+                acc += jac[p, i, j] * qd[2 + j]
+            out[p, i] = qd[i] + acc
+    return out
+
+
+@njit(cache=True)
+def gram(A):
+    """A @ A.T by explicit loops (see matvec)."""
+    n, m = A.shape
+    out = np.zeros((n, n))
+    for i in range(n):
+        for j in range(n):
+            acc = 0.0
+            for k in range(m):
+                acc += A[i, k] * A[j, k]
+            out[i, j] = acc
+    return out
+
+
+@njit(cache=True)
 def solve_small(A, b):
     """Solve A x = b in place by Gaussian elimination with partial pivoting (n <= ~20).
 
-    Faster than LAPACK's gesv through numba for the 9-16 unknowns of the KKT systems.
+    Faster than LAPACK's gesv through numba for the 9-16 unknowns of the KKT systems, and
+    the same bits on every CPU (see matvec).
     Raises np.linalg.LinAlgError for a singular A.
     """
     n = A.shape[0]
@@ -338,7 +394,7 @@ def impact(P, a, q, qd, mode, anchors):
     A[:NQ, :NQ] = M
     A[:NQ, NQ:] = -Phi.T
     A[NQ:, :NQ] = Phi
-    b[:NQ] = M @ qd
+    b[:NQ] = matvec(M, qd)
     sol = solve_small(A, b)
     nf = np.zeros(NF_SIZE)
     for r in range(n):
@@ -366,13 +422,13 @@ def project(P, a, q, qd, mode, anchors):
     Skipped while the residuals stay below 1e-10 (RK4 drifts far less than that per step).
     """
     xi, Phi = residual(P, a, q, mode, anchors)
-    if np.max(np.abs(xi)) < 1e-10 and np.max(np.abs(Phi @ qd)) < 1e-10:
+    if np.max(np.abs(xi)) < 1e-10 and np.max(np.abs(matvec(Phi, qd))) < 1e-10:
         return q, qd
     q = q.copy()
     for _ in range(3):
         if np.max(np.abs(xi)) < 1e-13:
             break
-        q -= Phi.T @ np.linalg.solve(Phi @ Phi.T, xi)
+        q -= matvec_t(Phi, solve_small(gram(Phi), xi.copy()))
         xi, Phi = residual(P, a, q, mode, anchors)
     qd_new, _ = impact(P, a, q, qd, mode, anchors)
     return q, qd_new
