@@ -16,9 +16,10 @@ from cpg_controller.assembly import by_name, parse_contacts, parse_drive, parse_
 from cpg_controller.assembly import SensorAssembler
 from cpg_controller.errors import CpgError, CpgInputError, CpgParamError
 from cpg_controller.network import Cpg
-from cpg_controller.params import CpgParams, load_cpg_params
+from cpg_controller.params import load_cpg_params
 from cpg_controller.signals import JOINT_NAMES, LEGS, Sensors, UNIT_NAMES
 from cpg_walker.node_main import run_node
+from cpg_walker.share import data_file, PackageDataError
 from cpg_walker.wire import JointStateReader, JointStateWire, OdometryReader, WireError
 
 
@@ -40,6 +41,14 @@ DRIVES_KEPT = 64   # drives kept by stamp
 #: repeats its initial state every 0.5 s while it waits, so a repeat that late means the
 #: first answer was lost (published before walker_sim's reader was matched).
 REANSWER_S = 0.25
+
+
+def default_config_path():
+    """The package's config/cpg.yaml (cpg_walker.share: source tree, ament, prefix)."""
+    try:
+        return data_file('config', 'cpg.yaml')
+    except PackageDataError as error:
+        raise CpgParamError(f'{error}; or set the config parameter') from None
 
 
 def stamp_ns(header) -> int:
@@ -71,7 +80,7 @@ class CpgController(Node):
         # the diagnostics carry the sim time of the last step; /clock is not needed.
         super().__init__('cpg_controller')
         self.declare_parameter('config', '', ParameterDescriptor(
-            description='CPG YAML file (config/cpg.yaml format); empty = built-in defaults',
+            description="CPG YAML file ('' = config/cpg.yaml of the package)",
             read_only=True))
         self.declare_parameter('stale_timeout', 0.5, ParameterDescriptor(
             description='wall s to wait for the odom and foot_contacts of a joint_states '
@@ -79,9 +88,10 @@ class CpgController(Node):
         self.declare_parameter('start_timeout', 1.0, ParameterDescriptor(
             description='wall s to wait for a start event before resynchronising from the '
                         'published state (a controller restarted mid-walk)', read_only=True))
-        self.declare_parameter('wait_for_drive', False, ParameterDescriptor(
+        self.declare_parameter('wait_for_drive', True, ParameterDescriptor(
             description='let the first step wait (at most 3 s) for a drive on cpg/drive even '
-                        'before a supervisor is discovered (set when one is started with it)',
+                        'before a supervisor is discovered (false: start at once with the '
+                        'nominal drive when no supervisor is on the graph)',
             read_only=True))
         self.declare_parameter('drive_wait', DRIVE_WAIT_S, ParameterDescriptor(
             description='wall s a state holding a heel strike waits for the drive answering '
@@ -97,8 +107,8 @@ class CpgController(Node):
         if not 0.0 <= self.drive_wait <= 10.0:
             raise CpgParamError(f'parameter drive_wait = {self.drive_wait} s is outside '
                                 '[0, 10]')
-        path = self.get_parameter('config').value
-        params = load_cpg_params(path) if path else CpgParams()
+        path = self.get_parameter('config').value or default_config_path()
+        params = load_cpg_params(path)
         self.cpg = Cpg(params)
         # Compile the kernels now (numba, cached after the first run), not on the first step.
         Cpg(params).step(Sensors(), params.drive.u_e_nominal, params.drive.u_s_nominal)

@@ -17,6 +17,7 @@ from rclpy.serialization import serialize_message
 from rosbags.highlevel import AnyReader
 from rosgraph_msgs.msg import Clock
 
+from cpg_walker import node_main
 from cpg_walker.bag_recorder_node import message_class
 from cpg_walker.bags import open_for_reading
 from cpg_walker.errors import BagError, CpgWalkerError
@@ -108,19 +109,23 @@ class BagReplayNode(Node):
 
 def main(args=None) -> int:
     """Replay the bag once, then exit (or stop early on SIGINT or SIGTERM)."""
-    rclpy.init(args=args)
+    node_main.init(args=args)
     try:
         node = BagReplayNode()
     except CpgWalkerError as err:
         rclpy.logging.get_logger('bag_replay').fatal(str(err))
         rclpy.try_shutdown()
         return 1
+    except (KeyboardInterrupt, ExternalShutdownException):
+        rclpy.try_shutdown()
+        return 0
+    node_main.spinning()
     try:
-        while rclpy.ok() and not node.done.is_set():
+        while node_main.running() and not node.done.is_set():
             rclpy.spin_once(node, timeout_sec=0.1)
         # give reliable subscribers time to take the last messages before the node goes
         linger_end = time.monotonic() + 1.0
-        while rclpy.ok() and time.monotonic() < linger_end:
+        while node_main.running() and time.monotonic() < linger_end:
             rclpy.spin_once(node, timeout_sec=0.1)
         node.get_logger().info(f'published {node.published} messages')
     except (KeyboardInterrupt, ExternalShutdownException):

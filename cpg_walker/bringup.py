@@ -13,6 +13,7 @@ from pathlib import Path
 
 from cpg_walker.bringup_processes import NodeProcess, child_environment
 from cpg_walker.errors import CpgWalkerError
+from cpg_walker.share import data_file, share_directories
 
 __all__ = ['BringupError', 'NodeSpec', 'command_line', 'node_specs', 'register',
            'ros_environment']
@@ -56,14 +57,6 @@ class NodeSpec:
     sim_time: bool = True
 
 
-def share_directories() -> list[Path]:
-    """Directories laid out like share/cpg_walker: the source tree first, then installs."""
-    found = [Path(__file__).resolve().parents[1]]
-    prefixes = [*os.environ.get('AMENT_PREFIX_PATH', '').split(os.pathsep), sys.prefix]
-    found += [Path(p) / 'share' / 'cpg_walker' for p in prefixes if p]
-    return [d for d in found if (d / 'config').is_dir()]
-
-
 def load_scenario(name: str):
     """Find and validate a scenario by path or name; returns (path, Scenario).
 
@@ -88,8 +81,7 @@ def node_specs(scenario: Path, duration_s: float, bag: Path,
     before the controller's first command, so once everything else has found everything
     else the recorder misses nothing of the walk.
     """
-    cpg_config = [d / 'config' / 'cpg.yaml' for d in share_directories()]
-    cpg = [('config', str(p)) for p in cpg_config if p.is_file()][:1]
+    cpg = [('config', str(data_file('config', 'cpg.yaml')))]
     cpg.append(('wait_for_drive', True))   # the supervisor's first drive, before stepping
     return [
         NodeSpec(RECORDER, 'cpg_walker.bag_recorder_node', (('output', str(bag)),)),

@@ -3,12 +3,55 @@
 from __future__ import annotations
 
 import gc
+import signal
 from typing import Callable
 
 import rclpy
 import rclpy.executors
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
+
+
+class StopRequest:
+    """SIGINT and SIGTERM as a request to stop, honoured between callbacks.
+
+    rclpy's own handler shuts the context down at once, so that a callback running at that
+    moment (a 500 Hz publish) fails with "publisher's context is invalid". Instead: while a
+    node is being built, a signal raises KeyboardInterrupt (the start is abandoned); once it
+    spins, the first signal only sets `requested`, the spin loop ends after the callback it
+    is in, and the node is destroyed before the context; a second signal raises.
+    """
+
+    def __init__(self) -> None:
+        self.requested = False
+        self.spinning = False
+
+    def __call__(self, signum, frame) -> None:
+        first = not self.requested
+        self.requested = True
+        if not self.spinning or not first:
+            raise KeyboardInterrupt
+
+
+STOP = StopRequest()
+
+
+def init(args=None) -> None:
+    """rclpy.init with this module's SIGINT/SIGTERM handling (StopRequest) instead of rclpy's."""
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    for signum in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(signum, STOP)
+
+
+def spinning() -> None:
+    """Mark the node as built: from now on a signal ends the spin loop between callbacks."""
+    STOP.spinning = True
+
+
+def running() -> bool:
+    """Whether a spin loop should go on: the context is valid and no stop was requested."""
+    return rclpy.ok() and not STOP.requested
 
 
 class ClockJumps:
@@ -63,7 +106,7 @@ def spin_events(node: Node, until=None) -> None:
     executor = make_executor('events')
     executor.add_node(node)
     try:
-        while rclpy.ok() and not (until is not None and until.done()):
+        while running() and not (until is not None and until.done()):
             executor.spin_once(timeout_sec=0.1)
     finally:
         executor.shutdown()
@@ -78,13 +121,13 @@ def run_node(name: str, factory: Callable[[], Node], startup_errors: tuple,
         factory: builds the node (after rclpy.init).
         startup_errors: exception types that mean a bad parameter or configuration: logged
             as fatal, exit code 1.
-        spin: how to run the node once built (rclpy.spin by default).
+        spin: how to run the node once built (until running() turns false).
         args: command-line arguments for rclpy.init.
 
     Returns:
         The exit code: 0 after SIGINT/SIGTERM or a normal end, 1 when the node could not start.
     """
-    rclpy.init(args=args)
+    init(args=args)
     try:
         node = factory()
     except startup_errors as err:
@@ -97,6 +140,7 @@ def run_node(name: str, factory: Callable[[], Node], startup_errors: tuple,
     # Everything built so far (modules, compiled kernels, the node) lives as long as the
     # process: keep it out of the garbage collector's scans, whose full passes over it
     # otherwise stall a 500 Hz node for tens of milliseconds now and then.
+    spinning()
     gc.collect()
     gc.freeze()
     try:

@@ -1,9 +1,7 @@
 """gait_supervisor node: measures each step and drives the CPG towards the desired gait."""
 
-from pathlib import Path
 import time
 
-from ament_index_python.packages import get_package_share_directory
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import ParameterDescriptor
@@ -15,6 +13,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 from cpg_walker.node_main import ClockJumps, run_node
+from cpg_walker.share import data_file, PackageDataError
 from cpg_walker.wire import JointStateReader, OdometryReader, WireError
 from gait_supervisor import messages
 from gait_supervisor.config import load_supervisor_params
@@ -40,15 +39,11 @@ EVENT_SIDES = ('left', 'right')   # of fall and reset (heel strikes: the core ch
 
 
 def default_config_path():
-    """config/supervisor.yaml of the source tree when run from it, else the installed one."""
-    source = Path(__file__).resolve().parents[1] / 'config' / 'supervisor.yaml'
-    if source.is_file():
-        return source
+    """The package's config/supervisor.yaml (cpg_walker.share: source tree, ament, prefix)."""
     try:
-        return Path(get_package_share_directory('cpg_walker')) / 'config' / 'supervisor.yaml'
-    except (LookupError, ValueError, OSError) as error:
-        raise ConfigError(f'no config/supervisor.yaml found ({error}); set the config '
-                          'parameter') from error
+        return data_file('config', 'supervisor.yaml')
+    except PackageDataError as error:
+        raise ConfigError(f'{error}; or set the config parameter') from None
 
 
 class GaitSupervisorNode(Node):

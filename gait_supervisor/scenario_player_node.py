@@ -1,8 +1,6 @@
 """scenario_player node: publishes a scenario's desired speed and step frequency in sim time."""
 
-from pathlib import Path
 
-from ament_index_python.packages import get_package_share_directory
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.clock import Clock, ClockType
@@ -12,6 +10,7 @@ from rclpy.task import Future
 from std_msgs.msg import Float64
 
 from cpg_walker.node_main import ClockJumps, run_node, spin_events
+from cpg_walker.share import share_directories
 from gait_supervisor import messages
 from gait_supervisor.errors import ConfigError
 from gait_supervisor.params import check_number
@@ -20,14 +19,6 @@ from gait_supervisor.scenarios import load_scenario, resolve_scenario_path, Scen
 ON_END = ('idle', 'exit')
 
 
-def share_directories():
-    """Where scenario names are looked up: the source tree, then the installed package."""
-    found = [Path(__file__).resolve().parents[1]]
-    try:
-        found.append(Path(get_package_share_directory('cpg_walker')))
-    except (LookupError, ValueError, OSError):
-        pass
-    return found
 
 
 class ScenarioPlayerNode(Node):

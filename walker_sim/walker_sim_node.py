@@ -19,7 +19,9 @@ from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 
+from cpg_walker import node_main
 from cpg_walker.node_main import make_executor
+from cpg_walker.share import data_file
 from cpg_walker.wire import JointStateReader, WireError
 from walker_sim import messages as mg
 from walker_sim.errors import CommandError, ParameterError, WalkerError
@@ -49,15 +51,8 @@ ACK_WAIT_S = 5.0
 
 
 def default_params_file() -> Path:
-    """share/cpg_walker/config/walker.yaml when installed, else the source tree's copy."""
-    try:
-        from ament_index_python.packages import get_package_share_directory
-        installed = Path(get_package_share_directory('cpg_walker')) / 'config' / 'walker.yaml'
-        if installed.is_file():
-            return installed
-    except (ImportError, LookupError, ValueError, OSError):
-        pass
-    return Path(__file__).resolve().parents[1] / 'config' / 'walker.yaml'
+    """The package's config/walker.yaml (cpg_walker.share: source tree, ament, prefix)."""
+    return data_file('config', 'walker.yaml')
 
 
 @dataclasses.dataclass
@@ -401,7 +396,7 @@ class WalkerSim(Node):
 
 def main(args=None) -> int:
     """Run walker_sim until SIGINT/SIGTERM or max_sim_time; 1 on invalid parameters."""
-    rclpy.init(args=args)
+    node_main.init(args=args)
     try:
         node = WalkerSim()
     except (WalkerError, ParameterException) as err:
@@ -411,24 +406,21 @@ def main(args=None) -> int:
     except (KeyboardInterrupt, ExternalShutdownException):
         rclpy.try_shutdown()
         return 0
-    except Exception:  # noqa: B902 - a signal during start invalidates the context
-        if rclpy.ok():
-            raise
-        return 0
+    node_main.spinning()
     executor = make_executor(node.settings['executor'])
     executor.add_node(node)
     gc.collect()
     gc.freeze()   # as cpg_walker.node_main: no full collections over the startup objects
     try:
-        while rclpy.ok() and not node.finished:
+        while node_main.running() and not node.finished:
             executor.spin_once(timeout_sec=0.1)
-        if rclpy.ok():
+        if node_main.running():
             late = node.out.wait_acknowledged(ACK_WAIT_S)
             if late:
                 node.get_logger().warning(f'ending with samples not acknowledged within '
                                           f'{ACK_WAIT_S} s by every reader of {late}')
         deadline = time.monotonic() + LINGER_S
-        while rclpy.ok() and time.monotonic() < deadline:
+        while node_main.running() and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.05)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import sys
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -12,6 +11,7 @@ import numpy as np
 from cpg_walker.analysis.loading import RunData
 from cpg_walker.analysis.metrics import GRAVITY_M_S2, heel_strikes
 from cpg_walker.errors import AnalysisError, ReferenceDataError
+from cpg_walker.share import data_file
 
 __all__ = [
     'HUMAN_LEG_LENGTH_M',
@@ -32,16 +32,13 @@ PERCENT = np.linspace(0.0, 100.0, 101)
 #: gives no leg length.
 HUMAN_LEG_LENGTH_M = 0.90
 _REFERENCE_NAME = 'human_walk_fukuchi2018.json'
-#: Where the reference is looked for: the source tree, then the installed share directory.
-REFERENCE_CANDIDATES = (
-    Path(__file__).resolve().parents[2] / 'reference' / _REFERENCE_NAME,
-    Path(sys.prefix) / 'share' / 'cpg_walker' / 'reference' / _REFERENCE_NAME,
-)
-
-
 def default_reference() -> Path:
-    """The first existing candidate path of the human reference (the first if none exists)."""
-    return next((p for p in REFERENCE_CANDIDATES if p.is_file()), REFERENCE_CANDIDATES[0])
+    """The package's reference/human_walk_fukuchi2018.json (cpg_walker.share's search).
+
+    Raises:
+        PackageDataError: it is installed nowhere (the message lists where it looked).
+    """
+    return data_file('reference', _REFERENCE_NAME)
 
 
 @dataclass(frozen=True)
