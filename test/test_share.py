@@ -4,6 +4,8 @@ import importlib.util
 from pathlib import Path
 import shutil
 
+import pytest
+
 import cpg_walker.share as share
 
 REPO = Path(__file__).resolve().parents[1]
