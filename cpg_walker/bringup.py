@@ -19,11 +19,11 @@ __all__ = ['BringupError', 'NodeSpec', 'command_line', 'node_specs', 'register',
            'ros_environment']
 
 DEFAULT_SCENARIO = 'transition_method2'
-#: Wall s the walking part may last, so that start, walk, stop and analysis stay < 2 min.
-DEFAULT_WALL_LIMIT_S = 80.0
 FALL_GRACE_S = 1.0         # wall s between a fall event and the end of the run
 MAX_SIM_TIME_MARGIN_S = 1.0   # walker_sim's own limit lies this far past the run's end
-START_TIMEOUT_S = 120.0    # wall s from the last node's start to the first sim time
+#: Wall s from the last node's start until sim time first advances (every node up; a
+#: loaded machine compiling the kernels for the first time can take minutes).
+START_TIMEOUT_S = 300.0
 STALL_TIMEOUT_S = 10.0     # wall s without sim time advancing before the run is abandoned
 DISCOVERY_TIMEOUT_S = 15.0   # wall s to see the other nodes before the controller starts
 STOP_TIMEOUT_S = 5.0       # wall s after SIGINT before SIGKILL, per stage
@@ -34,6 +34,7 @@ RECORDER = 'bag_recorder'
 SIMULATOR = 'walker_sim'
 CONTROLLER = 'cpg_controller'
 EXIT_ON_SIGNAL = {2: 130, 15: 143}   # SIGINT, SIGTERM: the shells' convention
+EXIT_CUT_SHORT = 3   # the wall-time limit ended the run before its sim time was done
 
 
 class BringupError(CpgWalkerError):
@@ -208,9 +209,11 @@ def register(subparsers) -> None:
                         f'(default {DEFAULT_SCENARIO})')
     p.add_argument('--duration', type=_positive, default=None, metavar='S',
                    help="sim seconds to run (default: the scenario's end_time)")
-    p.add_argument('--wall-limit', type=_positive, default=DEFAULT_WALL_LIMIT_S, metavar='S',
-                   help='end the run after this many wall seconds of walking, whatever the '
-                        f'sim time (default {DEFAULT_WALL_LIMIT_S:g})')
+    p.add_argument('--wall-limit', type=_positive, default=None, metavar='S',
+                   help='end the run after this many wall seconds of walking (from its first '
+                        'step), whatever the sim time; the run then exits with code '
+                        f'{EXIT_CUT_SHORT} (default: no limit; a sim time that stops for '
+                        f'{STALL_TIMEOUT_S:g} s ends the run)')
     p.add_argument('--on-fall', choices=ON_FALL, default='stop',
                    help="'stop': end the run shortly after a fall (default); 'reset': "
                         'walker_sim starts the walker again and the run goes on')

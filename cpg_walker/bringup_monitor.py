@@ -38,6 +38,8 @@ class Progress:
     Attributes:
         sim_time: Stamp of the latest odom, s; None before the first.
         clock_wall: time.monotonic() when sim time last advanced, s.
+        walking_wall: time.monotonic() when sim time first advanced (the walk began: every
+            node is up), s; None before.
         heel_strikes: heel_strike events seen.
         steps_measured: gait/step_metrics messages seen.
         step_speed: Speed of the latest measured step, m/s (NaN before one).
@@ -52,6 +54,7 @@ class Progress:
 
     sim_time: float | None = None
     clock_wall: float = 0.0
+    walking_wall: float | None = None
     heel_strikes: int = 0
     steps_measured: int = 0
     step_speed: float = math.nan
@@ -107,6 +110,8 @@ class RunMonitor(Node):
             self.progress.hip_start = sample
         if self.progress.sim_time is None or sample[0] != self.progress.sim_time:
             self.progress.clock_wall = time.monotonic()
+            if self.progress.sim_time is not None and self.progress.walking_wall is None:
+                self.progress.walking_wall = self.progress.clock_wall
         self.progress.sim_time = sample[0]
         self.progress.hip_end = sample
 

@@ -31,13 +31,14 @@ class Limits:
 
     Attributes:
         duration: Sim seconds to run, s.
-        wall_limit: Wall seconds the walking may take at most, s.
+        wall_limit: Wall seconds the walking may take at most, s, counted from the walk's
+            first step; None: no limit (a stalled sim time still ends the run).
         end_on_fall: End the run FALL_GRACE_S after the first fall (walker_sim on_fall
             'stop'); else walker_sim resets the walker and the run goes on.
     """
 
     duration: float
-    wall_limit: float
+    wall_limit: float | None = None
     end_on_fall: bool = True
 
 
@@ -49,11 +50,13 @@ class Outcome:
         reason: What ended it, for people ('the scenario ended', ...).
         error: Non-empty when the run failed (a node died, no sim time, ...).
         signum: The signal that interrupted the run, or None.
+        cut_short: The wall-time limit ended the run before its sim time was done.
     """
 
     reason: str
     error: str = ''
     signum: int | None = None
+    cut_short: bool = False
 
 
 class _Signals:
@@ -103,7 +106,8 @@ def _wait_for_nodes(monitor: RunMonitor, started: Sequence[NodeProcess],
 
 
 def _check(processes: Sequence[NodeProcess], progress: Progress, started: float,
-           limits: Limits, signals: _Signals) -> Outcome | None:
+           limits: Limits, signals: _Signals,
+           visible: Callable[[], set[str]]) -> Outcome | None:
     now, sim = time.monotonic(), progress.sim_time
     if signals.received:
         return Outcome(f'interrupted by signal {signals.received}', signum=signals.received)
@@ -120,15 +124,34 @@ def _check(processes: Sequence[NodeProcess], progress: Progress, started: float,
     if limits.end_on_fall and progress.fall_time is not None and \
             now - progress.fall_wall >= cfg.FALL_GRACE_S:
         return Outcome('the walker fell')
-    if sim is None and now - started > cfg.START_TIMEOUT_S:
-        return Outcome('no sim time', error=f'no odom from walker_sim within '
-                                            f'{cfg.START_TIMEOUT_S:g} s of the last start')
-    if sim is not None and now - progress.clock_wall > cfg.STALL_TIMEOUT_S:
+    walking = progress.walking_wall
+    if walking is None:
+        # Nodes may take long to start on a loaded machine (imports, compiled kernels):
+        # sim time is not expected to move before every one of them is up.
+        if now - started > cfg.START_TIMEOUT_S:
+            names = [p.name for p in processes]
+            return Outcome('the walk did not start',
+                           error=_not_started(progress, names, visible()))
+        return None
+    if now - progress.clock_wall > cfg.STALL_TIMEOUT_S:
         return Outcome('sim time stalled', error=f'sim time has stayed at {sim:.3f} s for '
                                                  f'{cfg.STALL_TIMEOUT_S:g} s')
-    if now - started >= limits.wall_limit:
-        return Outcome(f'wall-time limit of {limits.wall_limit:g} s reached')
+    if limits.wall_limit is not None and now - walking >= limits.wall_limit:
+        return Outcome(f'the wall-time limit of {limits.wall_limit:g} s ended the run at '
+                       f'{sim:.3f} s of {limits.duration:g} s sim time', cut_short=True)
     return None
+
+
+def _not_started(progress: Progress, names: Sequence[str], visible: set[str]) -> str:
+    """Why the walk has not started, naming the nodes that are not up."""
+    missing = [name for name in names if name not in visible]
+    waited = f'{cfg.START_TIMEOUT_S:g} s after the last node was started'
+    if missing:
+        return (f'not up {waited}: {", ".join(missing)} (not on the graph; see their logs)')
+    if progress.sim_time is None:
+        return f'no odom from {cfg.SIMULATOR} {waited}, although every node is on the graph'
+    return (f'{cfg.SIMULATOR} is still at its initial state {waited}: it had no command from '
+            f'{cfg.CONTROLLER}, although every node is on the graph')
 
 
 def _progress_line(progress: Progress, started: float) -> str:
@@ -153,7 +176,8 @@ def _walk(processes: Sequence[NodeProcess], env: Mapping[str, str], monitor: Run
     say(f'started {last.name} (pid {last.pid})')
     started = next_line = time.monotonic()
     while True:
-        outcome = _check(processes, monitor.progress, started, limits, signals)
+        outcome = _check(processes, monitor.progress, started, limits, signals,
+                         monitor.visible_nodes)
         if outcome is not None:
             return outcome
         if time.monotonic() >= next_line:
@@ -224,7 +248,8 @@ def execute(processes: Sequence[NodeProcess], env: Mapping[str, str], run_dir: P
 
     Returns:
         0 when the run worked (also when the walker fell or the analysis had too little to
-        work with), 1 when it failed, 130/143 when SIGINT/SIGTERM interrupted it.
+        work with), 1 when it failed, 3 when the wall-time limit cut it short (the bag and
+        its analysis are kept), 130/143 when SIGINT/SIGTERM interrupted it.
 
     Raises:
         BringupError: A node failed, sim time never came or stalled, or no bag was written.
@@ -245,8 +270,13 @@ def execute(processes: Sequence[NodeProcess], env: Mapping[str, str], run_dir: P
     elif problem:
         say(f'analysis: {problem}')
     say(_summary(progress))
+    if outcome.cut_short:
+        say(f'RUN CUT SHORT: {outcome.reason}; the scenario did not finish (exit code '
+            f'{cfg.EXIT_CUT_SHORT}); raise --wall-limit or leave it out')
     say(f'bag: {bag}')
     if not problem:
         say(f'report: {analysis / "report.md"}')
         say('figures: ' + ', '.join(str(p) for p in sorted(analysis.glob('*.png'))))
-    return cfg.EXIT_ON_SIGNAL.get(outcome.signum, 1) if outcome.signum else 0
+    if outcome.signum:
+        return cfg.EXIT_ON_SIGNAL.get(outcome.signum, 1)
+    return cfg.EXIT_CUT_SHORT if outcome.cut_short else 0
