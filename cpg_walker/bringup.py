@@ -13,7 +13,7 @@ from pathlib import Path
 
 from cpg_walker.bringup_processes import NodeProcess, child_environment
 from cpg_walker.errors import CpgWalkerError
-from cpg_walker.share import data_file, share_directories
+from cpg_walker.share import data_file, PackageDataError, share_directories
 
 __all__ = ['BringupError', 'NodeSpec', 'command_line', 'node_specs', 'register',
            'ros_environment']
@@ -82,7 +82,10 @@ def node_specs(scenario: Path, duration_s: float, bag: Path,
     before the controller's first command, so once everything else has found everything
     else the recorder misses nothing of the walk.
     """
-    cpg = [('config', str(data_file('config', 'cpg.yaml')))]
+    try:
+        cpg = [('config', str(data_file('config', 'cpg.yaml')))]
+    except PackageDataError as err:
+        raise BringupError(str(err)) from None
     cpg.append(('wait_for_drive', True))   # the supervisor's first drive, before stepping
     return [
         NodeSpec(RECORDER, 'cpg_walker.bag_recorder_node', (('output', str(bag)),)),

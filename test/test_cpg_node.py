@@ -1,6 +1,7 @@
 """The cpg_controller node against a fake walker: lockstep answers, freezing, bad drives."""
 
 import math
+from pathlib import Path
 import sys
 import time
 
@@ -16,9 +17,12 @@ from sensor_msgs.msg import JointState  # noqa: E402
 from cpg_controller.assembly import CONTACT_NAMES, parse_contacts  # noqa: E402
 from cpg_controller.assembly import parse_odometry, SensorAssembler  # noqa: E402
 from cpg_controller.network import Cpg  # noqa: E402
+from cpg_controller.params import load_cpg_params  # noqa: E402
 from cpg_controller.signals import JOINT_NAMES, UNIT_NAMES  # noqa: E402
 
 DT_NS = 2_000_000
+#: What the node with no config parameter runs: the package's config/cpg.yaml.
+PACKAGE_CPG = load_cpg_params(Path(__file__).resolve().parents[1] / 'config' / 'cpg.yaml')
 
 
 def joint_values(k):
@@ -100,7 +104,9 @@ class FakeWalker:
 @pytest.fixture
 def walker(start_process, ros_env):
     controller = start_process([sys.executable, '-m', 'cpg_controller.cpg_controller_node',
-                                '--ros-args', '-p', 'stale_timeout:=0.3'])
+                                '--ros-args', '-p', 'stale_timeout:=0.3',
+                                # no supervisor here: do not wait for one
+                                '-p', 'wait_for_drive:=false'])
     rclpy.init()
     fake = FakeWalker()
     try:
@@ -115,8 +121,9 @@ class CoreReplay:
     """The same steps run through the core in this process."""
 
     def __init__(self):
-        self.cpg, self.assembler = Cpg(), SensorAssembler()
-        self.last_ns, self.u_e, self.u_s = None, 0.5, 1.0
+        self.cpg, self.assembler = Cpg(PACKAGE_CPG), SensorAssembler()
+        drive = PACKAGE_CPG.drive
+        self.last_ns, self.u_e, self.u_s = None, drive.u_e_nominal, drive.u_s_nominal
 
     def step(self, k):
         ns = k * DT_NS

@@ -11,7 +11,7 @@ import numpy as np
 from cpg_walker.analysis.loading import RunData
 from cpg_walker.analysis.metrics import GRAVITY_M_S2, heel_strikes
 from cpg_walker.errors import AnalysisError, ReferenceDataError
-from cpg_walker.share import data_file
+from cpg_walker.share import data_file, PackageDataError
 
 __all__ = [
     'HUMAN_LEG_LENGTH_M',
@@ -36,9 +36,12 @@ def default_reference() -> Path:
     """The package's reference/human_walk_fukuchi2018.json (cpg_walker.share's search).
 
     Raises:
-        PackageDataError: it is installed nowhere (the message lists where it looked).
+        ReferenceDataError: it is installed nowhere (the message lists where it looked).
     """
-    return data_file('reference', _REFERENCE_NAME)
+    try:
+        return data_file('reference', _REFERENCE_NAME)
+    except PackageDataError as err:
+        raise ReferenceDataError(str(err)) from None
 
 
 @dataclass(frozen=True)
