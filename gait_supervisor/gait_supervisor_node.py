@@ -213,7 +213,8 @@ class GaitSupervisorNode(Node):
     def diagnostics(self, stamp):
         """The node's health as a DiagnosticArray stamped ``stamp``."""
         problems, values = self.core.health()
-        values = {**values, 'rejected_inputs': self.rejected, 'clock_jumps': self.clock_jumps.count}
+        values = {**values, 'rejected_inputs': self.rejected,
+                  'clock_jumps': self.clock_jumps.count}
         level = DiagnosticStatus.WARN if problems else DiagnosticStatus.OK
         status = messages.status_message(
             'gait_supervisor', level, '; '.join(problems) or 'ok', values)

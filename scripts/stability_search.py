@@ -17,9 +17,9 @@ an asymptotically stable period-1 gait.
 cost rho + 10 (s^-1) x the step-period range over the last 10 steps (a gait that has
 not settled) + 5 |V - V_target| (without --target, no speed term), 10 + the unwalked fraction for a
 fall; with --kicks F1,F2, + 1 for each kick (every walker rate at the section scaled by F)
-that falls within 10 s; with --drives, the worst of that cost (without the speed term) over those u_e. Runs
-are deterministic: the same command gives the same digits. --legs N continues over N legs
-(floquet.converge); --from-config starts those legs from config/cpg.yaml instead of the
+that falls within 10 s; with --drives, the worst of that cost (without the speed term) over
+those u_e. Runs are deterministic: the same command gives the same digits. --legs N continues
+over N legs (floquet.converge); --from-config starts those legs from config/cpg.yaml instead of the
 defaults.
 """
 

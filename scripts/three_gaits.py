@@ -5,10 +5,10 @@ config/cpg.yaml, the drive fixed) from the stand-in gait's orbit state, the only
 CPG walks from (it does not initiate gait from standing, docs/gait_map.md). Then report the
 steps walked, whether any fall or scuff happened, the means of the last 10 steps (speed,
 step length, step frequency, V/sqrt(g l) with l = 0.8 m the leg length), the largest
-|V(n) - V(n-1)| over them (how close to period-1 the gait has settled), the largest step-to-step multiplier at
-the section after the last heel strike (cpg_walker.step_map, central differences, h = 1e-6)
-and which of the kicks (every walker rate at that section scaled by 0.95 and 1.05) fall
-within 10 s.
+|V(n) - V(n-1)| over them (how close to period-1 the gait has settled), the largest
+step-to-step multiplier at the section after the last heel strike (cpg_walker.step_map,
+central differences, h = 1e-6) and which of the kicks (every walker rate at that section
+scaled by 0.95 and 1.05) fall within 10 s.
 
     python scripts/three_gaits.py [--duration 60] [--out data/experiments/three_gaits.json]
 

@@ -6,7 +6,6 @@ import sys
 import numpy as np
 import pytest
 
-pytest.importorskip('walker_sim.simulator')
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'benchmarks'))
 
 from bench_cpg import walk  # noqa: E402

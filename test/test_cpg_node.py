@@ -8,17 +8,16 @@ import time
 import numpy as np
 import pytest
 
-rclpy = pytest.importorskip('rclpy')
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from nav_msgs.msg import Odometry
+import rclpy
+from sensor_msgs.msg import JointState
 
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus  # noqa: E402
-from nav_msgs.msg import Odometry  # noqa: E402
-from sensor_msgs.msg import JointState  # noqa: E402
-
-from cpg_controller.assembly import CONTACT_NAMES, parse_contacts  # noqa: E402
-from cpg_controller.assembly import parse_odometry, SensorAssembler  # noqa: E402
-from cpg_controller.network import Cpg  # noqa: E402
-from cpg_controller.params import load_cpg_params  # noqa: E402
-from cpg_controller.signals import JOINT_NAMES, UNIT_NAMES  # noqa: E402
+from cpg_controller.assembly import CONTACT_NAMES, parse_contacts
+from cpg_controller.assembly import parse_odometry, SensorAssembler
+from cpg_controller.network import Cpg
+from cpg_controller.params import load_cpg_params
+from cpg_controller.signals import JOINT_NAMES, UNIT_NAMES
 
 DT_NS = 2_000_000
 #: What the node with no config parameter runs: the package's config/cpg.yaml.

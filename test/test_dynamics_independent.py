@@ -220,7 +220,8 @@ def test_oracle_rejects_bad_input(model):
 
 @pytest.fixture(scope='module')
 def dynamics():
-    return pytest.importorskip('walker_sim.dynamics', reason='walker_sim.dynamics not present')
+    import walker_sim.dynamics
+    return walker_sim.dynamics
 
 
 def _sim_params(slope):

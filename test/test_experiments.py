@@ -156,7 +156,6 @@ def test_bad_rate_limits_are_config_errors(value):
 
 @pytest.mark.slow
 def test_a_short_transition_analogue_in_process_reaches_its_target(tmp_path):
-    pytest.importorskip('walker_sim.simulator')
     from cpg_controller.params import load_cpg_params
     from cpg_walker.closed_loop import run
     from gait_supervisor.config import load_supervisor_params

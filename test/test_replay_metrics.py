@@ -67,7 +67,8 @@ def test_replayed_bag_gives_the_supervisor_the_same_step_metrics(listener, start
     while node.count_subscribers('/replay/gait_events') < 1 and time.monotonic() < deadline:
         executor.spin_once(timeout_sec=0.05)
     replay = start_process([sys.executable, '-m', 'cpg_walker.bag_replay_node', '--ros-args',
-                            '-r', '__ns:=/replay', '-p', f'bag:={bag}', '-p', 'rate:=1.0', '-p', 'start_delay:=3.0',
+                            '-r', '__ns:=/replay', '-p', f'bag:={bag}', '-p', 'rate:=1.0',
+                            '-p', 'start_delay:=3.0',
                             '-p', 'topics:=[clock, odom, foot_contacts, gait_events]'])
     deadline = time.monotonic() + 60.0
     while len(received) < len(expected) and time.monotonic() < deadline:
