@@ -18,7 +18,9 @@ from cpg_controller.errors import CpgError, CpgInputError, CpgParamError
 from cpg_controller.network import Cpg
 from cpg_controller.params import CpgParams, load_cpg_params
 from cpg_controller.signals import JOINT_NAMES, LEGS, Sensors, UNIT_NAMES
+from cpg_walker.info_subscription import InfoSubscription
 from cpg_walker.node_main import run_node
+from cpg_walker.pairing import gid_text, Pairing
 from cpg_walker.wire import JointStateReader, JointStateWire, OdometryReader, WireError
 
 
@@ -33,6 +35,11 @@ KNEES = ('left_knee', 'right_knee')
 DEPTH = 5000
 LOG_PERIOD_S = 1.0   # wall s between log lines of one kind of problem
 POLL_S = 0.05   # wall s between checks for states that wait too long
+#: Heel strikes without a drive from the paired supervisor (it answers each one) after which
+#: the pairing is given up, so that a restarted supervisor is paired again (a killed one
+#: stays on the graph until its DDS lease runs out).
+UNANSWERED_STRIKES = 3
+GRAPH_PERIOD_S = 0.25   # wall s between looks at the graph for publishers of cpg/drive
 DRIVE_WAIT_S = 0.3   # wall s a state waits for the drive answering its heel strike
 FIRST_DRIVE_WAIT_S = 3.0   # wall s the first state waits for a (latched) drive
 DRIVES_KEPT = 64   # drives kept by stamp
@@ -115,7 +122,7 @@ class CpgController(Node):
         self.counts = {'steps': 0, 'frozen': 0, 'rejected_drive': 0, 'rejected_input': 0,
                        'clamped_dt': 0, 'strike_waits': 0, 'resyncs': 0, 'drive_waits': 0,
                        'drive_timeouts': 0, 'duplicates': 0, 'skipped': 0,
-                       'strike_timeouts': 0, 'reanswers': 0}
+                       'strike_timeouts': 0, 'reanswers': 0, 'foreign_drives': 0}
         self.answered_wall = 0.0   # wall s of the last answer
         self.prev_contacts = None   # foot_contacts of the last state answered
         self.drives: dict[int, tuple[float, float]] = {}   # stamp ns -> (u_e, u_s)
@@ -139,10 +146,14 @@ class CpgController(Node):
         # `ros2 topic pub` too), and a transient-local one that also receives the drive the
         # supervisor latched before this node started. Drives are kept by stamp, so a drive
         # received by both counts once.
-        self.create_subscription(JointState, 'cpg/drive', self.on_drive, 10)
-        self.create_subscription(JointState, 'cpg/drive', self.on_drive, QoSProfile(
-            depth=1, reliability=ReliabilityPolicy.RELIABLE,
-            durability=DurabilityPolicy.TRANSIENT_LOCAL))
+        # Both with each sample's publisher GID: only the drives of the supervisor this node
+        # is paired with count; another's are refused and reported (cpg_walker.pairing).
+        self.drive_pairing = Pairing('cpg/drive')
+        self.strikes_without_drive = 0
+        self.graph_wall = 0.0
+        for qos in (10, QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                                   durability=DurabilityPolicy.TRANSIENT_LOCAL)):
+            InfoSubscription(self, JointState, 'cpg/drive', qos, self.on_drive)
         # Free-running: the newest sample only, best effort (a lost sample is replaced 2 ms
         # later by the next, where a reliable reader would wait for its repair).
         state_qos = QoSProfile(depth=1, reliability=ReliabilityPolicy.BEST_EFFORT) \
@@ -172,7 +183,16 @@ class CpgController(Node):
             self.logged[kind] = now
             self.get_logger().error(message)
 
-    def on_drive(self, msg: JointState) -> None:
+    def on_drive(self, msg: JointState, info: dict | None = None) -> None:
+        gid = info['publisher_gid'].hex() if info else ''
+        now, pairing = time.monotonic(), self.drive_pairing
+        if gid and not pairing.own(gid, now):
+            if pairing.new_sender(gid):
+                self.get_logger().warning(f'cpg/drive from a second publisher {gid}: ignored, '
+                                          f'paired with {pairing.gid}')
+            self.problem('foreign_drives', 'cpg/drive from a second publisher ignored '
+                         '(cpg_controller applies only the supervisor it is paired with)')
+            return
         try:
             u_e, u_s = parse_drive(msg.name, msg.position)
             self.cpg.check_drive(u_e, u_s)
@@ -180,11 +200,40 @@ class CpgController(Node):
             self.problem('rejected_drive', f'cpg/drive rejected, keeping u_e={self.u_e}, '
                          f'u_s={self.u_s}: {err}')
             return
+        self.strikes_without_drive = 0
+        if gid and pairing.pair(gid, now):
+            self.get_logger().info(f'paired with the supervisor publishing cpg/drive as {gid}')
         self.u_e, self.u_s = u_e, u_s
         self.drives[stamp_ns(msg.header)] = (u_e, u_s)
         for old in sorted(self.drives)[:-DRIVES_KEPT]:
             del self.drives[old]
         self.try_step()
+
+    def drive_publishers(self) -> list[str]:
+        """GIDs (hex) of the publishers of cpg/drive on the graph now."""
+        return [gid_text(info.endpoint_gid) for info in self.get_publishers_info_by_topic(
+            self.resolve_topic_name('cpg/drive'))]
+
+    def check_drive_publishers(self, now: float) -> None:
+        """Report new publishers of cpg/drive; give a pairing up when its supervisor left
+        the graph or sent nothing for DRIVE_SILENCE_S."""
+        if now - self.graph_wall < GRAPH_PERIOD_S:
+            return
+        self.graph_wall = now
+        publishers = self.drive_publishers()
+        fresh = self.drive_pairing.new_on_graph(publishers)
+        reason = self.drive_pairing.check(now, float('inf'), publishers)
+        if reason is None and self.drive_pairing.paired and \
+                self.strikes_without_drive > UNANSWERED_STRIKES:
+            reason = f'no drive for the last {self.strikes_without_drive} heel strikes'
+            self.drive_pairing.drop()
+        if reason is not None:
+            self.get_logger().warning(f'pairing with the supervisor given up ({reason}); '
+                                      'the next valid drive pairs again')
+        if fresh:
+            self.get_logger().warning(
+                f'{len(publishers)} publishers on cpg/drive: cpg_controller applies only the '
+                'drive of the supervisor it is paired with')
 
     def drive_at(self, ns: int) -> tuple[float, float]:
         """The drive for the step answering state ns: the newest one stamped at or before
@@ -277,6 +326,7 @@ class CpgController(Node):
                                 f'{ahead * 1e-9} s after the last step')
         if self.plausible(stamp, 'heel_strike', behind=LATE_STRIKE_NS):
             self.assembler.add_heel_strike(stamp, side)
+            self.strikes_without_drive += 1
             self.strike_sides.append((stamp, side))
 
     def on_start(self, status, stamp: int) -> None:
@@ -381,6 +431,7 @@ class CpgController(Node):
         self.try_step()
 
     def check_stale(self) -> None:
+        self.check_drive_publishers(time.monotonic())
         self.try_step()   # states that waited for a drive go on after DRIVE_WAIT_S
         now = time.monotonic()
         if self.events_matched_wall is None and self.events_sub.get_publisher_count() > 0:
@@ -521,7 +572,9 @@ class CpgController(Node):
         status.level = DiagnosticStatus.OK if not self.last_problem else DiagnosticStatus.WARN
         status.message = self.last_problem or 'running'
         status.values = [KeyValue(key=k, value=str(v)) for k, v in self.counts.items()]
-        status.values += [KeyValue(key='u_e', value=repr(self.u_e)),
+        status.values += [KeyValue(key='drive_publishers',
+                                   value=str(len(self.drive_publishers()))),
+                          KeyValue(key='u_e', value=repr(self.u_e)),
                           KeyValue(key='u_s', value=repr(self.u_s))]
         self.last_problem = ''
         msg = DiagnosticArray(status=[status])

@@ -26,7 +26,7 @@ __all__ = ['ERROR_EVENTS', 'Outputs', 'WARN_EVENTS', 'ground_polyline', 'nanosec
            'stamp_of']
 
 ERROR_EVENTS = ('fall', 'scuff', 'bent_knee_landing')
-WARN_EVENTS = ('reset', 'command_timeout')
+WARN_EVENTS = ('reset', 'command_timeout', 'foreign_publisher')
 SIDE_COLOURS = {'body': (0.5, 0.5, 0.5), 'left': (0.1, 0.3, 0.9), 'right': (0.9, 0.2, 0.1)}
 
 

@@ -19,7 +19,9 @@ from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 
+from cpg_walker.info_subscription import InfoSubscription
 from cpg_walker.node_main import make_executor
+from cpg_walker.pairing import gid_text, Pairing
 from cpg_walker.wire import JointStateReader, WireError
 from walker_sim import messages as mg
 from walker_sim.errors import CommandError, ParameterError, WalkerError
@@ -46,6 +48,8 @@ LINGER_S = 0.3               # wall s of spinning after the last step, to delive
 #: Wall s, at most, that walker_sim waits at max_sim_time for its readers to acknowledge
 #: every sample before it exits (a slow recorder still gets the end of the run).
 ACK_WAIT_S = 5.0
+#: Wall s between looks at the graph for the publishers of joint_commands.
+GRAPH_PERIOD_S = 0.25
 
 
 def default_params_file() -> Path:
@@ -116,9 +120,14 @@ class WalkerSim(Node):
         lockstep = self.settings['mode'] == 'lockstep'
         # Raw bytes, read in place (cpg_walker.wire): no message object per period.
         self._command_reader = JointStateReader()
-        self.create_subscription(JointState, 'joint_commands', self._on_command, QoSProfile(
+        # With each sample's publisher GID: walker_sim steps only on the controller it is
+        # paired with (cpg_walker.pairing).
+        self.pairing = Pairing('joint_commands')
+        self._graph_at = 0.0
+        self._commands_topic = self.resolve_topic_name('joint_commands')
+        InfoSubscription(self, JointState, 'joint_commands', QoSProfile(
             depth=1000 if lockstep else 1, reliability=ReliabilityPolicy.RELIABLE if lockstep
-            else ReliabilityPolicy.BEST_EFFORT), raw=True)
+            else ReliabilityPolicy.BEST_EFFORT), self._on_command, raw=True)
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.create_timer(self._poll_period(), self._poll, clock=steady)
         self.create_timer(1.0, self._publish_diagnostics, clock=steady)
@@ -201,7 +210,54 @@ class WalkerSim(Node):
         self._expected_ns = self.out.last_ns
         self._published_at = time.monotonic()
 
-    def _on_command(self, data: bytes) -> None:
+    def command_publishers(self) -> list[str]:
+        """GIDs (hex) of the publishers of joint_commands on the graph now."""
+        return [gid_text(info.endpoint_gid)
+                for info in self.get_publishers_info_by_topic(self._commands_topic)]
+
+    def _foreign_command(self, gid: str) -> None:
+        """A command from a publisher other than the paired controller: counted, reported."""
+        self.get_logger().warning(
+            f'joint_commands from a second publisher ({gid}) ignored: walker_sim steps only on '
+            f'the controller it is paired with ({self.pairing.gid}); '
+            f'{self.pairing.foreign} ignored so far', throttle_duration_sec=1.0)
+        if self.pairing.new_sender(gid):
+            self._announce_foreign(f'publisher {gid} sent joint_commands')
+
+    def _announce_foreign(self, text: str) -> None:
+        """A `foreign_publisher` event on gait_events (recorded); value = publishers seen."""
+        state = self.walker.state
+        count = len(self.command_publishers())
+        self.out.publish_events([Event(state.t, 'foreign_publisher', state.stance_side, (
+            f'{text}; its commands are ignored', float(count)))], state.step_index)
+
+    def _check_publishers(self, now: float) -> None:
+        """Report new publishers of joint_commands; give the pairing up when the paired
+        controller left the graph or stayed silent past lockstep_timeout while running."""
+        if now - self._graph_at < GRAPH_PERIOD_S:
+            return
+        self._graph_at = now
+        publishers = self.command_publishers()
+        fresh = self.pairing.new_on_graph(publishers)
+        if fresh:
+            nodes = ', '.join(sorted({f'{i.node_namespace.rstrip("/")}/{i.node_name}'
+                                      for i in self.get_publishers_info_by_topic(
+                                          self._commands_topic)}))
+            self.get_logger().warning(
+                f'{len(publishers)} publishers on joint_commands ({nodes}): walker_sim steps '
+                f'only on the one it is paired with ({self.pairing.gid or "none yet"})')
+            self._announce_foreign(f'{len(publishers)} publishers on joint_commands')
+        timeout = self.settings['lockstep_timeout'] if self.phase == 'running' else 1e9
+        reason = self.pairing.check(now, timeout, publishers)
+        if reason is not None:
+            self.get_logger().warning(f'pairing with the controller given up ({reason}); the '
+                                      'next accepted command pairs again')
+
+    def _on_command(self, data: bytes, info: dict) -> None:
+        gid, now = info['publisher_gid'].hex(), time.monotonic()
+        if not self.pairing.own(gid, now):
+            self._foreign_command(gid)
+            return
         try:
             msg = self._command_reader.read(data)
             command = mg.command_from_joint_state(msg.name, msg.position, msg.effort, self.sim)
@@ -215,6 +271,7 @@ class WalkerSim(Node):
             return
         self.count.commands += 1
         if self._free():
+            self._pair(gid, now)
             self.command = command
             self._command_ns = msg.stamp_ns
             if self.phase == 'waiting':
@@ -226,6 +283,7 @@ class WalkerSim(Node):
         if msg.stamp_ns != self._expected_ns:
             self.count.stale += 1   # not the awaited answer: neither held nor stepped
             return
+        self._pair(gid, now)
         self.command = command
         self._command_ns = self._expected_ns
         self.phase = 'running'
@@ -235,6 +293,11 @@ class WalkerSim(Node):
                 f'wall without them (at {self.walker.t:.4f} s sim time)')
             self._timed_out_at = None
         self._advance()
+
+    def _pair(self, gid: str, now: float) -> None:
+        if self.pairing.pair(gid, now):
+            self.get_logger().info(f'paired with the controller publishing joint_commands as '
+                                   f'{gid}')
 
     def _free(self) -> bool:
         """Whether the walker runs free now (free mode, past its lockstep start)."""
@@ -325,6 +388,7 @@ class WalkerSim(Node):
 
     def _poll(self) -> None:
         now = time.monotonic()
+        self._check_publishers(now)
         if self.phase == 'waiting':
             if now - self._published_at >= REPUBLISH_PERIOD_S:
                 self._publish_start()
@@ -383,6 +447,9 @@ class WalkerSim(Node):
             'lockstep_timeouts': c.timeouts, 'commands_received': c.commands,
             'commands_rejected': c.rejected, 'commands_stale': c.stale, 'falls': c.falls,
             'resets': c.resets, 'step_index': self.walker.step_index,
+            'command_publishers': len(self.command_publishers()),
+            'commands_foreign': self.pairing.foreign,
+            'paired_controller': self.pairing.gid or 'none',
         }
         if self.settings['mode'] == 'free':
             values['command_age_max_periods'] = c.lag_max
