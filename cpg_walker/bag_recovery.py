@@ -23,7 +23,7 @@ if sys.version_info >= (3, 14):
 else:
     from backports import zstd
 
-__all__ = ['RecoveryResult', 'recover']
+__all__ = ['RecoveryResult', 'recover', 'storage_messages']
 
 _MAGIC = b'\x89MCAP0\r\n'
 _OP_HEADER, _OP_FOOTER, _OP_SCHEMA, _OP_CHANNEL, _OP_MESSAGE, _OP_CHUNK = 1, 2, 3, 4, 5, 6
@@ -171,7 +171,8 @@ def _recover_mcap(file: Path, builder: _BagBuilder) -> None:
             _handle_record(op, rec, builder, schemas)
             if op in (_OP_FOOTER, _OP_DATA_END):
                 consumed = size
-        builder.result.dropped_bytes = size - consumed
+        if hasattr(builder, 'result'):
+            builder.result.dropped_bytes = size - consumed
 
 
 def _recover_sqlite(file: Path, builder: _BagBuilder) -> None:
@@ -190,6 +191,43 @@ def _recover_sqlite(file: Path, builder: _BagBuilder) -> None:
             conn.close()
     except sqlite3.DatabaseError as err:
         raise RecoveryError(f'{str(file)!r}: cannot read the sqlite3 database: {err}') from err
+
+
+class _Collector:
+    """The builder interface of _recover_mcap/_recover_sqlite, keeping what it is given."""
+
+    def __init__(self, topics: set[str] | None) -> None:
+        self.topics = topics
+        self.names: dict[int, str] = {}
+        self.messages: list[tuple[str, int, bytes]] = []
+
+    def add(self, key: int, topic: str, msgtype: str, msgdef: str, qos: str) -> None:
+        if self.topics is None or topic in self.topics:
+            self.names[key] = topic
+
+    def write(self, key: int, stamp_ns: int, data: bytes) -> None:
+        topic = self.names.get(key)
+        if topic is not None:
+            self.messages.append((topic, stamp_ns, data))
+
+
+def storage_messages(file: Path | str, topics: set[str] | None = None
+                     ) -> list[tuple[str, int, bytes]]:
+    """(topic, stamp ns, CDR bytes) of every message of a storage file in the order it was
+    written (the recorder's order of arrival; a reader sorts by stamp instead), up to the
+    first cut record.
+
+    Args:
+        file: The bag's .mcap or .db3 file.
+        topics: Only these topics (None: all).
+
+    Raises:
+        RecoveryError: The file cannot be parsed.
+    """
+    file = Path(file)
+    collector = _Collector(topics)
+    (_recover_mcap if file.suffix == '.mcap' else _recover_sqlite)(file, collector)
+    return collector.messages
 
 
 def _backup_path(path: Path) -> Path:

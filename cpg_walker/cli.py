@@ -32,7 +32,7 @@ def _analyze(args: argparse.Namespace) -> int:
     from cpg_walker.analysis.report import analyze
 
     out = args.output or Path(f'{Path(args.bag).absolute()}_analysis')
-    result = analyze(args.bag, out, args.steady_steps, args.namespace, _log)
+    result = analyze(args.bag, out, args.steady_steps, args.namespace, _log, args.walk)
     print(result / 'report.md')
     return 0
 
@@ -41,7 +41,7 @@ def _figures(args: argparse.Namespace) -> int:
     from cpg_walker.analysis.report import make_figures
 
     for path in make_figures(args.bags, args.output, args.steady_steps, args.namespace,
-                             args.stick_interval_ms, _log):
+                             args.stick_interval_ms, _log, args.walk):
         print(path)
     return 0
 
@@ -66,6 +66,10 @@ def _common(parser: argparse.ArgumentParser) -> None:
                         help='steps at the end that count as steady walking (default 10)')
     parser.add_argument('--namespace', default=None,
                         help="namespace of the walker's topics when a bag holds several")
+    parser.add_argument('--walk', type=int, default=None, metavar='N',
+                        help='the walk to use (1 = first) of a bag that holds several (the '
+                             'walker restarted or was reset); analyze: default every walk, '
+                             'each on its own; figures: default the last')
 
 
 def register(subparsers) -> None:

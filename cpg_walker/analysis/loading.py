@@ -14,7 +14,7 @@ from cpg_walker.analysis.cdr import decode_batch, joint_state_layout, odometry_l
 from cpg_walker.analysis.kinematics import FOOT_POINT_NAMES, JOINT_NAMES
 from cpg_walker.errors import AnalysisError, BagReadError, EmptyBagError, MissingTopicError
 
-__all__ = ['GaitEvent', 'RunData', 'load_run', 'resolve_topic']
+__all__ = ['GaitEvent', 'RunData', 'Walks', 'load_run', 'load_walks', 'resolve_topic']
 
 REQUIRED = {'joint_states': 'sensor_msgs/msg/JointState', 'odom': 'nav_msgs/msg/Odometry',
             'gait_events': 'diagnostic_msgs/msg/DiagnosticArray'}
@@ -45,6 +45,7 @@ class RunData:
         events: gait_events statuses in time order.
         desired_speed, desired_frequency: (t s, value) arrays of the user's set points
             (stamped with the bag time); empty arrays when absent.
+        walk, walks: which walk of the bag this is (1-based) and how many it holds.
     """
 
     bag: str
@@ -59,6 +60,8 @@ class RunData:
     events: list[GaitEvent]
     desired_speed: tuple[np.ndarray, np.ndarray]
     desired_frequency: tuple[np.ndarray, np.ndarray]
+    walk: int = 1
+    walks: int = 1
 
 
 def resolve_topic(topics: list[str], name: str, namespace: str | None = None) -> str | None:
@@ -153,10 +156,57 @@ def _scalars(reader, conn, raws, stamps) -> tuple[np.ndarray, np.ndarray]:
     return np.asarray(stamps, dtype=np.int64) * 1e-9, np.asarray(values, dtype=float)
 
 
+def _build(bag, reader, conns: dict, data: dict, walk: int = 0, walks: int = 1) -> RunData:
+    """RunData from the raw messages of each needed topic (any order; sorted by stamp)."""
+    raw = data['raw']
+    joint_t, joints = _joint_arrays(raw['joint_states'], JOINT_NAMES, 'joint_states')
+    odom_t, hip_xy, pitch, hip_vx = _odom_arrays(raw['odom'], 'odom')
+    _check_finite('joint_states', joint_t, joints)
+    _check_finite('odom', odom_t, np.column_stack([hip_xy, pitch]))
+    contact_t = contacts = None
+    if raw.get('foot_contacts'):
+        contact_t, values = _joint_arrays(raw['foot_contacts'], FOOT_POINT_NAMES,
+                                          'foot_contacts')
+        contacts = values > 0.5
+    return RunData(
+        bag=str(bag), joint_t=joint_t, joints=joints, odom_t=odom_t, hip_xy=hip_xy,
+        pitch=pitch, hip_vx=hip_vx, contact_t=contact_t, contacts=contacts,
+        events=_events(reader, conns['gait_events'], raw['gait_events']),
+        desired_speed=_scalars(reader, conns.get('gait/desired_speed'),
+                               raw.get('gait/desired_speed', []),
+                               data['stamp'].get('gait/desired_speed', [])),
+        desired_frequency=_scalars(reader, conns.get('gait/desired_step_frequency'),
+                                   raw.get('gait/desired_step_frequency', []),
+                                   data['stamp'].get('gait/desired_step_frequency', [])),
+        walk=walk, walks=walks)
+
+
+def _open(reader, bag, namespace):
+    """The connections of the needed topics, checked."""
+    if reader.message_count == 0:
+        raise EmptyBagError(f'bag {str(bag)!r} holds no messages')
+    by_topic = {c.topic: c for c in reader.connections}
+    conns, missing = {}, []
+    for name, msgtype in {**REQUIRED, **OPTIONAL}.items():
+        topic = resolve_topic(list(by_topic), name, namespace)
+        if topic is not None and by_topic[topic].msgtype != msgtype:
+            raise BagReadError(f'topic {topic!r} has type {by_topic[topic].msgtype!r}, '
+                               f'expected {msgtype!r}')
+        if topic is not None and by_topic[topic].msgcount > 0:
+            conns[name] = by_topic[topic]
+        elif name in REQUIRED:
+            missing.append(name)
+    if missing:
+        raise MissingTopicError(
+            f'bag {str(bag)!r} lacks the topics {missing} (or they hold no messages)')
+    return conns
+
+
 def load_run(
     bag: Path | str, namespace: str | None = None, log: Callable[[str], None] = lambda _: None,
 ) -> RunData:
-    """Read joint_states, odom, gait_events (and foot_contacts, set points when present).
+    """Read joint_states, odom, gait_events (and foot_contacts, set points when present) of
+    the whole bag as one run (load_walks splits a bag that holds several walks).
 
     Args:
         bag: A complete bag directory (see bags.open_for_reading).
@@ -167,40 +217,116 @@ def load_run(
         EmptyBagError, MissingTopicError, BagReadError: As their names say.
     """
     with AnyReader([Path(bag)]) as reader:
-        if reader.message_count == 0:
-            raise EmptyBagError(f'bag {str(bag)!r} holds no messages')
-        by_topic = {c.topic: c for c in reader.connections}
-        conns, missing = {}, []
-        for name, msgtype in {**REQUIRED, **OPTIONAL}.items():
-            topic = resolve_topic(list(by_topic), name, namespace)
-            if topic is not None and by_topic[topic].msgtype != msgtype:
-                raise BagReadError(f'topic {topic!r} has type {by_topic[topic].msgtype!r}, '
-                                   f'expected {msgtype!r}')
-            if topic is not None and by_topic[topic].msgcount > 0:
-                conns[name] = by_topic[topic]
-            elif name in REQUIRED:
-                missing.append(name)
-        if missing:
-            raise MissingTopicError(
-                f'bag {str(bag)!r} lacks the topics {missing} (or they hold no messages)')
-        data = _read_raw(reader, conns, log)
-        raw = data['raw']
-        joint_t, joints = _joint_arrays(raw['joint_states'], JOINT_NAMES, 'joint_states')
-        odom_t, hip_xy, pitch, hip_vx = _odom_arrays(raw['odom'], 'odom')
-        _check_finite('joint_states', joint_t, joints)
-        _check_finite('odom', odom_t, np.column_stack([hip_xy, pitch]))
+        conns = _open(reader, bag, namespace)
+        return _build(bag, reader, conns, _read_raw(reader, conns, log))
+
+
+@dataclass
+class Walks:
+    """The walks of one bag, each a RunData, and how the bag was split.
+
+    Attributes:
+        runs: one RunData per walk, in the order they were recorded.
+        how: '' for a bag of one walk, else a sentence saying where it was split.
+    """
+
+    runs: list[RunData]
+    how: str = ''
+
+
+def _segments(stamps: list[int]) -> list[int]:
+    """Indices (in arrival order) where a topic's stamps go back: a new walk starts."""
+    return [i for i in range(1, len(stamps)) if stamps[i] < stamps[i - 1]]
+
+
+def _by_time(run: RunData, bounds: list[float]) -> list[RunData]:
+    """Split a run at the sim times bounds (each walk from one bound to the next)."""
+    edges = [-np.inf, *bounds, np.inf]
+    walks = []
+    for k in range(len(edges) - 1):
+        lo, hi = edges[k], edges[k + 1]
+
+        def cut(t, *arrays, lo=lo, hi=hi):
+            keep = (t >= lo) & (t < hi)
+            return [t[keep]] + [a[keep] for a in arrays]
+
+        joint_t, joints = cut(run.joint_t, run.joints)
+        odom_t, hip_xy, pitch, hip_vx = cut(run.odom_t, run.hip_xy, run.pitch, run.hip_vx)
         contact_t = contacts = None
-        if 'foot_contacts' in conns:
-            contact_t, values = _joint_arrays(raw['foot_contacts'], FOOT_POINT_NAMES,
-                                              'foot_contacts')
-            contacts = values > 0.5
-        return RunData(
-            bag=str(bag), joint_t=joint_t, joints=joints, odom_t=odom_t, hip_xy=hip_xy,
+        if run.contact_t is not None:
+            contact_t, contacts = cut(run.contact_t, run.contacts)
+        walks.append(RunData(
+            bag=run.bag, joint_t=joint_t, joints=joints, odom_t=odom_t, hip_xy=hip_xy,
             pitch=pitch, hip_vx=hip_vx, contact_t=contact_t, contacts=contacts,
-            events=_events(reader, conns['gait_events'], raw['gait_events']),
-            desired_speed=_scalars(reader, conns.get('gait/desired_speed'),
-                                   raw.get('gait/desired_speed', []),
-                                   data['stamp'].get('gait/desired_speed', [])),
-            desired_frequency=_scalars(reader, conns.get('gait/desired_step_frequency'),
-                                       raw.get('gait/desired_step_frequency', []),
-                                       data['stamp'].get('gait/desired_step_frequency', [])))
+            events=[e for e in run.events if lo <= e.time_s < hi],
+            desired_speed=tuple(cut(*run.desired_speed)),
+            desired_frequency=tuple(cut(*run.desired_frequency)),
+            walk=k + 1, walks=len(edges) - 1))
+    return [w for w in walks if len(w.joint_t)]
+
+
+def load_walks(
+    bag: Path | str, namespace: str | None = None, log: Callable[[str], None] = lambda _: None,
+) -> Walks:
+    """The walks a bag holds, each as its own RunData.
+
+    A bag holds several walks when the walker restarted while it was recorded: its sim time
+    then goes back, and the bag (sorted by stamp) interleaves the walks. They are separated
+    in the order the recorder wrote the messages (each topic's stamps go back where a walk
+    starts). A walker that fell and reset (a `reset` event; sim time goes on) is split at
+    each reset.
+
+    Raises:
+        EmptyBagError, MissingTopicError, BagReadError: As their names say.
+        RecoveryError: The storage file cannot be read in its written order.
+    """
+    from cpg_walker.bag_recovery import storage_messages
+    from cpg_walker.bags import find_storage_file
+
+    with AnyReader([Path(bag)]) as reader:
+        conns = _open(reader, bag, namespace)
+        data = _read_raw(reader, conns, log)
+        joint_stamps = np.sort(np.asarray(data['stamp']['joint_states'], dtype=np.int64))
+        if len(joint_stamps) < 2 or np.all(np.diff(joint_stamps) > 0):
+            run = _build(bag, reader, conns, data)
+            resets = sorted({e.time_s for e in run.events if e.kind == 'reset'})
+            if not resets:
+                return Walks([run])
+            walks = _by_time(run, resets)
+            for k, walk in enumerate(walks, 1):
+                walk.walk, walk.walks = k, len(walks)
+            return Walks(walks, f'the walker fell and was reset {len(resets)} time(s) (a '
+                                f'`reset` event at {", ".join(f"{t:.3f}" for t in resets)} s '
+                                f'sim time): {len(walks)} walks, split at the resets')
+        # Sim time went back: the walks interleave by stamp; take them in written order.
+        log('the bag holds several walks (sim time goes back); splitting them')
+        names = {conn.topic: name for name, conn in conns.items()}
+        file = find_storage_file(Path(bag))
+        per_topic: dict[str, list] = {name: [] for name in conns}
+        for topic, stamp, raw in storage_messages(file, set(names)):
+            per_topic[names[topic]].append((stamp, raw))
+        cuts = {name: _segments([s for s, _ in items]) for name, items in per_topic.items()}
+        count = len(cuts['joint_states']) + 1
+        walks, dropped = [], []
+        for k in range(count):
+            part = {'raw': {}, 'stamp': {}}
+            for name, items in per_topic.items():
+                if len(cuts[name]) + 1 != count:
+                    if name in REQUIRED:
+                        raise AnalysisError(
+                            f'bag {str(bag)!r}: joint_states hold {count} walks (sim time '
+                            f'goes back {count - 1} time(s)) but {name} {len(cuts[name]) + 1}')
+                    dropped.append(name)
+                    continue
+                edges = [0, *cuts[name], len(items)]
+                chunk = items[edges[k]:edges[k + 1]]
+                part['raw'][name] = [raw for _, raw in chunk]
+                part['stamp'][name] = [stamp for stamp, _ in chunk]
+            walks.append(_build(bag, reader, conns, part, k + 1, count))
+        starts = ', '.join(f'{w.joint_t[0]:.3f}..{w.joint_t[-1]:.3f} s' for w in walks)
+        how = (f'sim time goes back {count - 1} time(s) (the walker restarted while the bag '
+               f'was recorded): {count} walks, separated in the order they were recorded '
+               f'({starts} sim time)')
+        if dropped:
+            how += f'; {", ".join(sorted(set(dropped)))} left out (not split like the rest)'
+        return Walks(walks, how)

@@ -24,6 +24,10 @@ __all__ = [
 GRAVITY_M_S2 = 9.81
 #: Leg length l of V / sqrt(g l) (m), as in the paper.
 LEG_LENGTH_M = 0.8
+#: Step periods (s) a walker can have; a step outside them is not reported (two walks
+#: mixed up, a repeated event, a gap in the recording).
+MIN_STEP_PERIOD_S = 0.1
+MAX_STEP_PERIOD_S = 5.0
 
 #: Columns of the per-step table, in CSV order, with their meaning.
 STEP_COLUMNS = {
@@ -131,6 +135,11 @@ def step_table(run: RunData, leg_length_m: float = LEG_LENGTH_M) -> dict[str, np
     Raises:
         AnalysisError: Fewer than two heel strikes, or heel strikes out of the odom time range.
     """
+    with np.errstate(divide='ignore', invalid='ignore'):   # implausible ones are left out
+        return _step_table(run, leg_length_m)
+
+
+def _step_table(run: RunData, leg_length_m: float) -> dict[str, np.ndarray]:
     times, feet = heel_strikes(run)
     if times[0] < run.odom_t[0] or times[-1] > run.odom_t[-1]:
         raise AnalysisError(f'heel strikes span {times[0]:.3f}..{times[-1]:.3f} s but odom only '
@@ -162,7 +171,27 @@ def step_table(run: RunData, leg_length_m: float = LEG_LENGTH_M) -> dict[str, np
         rows['stance_fraction'], rows['swing_fraction'] = stance, 1.0 - stance
     for joint, name in enumerate(('hip', 'knee', 'ankle')):
         rows[f'{name}_rom_deg'] = _rom_deg(run, stride_start, stop, feet[1:], joint)
-    return {name: rows[name] for name in STEP_COLUMNS}
+    keep = plausible_periods(period)
+    if not keep.any():
+        raise AnalysisError(f'bag {run.bag!r}: none of the {len(period)} steps has a period '
+                            f'within [{MIN_STEP_PERIOD_S}, {MAX_STEP_PERIOD_S}] s')
+    table = {name: rows[name][keep] for name in STEP_COLUMNS}
+    table['step'] = np.arange(1, int(keep.sum()) + 1)
+    return table
+
+
+def plausible_periods(period: np.ndarray) -> np.ndarray:
+    """Which step periods (s) a walker can have: within [MIN_STEP_PERIOD_S,
+    MAX_STEP_PERIOD_S]. Shorter ones come from two walks mixed up or repeated events, longer
+    ones from a gap in the recording; neither is reported as a step."""
+    return (period >= MIN_STEP_PERIOD_S) & (period <= MAX_STEP_PERIOD_S)
+
+
+def implausible_steps(run: RunData) -> list[float]:
+    """Periods (s) of the heel strike pairs step_table leaves out (plausible_periods)."""
+    times, _ = heel_strikes(run)
+    period = np.diff(times)
+    return period[~plausible_periods(period)].tolist()
 
 
 def steady_summary(steps: dict[str, np.ndarray], last_n: int = 10) -> dict[str, tuple]:

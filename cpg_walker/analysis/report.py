@@ -21,26 +21,48 @@ from cpg_walker.analysis.curves import (
     human_froude,
     load_human_reference,
 )
-from cpg_walker.analysis.loading import RunData, load_run
+from cpg_walker.analysis.loading import load_walks, RunData, Walks
 from cpg_walker.analysis.metrics import (
     GRAVITY_M_S2,
+    implausible_steps,
     LEG_LENGTH_M,
+    MAX_STEP_PERIOD_S,
+    MIN_STEP_PERIOD_S,
     STEP_COLUMNS,
     step_table,
     steady_summary,
 )
 from cpg_walker.bags import check_output_path, open_for_reading
+from cpg_walker.errors import AnalysisError
 
-__all__ = ['analyze', 'load_bag', 'make_figures']
+__all__ = ['analyze', 'load_bag', 'make_figures', 'pick_walk']
 
 Log = Callable[[str], None]
 
 
-def load_bag(bag: Path | str, workdir: Path, namespace: str | None, log: Log) -> RunData:
-    """Open (recovering into workdir if needed) and load one bag."""
-    run = load_run(open_for_reading(bag, workdir, log), namespace, log)
-    run.bag = str(bag)
-    return run
+def load_bag(bag: Path | str, workdir: Path, namespace: str | None, log: Log) -> Walks:
+    """Open (recovering into workdir if needed) and load one bag, split into its walks."""
+    walks = load_walks(open_for_reading(bag, workdir, log), namespace, log)
+    for run in walks.runs:
+        run.bag = str(bag)
+    return walks
+
+
+def pick_walk(walks: Walks, walk: int | None, log: Log) -> RunData:
+    """Walk number walk (1-based) of a bag; None: the only one, or the last with a log line.
+
+    Raises:
+        AnalysisError: No such walk.
+    """
+    count = len(walks.runs)
+    if walk is None:
+        if count > 1:
+            log(f'{walks.how}; using the last one (choose another with --walk N)')
+        return walks.runs[-1]
+    if not 1 <= walk <= count:
+        raise AnalysisError(f'--walk {walk}: the bag holds {count} walk(s)'
+                            + (f' ({walks.how})' if walks.how else ''))
+    return walks.runs[walk - 1]
 
 
 def _write_csv(path: Path, header: list[str], rows) -> None:
@@ -65,9 +87,9 @@ def _write_curves(path: Path, curves) -> None:
 
 
 def _report_text(bag: str, summary: dict, last_n: int, n_steps: int, curves,
-                 comparison: dict, human, froude_h: float) -> str:
+                 comparison: dict, human, froude_h: float, notes: list[str]) -> str:
     speed, froude = summary['speed_m_s'][0], summary['froude'][0]
-    lines = [f'# Walking analysis of `{bag}`', '',
+    lines = [f'# Walking analysis of `{bag}`', '', *[f'{note}\n' for note in notes],
              f'{n_steps} steps; steady part = last {summary["speed_m_s"][2]} steps '
              f'(asked for {last_n}). Mean ± SD:', '',
              '| metric | mean | SD |', '| --- | --- | --- |']
@@ -107,9 +129,67 @@ def _new_workspace(out: Path) -> Path:
     return Path(tempfile.mkdtemp(prefix=f'.{out.name}.', dir=out.parent))
 
 
+def _analyze_run(run: RunData, tmp: Path, bag: str, last_n: int, human,
+                 notes: list[str], log: Log) -> dict:
+    """Every output of one walk into the existing directory tmp; returns its summary."""
+    log('computing steps and curves')
+    steps = step_table(run)
+    odd = implausible_steps(run)
+    if odd:
+        notes = [*notes, f'{len(odd)} heel strike pair(s) with an implausible period (outside '
+                         f'[{MIN_STEP_PERIOD_S}, {MAX_STEP_PERIOD_S}] s: '
+                         f'{", ".join(f"{p:.3g}" for p in odd[:5])} s) are not counted as '
+                         'steps.']
+    summary = steady_summary(steps, last_n)
+    curves = cycle_curves(run, last_n)
+    comparison = compare_with_human(curves, human)
+    _write_steps(tmp / 'steps.csv', steps)
+    _write_curves(tmp / 'curves.csv', curves)
+    _write_csv(tmp / 'human_comparison.csv', ['joint', *comparison['hip']],
+               ([j, *c.values()] for j, c in comparison.items()))
+    result = {'bag': bag, 'walk': run.walk, 'walks': run.walks, 'steps': len(steps['step']),
+              'implausible_steps_left_out': len(odd), 'steady_steps': last_n,
+              'summary': {k: {'mean': m, 'sd': s, 'n': n} for k, (m, s, n) in summary.items()},
+              'human_comparison': comparison}
+    (tmp / 'summary.json').write_text(json.dumps(result, indent=2, allow_nan=True))
+    (tmp / 'columns.md').write_text(_columns_text())
+    log('drawing figures')
+    label = f'{summary["speed_m_s"][0]:.2f} m/s'
+    figures.plot_speed_and_step_length([(label, run, steps)], tmp / 'speed_step_length.png')
+    figures.plot_joint_curves([(label, curves)], tmp / 'joint_curves.png')
+    figures.plot_human_comparison(curves, human, label, tmp / 'human_comparison.png')
+    figures.plot_sticks([(label, run, figures.stick_window(run))], tmp / 'sticks.png')
+    (tmp / 'report.md').write_text(_report_text(
+        bag, summary, last_n, len(steps['step']), curves, comparison, human,
+        human_froude(human), notes))
+    return result
+
+
+def _walks_report(bag: str, how: str, rows: list[tuple]) -> str:
+    """report.md of a bag of several walks: how it was split and where each walk's is."""
+    lines = [f'# Walking analysis of `{bag}`', '',
+             f'This bag holds {len(rows)} walks: {how}. Each is analysed on its own, in '
+             '`walk_<N>/` (`cpg-walker analyze BAG --walk N` analyses one alone).', '',
+             '| walk | sim time (s) | steps | speed, last steps (m/s) | report |',
+             '| --- | --- | --- | --- | --- |']
+    for k, run, result in rows:
+        span = f'{run.joint_t[0]:.3f}..{run.joint_t[-1]:.3f}'
+        if isinstance(result, dict):
+            speed = result['summary']['speed_m_s']['mean']
+            lines.append(f'| {k} | {span} | {result["steps"]} | {speed:.3f} | '
+                         f'[walk_{k}/report.md](walk_{k}/report.md) |')
+        else:
+            lines.append(f'| {k} | {span} | — | — | not analysed: {result} |')
+    return '\n'.join([*lines, ''])
+
+
 def analyze(bag: Path | str, out: Path | str, last_n: int = 10, namespace: str | None = None,
-            log: Log = lambda _: None) -> Path:
+            log: Log = lambda _: None, walk: int | None = None) -> Path:
     """Analyse one bag into the new directory out (written in a temporary one, then renamed).
+
+    A bag holding several walks (the walker restarted or was reset while it was recorded)
+    is split into them (loading.load_walks): each is analysed into out/walk_<N>/ and
+    out/report.md says how the bag was split; walk (1-based) analyses that one alone into out.
 
     Returns:
         out.
@@ -122,30 +202,36 @@ def analyze(bag: Path | str, out: Path | str, last_n: int = 10, namespace: str |
     tmp = _new_workspace(out)
     try:
         with tempfile.TemporaryDirectory() as work:
-            run = load_bag(bag, Path(work), namespace, log)
-        log('computing steps and curves')
-        steps = step_table(run)
-        summary = steady_summary(steps, last_n)
-        curves = cycle_curves(run, last_n)
-        comparison = compare_with_human(curves, human)
-        _write_steps(tmp / 'steps.csv', steps)
-        _write_curves(tmp / 'curves.csv', curves)
-        _write_csv(tmp / 'human_comparison.csv', ['joint', *comparison['hip']],
-                   ([j, *c.values()] for j, c in comparison.items()))
-        (tmp / 'summary.json').write_text(json.dumps(
-            {'bag': str(bag), 'steps': len(steps['step']), 'steady_steps': last_n,
-             'summary': {k: {'mean': m, 'sd': s, 'n': n} for k, (m, s, n) in summary.items()},
-             'human_comparison': comparison}, indent=2, allow_nan=True))
-        (tmp / 'columns.md').write_text(_columns_text())
-        log('drawing figures')
-        label = f'{summary["speed_m_s"][0]:.2f} m/s'
-        figures.plot_speed_and_step_length([(label, run, steps)], tmp / 'speed_step_length.png')
-        figures.plot_joint_curves([(label, curves)], tmp / 'joint_curves.png')
-        figures.plot_human_comparison(curves, human, label, tmp / 'human_comparison.png')
-        figures.plot_sticks([(label, run, figures.stick_window(run))], tmp / 'sticks.png')
-        (tmp / 'report.md').write_text(_report_text(
-            str(bag), summary, last_n, len(steps['step']), curves, comparison, human,
-            human_froude(human)))
+            walks = load_bag(bag, Path(work), namespace, log)
+        count = len(walks.runs)
+        if walk is not None or count == 1:
+            run = pick_walk(walks, walk, log)
+            notes = [] if count == 1 else [
+                f'Walk {run.walk} of the {count} this bag holds ({walks.how}).']
+            if count == 1 and walks.how:
+                notes = [walks.how]
+            _analyze_run(run, tmp, str(bag), last_n, human, notes, log)
+        else:
+            log(f'{walks.how}; analysing each')
+            rows = []
+            for run in walks.runs:
+                sub = tmp / f'walk_{run.walk}'
+                sub.mkdir()
+                try:
+                    result = _analyze_run(run, sub, f'{bag} (walk {run.walk} of {count})',
+                                          last_n, human, [walks.how + '.'], log)
+                except AnalysisError as err:
+                    shutil.rmtree(sub)
+                    result = str(err)
+                rows.append((run.walk, run, result))
+            if not any(isinstance(r, dict) for _, _, r in rows):
+                raise AnalysisError(f'bag {str(bag)!r} holds {count} walks ({walks.how}) and '
+                                    'none can be analysed: '
+                                    + '; '.join(f'walk {k}: {r}' for k, _, r in rows))
+            (tmp / 'summary.json').write_text(json.dumps(
+                {'bag': str(bag), 'walks': count, 'split': walks.how,
+                 'analysed': [k for k, _, r in rows if isinstance(r, dict)]}, indent=2))
+            (tmp / 'report.md').write_text(_walks_report(str(bag), walks.how, rows))
         tmp.rename(out)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
@@ -155,7 +241,7 @@ def analyze(bag: Path | str, out: Path | str, last_n: int = 10, namespace: str |
 
 def make_figures(bags: list[Path | str], out: Path | str, last_n: int = 10,
                  namespace: str | None = None, interval_ms: float = 40.0,
-                 log: Log = lambda _: None) -> list[Path]:
+                 log: Log = lambda _: None, walk: int | None = None) -> list[Path]:
     """Figures comparing several bags, written into the new directory out.
 
     Writes joint_curves.png (Fig. 3), sticks.png (Figs. 5, 7), speed_step_length.png (Fig. 6)
@@ -167,7 +253,7 @@ def make_figures(bags: list[Path | str], out: Path | str, last_n: int = 10,
         runs = []
         for bag in bags:
             with tempfile.TemporaryDirectory() as work:
-                run = load_bag(bag, Path(work), namespace, log)
+                run = pick_walk(load_bag(bag, Path(work), namespace, log), walk, log)
             steps = step_table(run)
             label = f'{Path(bag).name} ({steady_summary(steps, last_n)["speed_m_s"][0]:.2f} m/s)'
             runs.append((label, run, steps))

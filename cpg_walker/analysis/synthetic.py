@@ -126,12 +126,16 @@ def _events(gait: SyntheticGait) -> list[tuple[int, str, str, int]]:
 
 def write_synthetic_bag(
     path: Path | str,
-    gait: SyntheticGait = SyntheticGait(),
+    gait: SyntheticGait | tuple[SyntheticGait, ...] = SyntheticGait(),
     storage: str = 'mcap',
     with_contacts: bool = True,
     with_events: bool = True,
 ) -> int:
     """Write gait as a bag with the topics of docs/topics.md the analysis reads.
+
+    A tuple of gaits is written one after the other into the one bag, each walk starting
+    with a `start` event at its first sample, as a walker restarted during a recording
+    leaves it (sim time goes back at each new walk when their times overlap).
 
     Returns:
         The number of messages written.
@@ -139,15 +143,13 @@ def write_synthetic_bag(
     store = get_typestore(Stores.ROS2_JAZZY)
     types = store.types
     plugin = StoragePlugin.MCAP if storage == 'mcap' else StoragePlugin.SQLITE3
-    n = int(round((gait.n_steps * gait.step_period_s + 0.2) * gait.rate_hz))
-    stamps = round((gait.t0_s - 0.2) * 1e9) + np.arange(n) * round(1e9 / gait.rate_hz)
-    t = stamps * 1e-9
-    joints, hip_x, contacts = gait.joint_angles(t), gait.hip_x(t), gait.contacts(t)
+    gaits = gait if isinstance(gait, tuple) else (gait,)
     names = {'js': list(JOINT_NAMES), 'fc': list(FOOT_POINT_NAMES)}
     count = 0
+    prefix = gaits[0].topic_prefix
     with Writer(path, version=9, storage_plugin=plugin) as writer:
         def conn(topic, msgtype):
-            return writer.add_connection(f'{gait.topic_prefix}/{topic}', msgtype, typestore=store)
+            return writer.add_connection(f'{prefix}/{topic}', msgtype, typestore=store)
 
         def put(connection, stamp, msg):
             nonlocal count
@@ -160,21 +162,28 @@ def write_synthetic_bag(
         c_fc = conn('foot_contacts', 'sensor_msgs/msg/JointState') if with_contacts else None
         c_ev = conn('gait_events', 'diagnostic_msgs/msg/DiagnosticArray') if with_events else None
         c_ds = conn('gait/desired_speed', 'std_msgs/msg/Float64')
-        put(c_ds, stamps[0], types['std_msgs/msg/Float64'](data=gait.desired_speed_m_s))
-        events = _events(gait) if with_events else []
-        js_type, zeros6 = types['sensor_msgs/msg/JointState'], np.zeros(6)
-        for i, stamp in enumerate(stamps):
-            while events and events[0][0] <= stamp:
-                ev_stamp, kind, foot, step = events.pop(0)
-                put(c_ev, ev_stamp, _event(types, ev_stamp, kind, foot, step))
-            clock = types['rosgraph_msgs/msg/Clock'](clock=_header(types, stamp, '').stamp)
-            put(c_clock, stamp, clock)
-            put(c_js, stamp, js_type(header=_header(types, stamp, ''), name=names['js'],
-                                     position=joints[i], velocity=zeros6, effort=zeros6))
-            speed = gait.step_length_m / gait.step_period_s
-            put(c_odom, stamp, _odometry(types, stamp, float(hip_x[i]), 0.78, 0.05, speed))
-            if c_fc is not None:
-                put(c_fc, stamp, js_type(header=_header(types, stamp, ''), name=names['fc'],
-                                         position=contacts[i], velocity=np.zeros(4),
-                                         effort=contacts[i] * 300.0))
+        for walk in gaits:
+            n = int(round((walk.n_steps * walk.step_period_s + 0.2) * walk.rate_hz))
+            stamps = round((walk.t0_s - 0.2) * 1e9) + np.arange(n) * round(1e9 / walk.rate_hz)
+            t = stamps * 1e-9
+            joints, hip_x, contacts = walk.joint_angles(t), walk.hip_x(t), walk.contacts(t)
+            put(c_ds, stamps[0], types['std_msgs/msg/Float64'](data=walk.desired_speed_m_s))
+            events = _events(walk) if with_events else []
+            if with_events and len(gaits) > 1:
+                put(c_ev, stamps[0], _event(types, int(stamps[0]), 'start', 'left', 0))
+            js_type, zeros6 = types['sensor_msgs/msg/JointState'], np.zeros(6)
+            for i, stamp in enumerate(stamps):
+                while events and events[0][0] <= stamp:
+                    ev_stamp, kind, foot, step = events.pop(0)
+                    put(c_ev, ev_stamp, _event(types, ev_stamp, kind, foot, step))
+                clock = types['rosgraph_msgs/msg/Clock'](clock=_header(types, stamp, '').stamp)
+                put(c_clock, stamp, clock)
+                put(c_js, stamp, js_type(header=_header(types, stamp, ''), name=names['js'],
+                                         position=joints[i], velocity=zeros6, effort=zeros6))
+                speed = walk.step_length_m / walk.step_period_s
+                put(c_odom, stamp, _odometry(types, stamp, float(hip_x[i]), 0.78, 0.05, speed))
+                if c_fc is not None:
+                    put(c_fc, stamp, js_type(header=_header(types, stamp, ''), name=names['fc'],
+                                             position=contacts[i], velocity=np.zeros(4),
+                                             effort=contacts[i] * 300.0))
     return count
