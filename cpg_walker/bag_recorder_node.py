@@ -8,6 +8,7 @@ import time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.clock import Clock, ClockType
+from rclpy.task import Future
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -20,10 +21,14 @@ from cpg_walker.bags import (
     BagRecorder,
     stamp_from_cdr,
 )
-from cpg_walker.errors import CpgWalkerError
-from cpg_walker.node_main import ClockJumps, run_node
+from cpg_walker.errors import BagWriteError, CpgWalkerError
+from cpg_walker.node_main import ClockJumps, run_node, spin_events
 
 __all__ = ['BagRecorderNode', 'main', 'message_class']
+
+#: Wall s the recorder stays up after a write error, publishing diagnostics that say so,
+#: before it exits with status 1.
+CUT_LINGER_S = 2.0
 
 
 def message_class(msgtype: str):
@@ -69,6 +74,9 @@ class BagRecorderNode(Node):
         wall = Clock(clock_type=ClockType.STEADY_TIME)
         self.create_timer(FLUSH_PERIOD_S / 2.0, self._tick, clock=wall)
         self.write_errors = 0
+        self.cut = ''   # why and where the recording was cut, '' while it records
+        self.exit_code = 0
+        self.stopped = Future()
         self._diag_pub = self.create_publisher(DiagnosticArray, 'diagnostics', 10)
         self._diag_mark = (time.monotonic(), 0)
         self.create_timer(1.0, self._publish_diagnostics, clock=wall)
@@ -83,9 +91,13 @@ class BagRecorderNode(Node):
             stamp = stamp_from_cdr(data) if stamped else None
             if stamp is None:
                 stamp = max(self.get_clock().now().nanoseconds, 0)
+            if self.cut:
+                return
             try:
                 self.recorder.write(topic, stamp, data)
-            except (OSError, WriterError) as err:
+            except BagWriteError as err:
+                self._cut(err)
+            except WriterError as err:
                 self.write_errors += 1
                 self.get_logger().error(f'{topic}: cannot write to the bag: {err}',
                                         throttle_duration_sec=5.0)
@@ -99,7 +111,35 @@ class BagRecorderNode(Node):
                     del self._pending[topic]
                     self._subscribe(topic, types[0])
                     self.get_logger().info(f'recording {topic} ({types[0]})')
-        self.recorder.flush()
+        if self.cut:
+            return
+        try:
+            self.recorder.flush()
+        except BagWriteError as err:
+            self._cut(err)
+
+    def _cut(self, err: BagWriteError) -> None:
+        """A write failed (full disk): stop recording, keep what is on disk recoverable,
+        say so in the log and on /diagnostics, and exit with status 1 soon after."""
+        self.write_errors += 1
+        sim = max(self.get_clock().now().nanoseconds, 0) * 1e-9
+        closed = self.recorder.abandon()
+        path = self.recorder.path
+        kept = (f'the bag {path} was closed' if closed else
+                f'what reached the disk is in {path} (rebuild it with `cpg-walker '
+                f'bag-recover {path}`; analyze and bag_replay do so themselves)')
+        self.cut = (f'recording cut at {sim:.3f} s sim time after '
+                    f'{self.recorder.message_count} messages: {err}; {kept}')
+        self.get_logger().error(self.cut)
+        self.exit_code = 1
+        self._publish_diagnostics()
+        self._cut_timer = self.create_timer(CUT_LINGER_S, self._end, clock=Clock(
+            clock_type=ClockType.STEADY_TIME))
+
+    def _end(self) -> None:
+        self._cut_timer.cancel()
+        if not self.stopped.done():
+            self.stopped.set_result(self.exit_code)
 
     def _publish_diagnostics(self) -> None:
         """Health at 1 Hz wall time: messages written (and their rate), topics, errors."""
@@ -109,11 +149,15 @@ class BagRecorderNode(Node):
         values = {'bag': str(self.recorder.path), 'messages': count,
                   'messages_per_s': f'{rate:.1f}', 'topics': len(self.recorder.topics),
                   'topics_not_seen_yet': len(self._pending), 'write_errors': self.write_errors,
-                  'clock_jumps': self.clock_jumps.count}
+                  'clock_jumps': self.clock_jumps.count,
+                  'state': 'cut' if self.cut else 'recording'}
+        if self.cut:
+            values['error'] = self.cut
+        level = DiagnosticStatus.ERROR if self.cut else (
+            DiagnosticStatus.WARN if self.write_errors else DiagnosticStatus.OK)
         status = DiagnosticStatus(
-            name='bag_recorder', hardware_id='bag_recorder',
-            level=DiagnosticStatus.WARN if self.write_errors else DiagnosticStatus.OK,
-            message='write errors' if self.write_errors else 'recording',
+            name='bag_recorder', hardware_id='bag_recorder', level=level,
+            message=self.cut or ('write errors' if self.write_errors else 'recording'),
             values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])
         msg = DiagnosticArray(status=[status])
         msg.header.stamp = self.get_clock().now().to_msg()
@@ -121,15 +165,32 @@ class BagRecorderNode(Node):
 
     def destroy_node(self) -> None:
         """Close the bag (summary, footer, metadata.yaml), then the node."""
-        self.recorder.close()
-        self.get_logger().info(f'wrote {self.recorder.message_count} messages to '
-                               f'{self.recorder.path}')
+        if not self.cut:
+            try:
+                self.recorder.close()
+                self.get_logger().info(f'wrote {self.recorder.message_count} messages to '
+                                       f'{self.recorder.path}')
+            except (OSError, WriterError) as err:
+                self.exit_code = 1
+                self.recorder.abandon()
+                self.get_logger().error(f'cannot close the bag {self.recorder.path}: {err}; '
+                                        f'`cpg-walker bag-recover {self.recorder.path}` '
+                                        'rebuilds what reached the disk')
         super().destroy_node()
 
 
 def main(args=None) -> int:
-    """Run bag_recorder until SIGINT or SIGTERM; 1 on an unusable output."""
-    return run_node('bag_recorder', BagRecorderNode, (CpgWalkerError,), args=args)
+    """Run bag_recorder until SIGINT or SIGTERM; 1 on an unusable output or after the
+    recording was cut by a write error (a full disk)."""
+    made = []
+
+    def factory() -> BagRecorderNode:
+        made.append(BagRecorderNode())
+        return made[0]
+
+    code = run_node('bag_recorder', factory, (CpgWalkerError,),
+                    spin=lambda node: spin_events(node, node.stopped), args=args)
+    return code or (made[0].exit_code if made else 0)
 
 
 if __name__ == '__main__':

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import sqlite3
 import time
 from collections.abc import Callable, Iterable
 from pathlib import Path
@@ -14,6 +15,7 @@ from cpg_walker.errors import (
     BagExistsError,
     BagNotFoundError,
     BagPathError,
+    BagWriteError,
     EmptyBagError,
     ForeignBagError,
 )
@@ -141,6 +143,7 @@ class BagRecorder:
         self._monotonic = monotonic
         self._last_flush = monotonic()
         self.message_count = 0
+        self.abandoned = False
         self.flush()
 
     @property
@@ -162,14 +165,35 @@ class BagRecorder:
             topic, msgtype, typestore=self._typestore, offered_qos_profiles=list(qos_profiles))
 
     def write(self, topic: str, stamp_ns: int, data: bytes | memoryview) -> None:
-        """Write serialized bytes unchanged, stamped stamp_ns (integer nanoseconds)."""
-        self._writer.write(self._connections[topic], int(stamp_ns), data)
+        """Write serialized bytes unchanged, stamped stamp_ns (integer nanoseconds).
+
+        Raises:
+            BagWriteError: the storage could not be written (full disk, I/O error).
+        """
+        try:
+            self._writer.write(self._connections[topic], int(stamp_ns), data)
+        except (OSError, sqlite3.Error) as err:
+            raise self._write_error(err) from err
         self.message_count += 1
         if self._monotonic() - self._last_flush >= self._flush_period_s:
             self.flush()
 
+    def _write_error(self, err: Exception) -> BagWriteError:
+        text = getattr(err, 'strerror', None) or str(err) or type(err).__name__
+        return BagWriteError(f'cannot write to {str(self.path)!r}: {text}')
+
     def flush(self) -> None:
-        """Put every message written so far on disk (MCAP: close the chunk, flush, fsync)."""
+        """Put every message written so far on disk (MCAP: close the chunk, flush, fsync).
+
+        Raises:
+            BagWriteError: the storage could not be written (full disk, I/O error).
+        """
+        try:
+            self._flush()
+        except (OSError, sqlite3.Error) as err:
+            raise self._write_error(err) from err
+
+    def _flush(self) -> None:
         storage = self._writer.storage
         if storage is None:
             return
@@ -185,9 +209,31 @@ class BagRecorder:
         self._last_flush = self._monotonic()
 
     def close(self) -> None:
-        """Write the summary, footer and metadata.yaml."""
-        if self._writer.storage is not None:
+        """Write the summary, footer and metadata.yaml (nothing after abandon)."""
+        if self._writer.storage is not None and not self.abandoned:
             self._writer.close()
+
+    def abandon(self) -> bool:
+        """After a write error: close the bag if that still works, else leave the storage
+        file as it is (what reached the disk, up to the last whole record, is what
+        `cpg-walker bag-recover` rebuilds) and remove a metadata.yaml that may be partial.
+
+        Returns:
+            Whether the bag could still be closed properly.
+        """
+        if self.abandoned:
+            return False
+        self.abandoned = True
+        try:
+            if self._writer.storage is not None:
+                self._writer.close()
+            return True
+        except (OSError, sqlite3.Error, WriterError, ValueError):
+            try:
+                (self.path / 'metadata.yaml').unlink(missing_ok=True)
+            except OSError:
+                pass
+            return False
 
 
 def find_storage_file(path: Path) -> Path | None:

@@ -76,6 +76,15 @@ class _Signals:
             signal.signal(signum, handler)
 
 
+def recording_cut(process: NodeProcess) -> str:
+    """The recorder's own account of a recording cut by a write error (a full disk): when
+    and where, and how to recover what reached the disk; '' when it did not say so."""
+    for line in reversed(process.log_tail(40).splitlines()):
+        if 'recording cut at' in line:
+            return line[line.index('recording cut at'):]
+    return ''
+
+
 def _failure(process: NodeProcess) -> str:
     return (f'{process.name} ended with exit code {process.returncode()} while the run was '
             f'going on; its last lines ({process.log_path}):\n{process.log_tail()}')
@@ -110,6 +119,10 @@ def _check(processes: Sequence[NodeProcess], progress: Progress, started: float,
     for process in processes:
         if process.running():
             continue
+        cut = recording_cut(process) if process.name == cfg.RECORDER else ''
+        if cut:
+            return Outcome('the recording was cut', error=f'the recording was cut (the walk '
+                                                         f'was stopped): {cut}')
         if process.name != cfg.SIMULATOR or (progress.fall_time is None
                                               and process.returncode() != 0):
             return Outcome('a node failed', error=_failure(process))
@@ -201,6 +214,8 @@ def _analyse(bag: Path, out: Path, steady_steps: int, say: Say) -> str:
         analyze(bag, out, steady_steps, None, lambda line: say(f'  analysis: {line}'))
     except CpgWalkerError as err:
         return f'{type(err).__name__}: {err}'
+    except OSError as err:   # a full disk, for one
+        return f'cannot write the analysis into {out}: {err.strerror or err}'
     return ''
 
 

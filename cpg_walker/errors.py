@@ -7,6 +7,7 @@ __all__ = [
     'BagNotFoundError',
     'BagPathError',
     'BagReadError',
+    'BagWriteError',
     'CpgWalkerError',
     'EmptyBagError',
     'ForeignBagError',
@@ -31,6 +32,10 @@ class BagExistsError(BagError):
 
 class BagPathError(BagError):
     """The output path cannot be written (missing parent, no permission, not a directory)."""
+
+
+class BagWriteError(BagError):
+    """Writing to an open bag failed (a full disk, an I/O error): the recording is cut."""
 
 
 class BagNotFoundError(BagError):

@@ -240,3 +240,27 @@ def test_sigint_stops_every_node_and_keeps_a_readable_bag(run_command, tmp_path)
     # lags the walker a little: ask for less than the 2 s seen.
     # The last messages in flight when the recorder stops may be lost (at most ~0.5 s).
     assert last >= 1.5 and count >= 0.9 * (last - first) / 0.002, (first, last, count)
+
+
+def test_a_recording_cut_by_a_full_disk_stops_the_run_and_says_where(tmp_path):
+    from cpg_walker.bringup_monitor import Progress
+    from cpg_walker.bringup_run import _check, _Signals, Limits
+    line = ("recording cut at 3.250 s sim time after 4100 messages: cannot write to "
+            "'/runs/r/bag': No space left on device; what reached the disk is in /runs/r/bag "
+            "(rebuild it with `cpg-walker bag-recover /runs/r/bag`)")
+    said = tmp_path / 'said.txt'
+    said.write_text(f'[ERROR] [1.0] [bag_recorder]: {line}\n')
+    recorder = NodeProcess('bag_recorder', ['/bin/sh', '-c', f'cat {said}; exit 1'],
+                           tmp_path / 'recorder.log')
+    walker = NodeProcess('walker_sim', ['/bin/sh', '-c', 'sleep 30'], tmp_path / 'walker.log')
+    try:
+        for process in (walker, recorder):
+            process.start(dict(os.environ))
+        recorder.popen.wait(timeout=10)
+        with _Signals() as signals:
+            outcome = _check([walker, recorder], Progress(), time.monotonic(),
+                             Limits(duration=60.0, wall_limit=60.0), signals)
+    finally:
+        stop_all([walker, recorder], timeout_s=1.0, last=())
+    assert outcome.reason == 'the recording was cut'
+    assert outcome.error == f'the recording was cut (the walk was stopped): {line}'
