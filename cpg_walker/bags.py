@@ -8,7 +8,7 @@ import time
 from collections.abc import Callable, Iterable
 from pathlib import Path
 
-from rosbags.rosbag2 import StoragePlugin, Writer, WriterError
+from rosbags.rosbag2 import Reader, ReaderError, StoragePlugin, Writer, WriterError
 from rosbags.typesys import Stores, get_typestore
 
 from cpg_walker.errors import (
@@ -272,6 +272,18 @@ def is_complete(path: Path | str) -> bool:
     return file.suffix != '.mcap' or _mcap_has_footer(file)
 
 
+def metadata_problem(path: Path | str) -> str:
+    """Why rosbags cannot open a bag whose metadata.yaml exists ('' when it can): a
+    metadata.yaml that is not YAML, lacks keys or names files that are not there."""
+    reader = Reader(Path(path))
+    try:
+        reader.open()
+    except (ReaderError, OSError, KeyError, TypeError, ValueError) as err:
+        return ' '.join(str(err).split()) or type(err).__name__
+    reader.close()
+    return ''
+
+
 def open_for_reading(path: Path | str, workdir: Path, log: Callable[[str], None]) -> Path:
     """Return a readable bag directory for path, recovering a truncated bag into workdir.
 
@@ -286,8 +298,14 @@ def open_for_reading(path: Path | str, workdir: Path, log: Callable[[str], None]
 
     path = Path(path)
     if is_complete(path):
-        return path
-    log(f'bag {str(path)!r} was not closed properly; recovering it into a temporary copy')
+        problem = metadata_problem(path)
+        if not problem:
+            return path
+        log(f'bag {str(path)!r}: its metadata.yaml is unreadable ({problem}); reading the '
+            'storage file itself, into a temporary copy (`cpg-walker bag-recover` does the '
+            'same)')
+    else:
+        log(f'bag {str(path)!r} was not closed properly; recovering it into a temporary copy')
     result = recover(path, workdir / f'{path.name}_recovered')
     if result.message_count == 0:
         raise EmptyBagError(f'bag {str(path)!r} holds no messages (nothing could be recovered)')

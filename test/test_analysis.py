@@ -173,3 +173,28 @@ def test_a_malformed_human_reference_is_refused(tmp_path):
                    '"ankle": {"mean": [1, 2, 3], "sd": [1, 1, 1]}}')
     with pytest.raises(ReferenceDataError, match='hip.mean has 2 values .* expected 3'):
         load_human_reference(bad)
+
+
+@pytest.mark.parametrize('text', ['rosbag2_bagfile_information:\n  version: [9\n  x: {\n',
+                                  'not a mapping\n', 'rosbag2_bagfile_information:\n  x: 1\n',
+                                  ''])
+def test_an_unreadable_metadata_yaml_is_said_and_the_storage_file_read(bag, tmp_path, text):
+    shutil.copytree(bag, tmp_path / 'bad')
+    (tmp_path / 'bad' / 'metadata.yaml').write_text(text)
+    lines = []
+    out = analyze(tmp_path / 'bad', tmp_path / 'out', log=lines.append)
+    assert any('its metadata.yaml is unreadable' in line for line in lines), lines
+    good = analyze(bag, tmp_path / 'good')
+    assert (out / 'steps.csv').read_text() == (good / 'steps.csv').read_text()
+    assert (tmp_path / 'bad' / 'metadata.yaml').read_text() == text   # left as it was
+
+
+def test_an_unreadable_metadata_yaml_and_storage_file_is_an_error(bag, tmp_path, capsys):
+    shutil.copytree(bag, tmp_path / 'bad')
+    (tmp_path / 'bad' / 'metadata.yaml').write_text('garbage: [\n')
+    storage = next((tmp_path / 'bad').glob('*.mcap'))
+    storage.write_bytes(b'not an mcap file at all')
+    assert cli.main(['analyze', str(tmp_path / 'bad'), '-o', str(tmp_path / 'o')]) == 1
+    err = capsys.readouterr().err
+    assert 'is not an MCAP file' in err and 'Traceback' not in err
+    assert not (tmp_path / 'o').exists()

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import contextlib
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from rosbags.highlevel import AnyReader
+from rosbags.highlevel import AnyReader, AnyReaderError
 
 from cpg_walker.analysis.cdr import decode_batch, joint_state_layout, odometry_layout
 from cpg_walker.analysis.kinematics import FOOT_POINT_NAMES, JOINT_NAMES
@@ -133,6 +134,20 @@ def _read_raw(reader, conns: dict[str, object], log: Callable[[str], None]) -> d
     return {'raw': raws, 'stamp': stamps}
 
 
+@contextlib.contextmanager
+def _reading(bag):
+    """An open AnyReader of bag; its errors (an unreadable bag) as BagReadError."""
+    reader = AnyReader([Path(bag)])
+    try:
+        reader.open()
+    except AnyReaderError as err:
+        raise BagReadError(f'bag {str(bag)!r} cannot be read: {err}') from None
+    try:
+        yield reader
+    finally:
+        reader.close()
+
+
 def _check_finite(topic: str, t: np.ndarray, values: np.ndarray) -> None:
     bad = ~np.isfinite(values.reshape(len(t), -1)).all(axis=1)
     if bad.any():
@@ -216,7 +231,7 @@ def load_run(
     Raises:
         EmptyBagError, MissingTopicError, BagReadError: As their names say.
     """
-    with AnyReader([Path(bag)]) as reader:
+    with _reading(bag) as reader:
         conns = _open(reader, bag, namespace)
         return _build(bag, reader, conns, _read_raw(reader, conns, log))
 
@@ -283,7 +298,7 @@ def load_walks(
     from cpg_walker.bag_recovery import storage_messages
     from cpg_walker.bags import find_storage_file
 
-    with AnyReader([Path(bag)]) as reader:
+    with _reading(bag) as reader:
         conns = _open(reader, bag, namespace)
         data = _read_raw(reader, conns, log)
         joint_stamps = np.sort(np.asarray(data['stamp']['joint_states'], dtype=np.int64))
