@@ -9,7 +9,6 @@ from nav_msgs.msg import Odometry as OdometryMsg
 import rclpy
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-from rcl_interfaces.msg import ParameterDescriptor
 from sensor_msgs.msg import JointState
 
 from cpg_controller.assembly import by_name, parse_contacts, parse_drive, parse_odometry
@@ -20,6 +19,8 @@ from cpg_controller.params import CpgParams, load_cpg_params
 from cpg_controller.signals import JOINT_NAMES, LEGS, Sensors, UNIT_NAMES
 from cpg_walker.info_subscription import InfoSubscription
 from cpg_walker.node_main import run_node
+from cpg_walker.node_parameters import declare_checked
+from cpg_walker.parameters import NodeParameterError, Param
 from cpg_walker.pairing import gid_text, Pairing
 from cpg_walker.wire import JointStateReader, JointStateWire, OdometryReader, WireError
 
@@ -70,6 +71,28 @@ def published_stance(msg) -> str | None:
     return rigid[0] if len(rigid) == 1 else None
 
 
+#: The node's parameters (cpg_walker.parameters checks them all at start).
+PARAMS = (
+    Param('config', '', 'CPG YAML file (config/cpg.yaml format); empty = built-in defaults',
+          kind='str'),
+    Param('stale_timeout', 0.5, 'wall s to wait for the odom and foot_contacts of a '
+          'joint_states stamp before answering it with the held command', above=0.0,
+          high=3600.0, unit='s'),
+    Param('start_timeout', 1.0, 'wall s to wait for a start event before resynchronising '
+          'from the published state (a controller restarted mid-walk)', above=0.0,
+          high=3600.0, unit='s'),
+    Param('wait_for_drive', False, 'let the first step wait (at most 3 s) for a drive on '
+          'cpg/drive even before a supervisor is discovered (set when one is started with '
+          'it)', kind='bool'),
+    Param('drive_wait', DRIVE_WAIT_S, 'wall s a state holding a heel strike waits for the '
+          'drive answering it (lockstep); 0 never waits (free-running)', low=0.0, high=10.0,
+          unit='s'),
+    Param('latest_only', False, 'read joint_states, odom and foot_contacts with a queue of '
+          'one, so that a controller that falls behind answers the newest state and skips '
+          'the older ones (free-running); lockstep needs every state', kind='bool'),
+)
+
+
 class CpgController(Node):
     """Subscribes to the walker's state, publishes joint_commands, cpg/state, diagnostics."""
 
@@ -77,42 +100,22 @@ class CpgController(Node):
         # No use_sim_time: every step is timed by the stamp of the state it answers, and
         # the diagnostics carry the sim time of the last step; /clock is not needed.
         super().__init__('cpg_controller')
-        self.declare_parameter('config', '', ParameterDescriptor(
-            description='CPG YAML file (config/cpg.yaml format); empty = built-in defaults',
-            read_only=True))
-        self.declare_parameter('stale_timeout', 0.5, ParameterDescriptor(
-            description='wall s to wait for the odom and foot_contacts of a joint_states '
-                        'stamp before answering it with the held command', read_only=True))
-        self.declare_parameter('start_timeout', 1.0, ParameterDescriptor(
-            description='wall s to wait for a start event before resynchronising from the '
-                        'published state (a controller restarted mid-walk)', read_only=True))
-        self.declare_parameter('wait_for_drive', False, ParameterDescriptor(
-            description='let the first step wait (at most 3 s) for a drive on cpg/drive even '
-                        'before a supervisor is discovered (set when one is started with it)',
-            read_only=True))
-        self.declare_parameter('drive_wait', DRIVE_WAIT_S, ParameterDescriptor(
-            description='wall s a state holding a heel strike waits for the drive answering '
-                        'it (lockstep); 0 never waits (free-running)', read_only=True))
-        self.declare_parameter('latest_only', False, ParameterDescriptor(
-            description='read joint_states, odom and foot_contacts with a queue of one, so '
-                        'that a controller that falls behind answers the newest state and '
-                        'skips the older ones (free-running); lockstep needs every state',
-            read_only=True))
-        self.wait_for_drive = bool(self.get_parameter('wait_for_drive').value)
-        self.latest_only = bool(self.get_parameter('latest_only').value)
-        self.drive_wait = float(self.get_parameter('drive_wait').value)
-        if not 0.0 <= self.drive_wait <= 10.0:
-            raise CpgParamError(f'parameter drive_wait = {self.drive_wait} s is outside '
-                                '[0, 10]')
-        path = self.get_parameter('config').value
+        try:
+            settings = declare_checked(self, PARAMS)
+        except NodeParameterError as err:
+            raise CpgParamError(str(err)) from None
+        self.wait_for_drive = settings['wait_for_drive']
+        self.latest_only = settings['latest_only']
+        self.drive_wait = settings['drive_wait']
+        path = settings['config']
         params = load_cpg_params(path) if path else CpgParams()
         self.cpg = Cpg(params)
         # Compile the kernels now (numba, cached after the first run), not on the first step.
         Cpg(params).step(Sensors(), params.drive.u_e_nominal, params.drive.u_s_nominal)
         self.u_e, self.u_s = params.drive.u_e_nominal, params.drive.u_s_nominal
         self.assembler = SensorAssembler()
-        self.stale_timeout = float(self.get_parameter('stale_timeout').value)
-        self.start_timeout = float(self.get_parameter('start_timeout').value)
+        self.stale_timeout = settings['stale_timeout']
+        self.start_timeout = settings['start_timeout']
         self.odom, self.contacts, self.pending = {}, {}, {}
         self.commands = self.last_ns = self.first_state_wall = None
         self.sensor_wall = 0.0   # wall s of the last odom or foot_contacts, valid or not

@@ -6,7 +6,6 @@ import importlib
 import time
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.clock import Clock, ClockType
 from rclpy.task import Future
 from rclpy.node import Node
@@ -23,6 +22,8 @@ from cpg_walker.bags import (
 )
 from cpg_walker.errors import BagWriteError, CpgWalkerError
 from cpg_walker.node_main import ClockJumps, run_node, spin_events
+from cpg_walker.node_parameters import declare_checked
+from cpg_walker.parameters import NodeParameterError, Param
 
 __all__ = ['BagRecorderNode', 'main', 'message_class']
 
@@ -37,6 +38,18 @@ def message_class(msgtype: str):
     return getattr(importlib.import_module(f'{package}.msg'), name)
 
 
+#: The node's parameters (cpg_walker.parameters checks them all at start).
+PARAMS = (
+    Param('topics', list(TOPIC_TYPES), 'relative topic names to record (types from '
+          'docs/topics.md, others discovered on the graph)', kind='str_list', nonempty=True),
+    Param('output', '', "new bag directory (default 'bag_<date>_<time>'); never overwritten",
+          kind='str'),
+    Param('storage', 'mcap', "'mcap' or 'sqlite3'", kind='str', choices=('mcap', 'sqlite3')),
+    Param('queue_depth', 2000, 'reliable KEEP_LAST depth per subscription (messages)',
+          kind='int', low=1, high=1_000_000),
+)
+
+
 class BagRecorderNode(Node):
     """Subscribes raw to each configured topic and writes what arrives into one bag.
 
@@ -47,24 +60,19 @@ class BagRecorderNode(Node):
     def __init__(self) -> None:
         super().__init__('bag_recorder',
                          parameter_overrides=[Parameter('use_sim_time', value=True)])
-        self.declare_parameter('topics', list(TOPIC_TYPES), ParameterDescriptor(
-            description='relative topic names to record (types from docs/topics.md, others '
-                        'discovered on the graph)'))
-        self.declare_parameter('output', '', ParameterDescriptor(
-            description="new bag directory (default 'bag_<date>_<time>'); never overwritten"))
-        self.declare_parameter('storage', 'mcap', ParameterDescriptor(
-            description="'mcap' or 'sqlite3'"))
-        self.declare_parameter('queue_depth', 2000, ParameterDescriptor(
-            description='reliable KEEP_LAST depth per subscription (messages)'))
-        output = self.get_parameter('output').value or time.strftime('bag_%Y%m%d_%H%M%S')
-        self.recorder = BagRecorder(output, self.get_parameter('storage').value)
+        settings = declare_checked(self, PARAMS)
+        output = settings['output'] or time.strftime('bag_%Y%m%d_%H%M%S')
+        self.recorder = BagRecorder(output, settings['storage'])
         self._qos = QoSProfile(reliability=ReliabilityPolicy.RELIABLE,
-                               history=HistoryPolicy.KEEP_LAST,
-                               depth=int(self.get_parameter('queue_depth').value),
+                               history=HistoryPolicy.KEEP_LAST, depth=settings['queue_depth'],
                                durability=DurabilityPolicy.VOLATILE)
         self._pending: dict[str, str] = {}
-        for name in self.get_parameter('topics').value:
-            topic = self.resolve_topic_name(name)
+        for name in settings['topics']:
+            try:
+                topic = self.resolve_topic_name(name)
+            except (ValueError, RuntimeError) as err:   # rclpy's invalid-name errors
+                raise NodeParameterError(f'parameter topics: {name!r} is not a topic name: '
+                                         f'{err}') from None
             if name in TOPIC_TYPES:
                 self._subscribe(topic, TOPIC_TYPES[name])
             else:

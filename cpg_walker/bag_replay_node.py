@@ -9,7 +9,6 @@ from pathlib import Path
 
 from builtin_interfaces.msg import Time
 import rclpy
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -19,9 +18,25 @@ from rosgraph_msgs.msg import Clock
 
 from cpg_walker.bag_recorder_node import message_class
 from cpg_walker.bags import open_for_reading
-from cpg_walker.errors import BagError, CpgWalkerError
+from cpg_walker.errors import CpgWalkerError
+from cpg_walker.node_parameters import declare_checked
+from cpg_walker.parameters import Param
 
 __all__ = ['BagReplayNode', 'main']
+
+
+#: The node's parameters (cpg_walker.parameters checks them all at start).
+PARAMS = (
+    Param('bag', '', 'bag directory', kind='str', nonempty=True),
+    Param('rate', 1.0, 'playback speed relative to sim time; <= 0 plays as fast as possible',
+          low=-1e6, high=1e6),
+    Param('start_delay', 1.0, 'wall time to wait before playing, so subscribers connect',
+          low=0.0, high=3600.0, unit='s'),
+    Param('queue_depth', 2000, 'reliable KEEP_LAST depth per publisher (messages)', kind='int',
+          low=1, high=1_000_000),
+    Param('topics', [''], 'relative names of the topics to replay; empty: every topic',
+          kind='str_list'),
+)
 
 
 class BagReplayNode(Node):
@@ -29,29 +44,19 @@ class BagReplayNode(Node):
 
     def __init__(self) -> None:
         super().__init__('bag_replay')
-        self.declare_parameter('bag', '', ParameterDescriptor(description='bag directory'))
-        self.declare_parameter('rate', 1.0, ParameterDescriptor(
-            description='playback speed relative to sim time; <= 0 plays as fast as possible'))
-        self.declare_parameter('start_delay', 1.0, ParameterDescriptor(
-            description='wall time (s) to wait before playing, so subscribers connect'))
-        self.declare_parameter('queue_depth', 2000, ParameterDescriptor(
-            description='reliable KEEP_LAST depth per publisher (messages)'))
-        self.declare_parameter('topics', [''], ParameterDescriptor(
-            description='relative names of the topics to replay; empty: every topic'))
-        bag = self.get_parameter('bag').value
-        if not bag:
-            raise BagError("parameter 'bag' is empty: give the bag directory")
-        self._rate = float(self.get_parameter('rate').value)
-        self._delay = max(float(self.get_parameter('start_delay').value), 0.0)
+        settings = declare_checked(self, PARAMS)
+        bag = settings['bag']
+        self._rate = settings['rate']
+        self._delay = settings['start_delay']
         self._workdir = tempfile.TemporaryDirectory()
         path = open_for_reading(bag, Path(self._workdir.name), self.get_logger().info)
         self._reader = AnyReader([path])
         self._reader.open()
         qos = QoSProfile(reliability=ReliabilityPolicy.RELIABLE, history=HistoryPolicy.KEEP_LAST,
-                         depth=int(self.get_parameter('queue_depth').value),
+                         depth=settings['queue_depth'],
                          durability=DurabilityPolicy.VOLATILE)
         self._topic_publishers = {}
-        wanted = {t.strip('/') for t in self.get_parameter('topics').value if t.strip('/')}
+        wanted = {t.strip('/') for t in settings['topics'] if t.strip('/')}
         for conn in self._reader.connections:
             if wanted and conn.topic.strip('/') not in wanted:
                 continue
@@ -77,9 +82,10 @@ class BagReplayNode(Node):
         self._clock_pub.publish(serialize_message(Clock(clock=time_msg)))
 
     def _play(self) -> None:
-        time.sleep(self._delay)
-        start_wall, start_bag, last_clock = time.monotonic(), None, None
         try:
+            if self._stop.wait(self._delay):
+                return
+            start_wall, start_bag, last_clock = time.monotonic(), None, None
             conns = [c for c in self._reader.connections if c.id in self._topic_publishers]
             for conn, stamp, raw in self._reader.messages(connections=conns):
                 if self._stop.is_set():

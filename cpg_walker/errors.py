@@ -12,6 +12,7 @@ __all__ = [
     'EmptyBagError',
     'ForeignBagError',
     'MissingTopicError',
+    'NodeParameterError',
     'RecoveryError',
     'ReferenceDataError',
     'TruncatedBagError',
@@ -20,6 +21,10 @@ __all__ = [
 
 class CpgWalkerError(Exception):
     """Base class of every error raised by cpg_walker."""
+
+
+class NodeParameterError(CpgWalkerError, ValueError):
+    """A node parameter holds a value it does not allow (named in the message)."""
 
 
 class BagError(CpgWalkerError):

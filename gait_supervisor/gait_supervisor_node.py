@@ -6,7 +6,6 @@ import time
 from ament_index_python.packages import get_package_share_directory
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from nav_msgs.msg import Odometry
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -15,6 +14,8 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
 from cpg_walker.node_main import ClockJumps, run_node
+from cpg_walker.node_parameters import declare_checked
+from cpg_walker.parameters import NodeParameterError, Param
 from cpg_walker.wire import JointStateReader, OdometryReader, WireError
 from gait_supervisor import messages
 from gait_supervisor.config import load_supervisor_params
@@ -51,16 +52,24 @@ def default_config_path():
                           'parameter') from error
 
 
+#: The node's parameters (cpg_walker.parameters checks them all at start).
+PARAMS = (
+    Param('config', '', "supervisor YAML file ('' = config/supervisor.yaml of the package)",
+          kind='str'),
+)
+
+
 class GaitSupervisorNode(Node):
     """ROS wrapper of GaitSupervisor (docs/topics.md, docs/supervisor.md)."""
 
     def __init__(self):
         super().__init__('gait_supervisor',
                          parameter_overrides=[Parameter('use_sim_time', value=True)])
-        self.declare_parameter('config', '', ParameterDescriptor(
-            description="supervisor YAML file ('' = config/supervisor.yaml of the package)",
-            read_only=True))
-        path = self.get_parameter('config').value or default_config_path()
+        try:
+            settings = declare_checked(self, PARAMS)
+        except NodeParameterError as err:
+            raise ConfigError(str(err)) from None
+        path = settings['config'] or default_config_path()
         self.core = GaitSupervisor(load_supervisor_params(path))
         self._logged_target = None
         self.rejected = 0   # malformed samples and events, or stamped outside the window

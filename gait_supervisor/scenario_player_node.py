@@ -4,7 +4,6 @@ from pathlib import Path
 
 from ament_index_python.packages import get_package_share_directory
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -12,9 +11,10 @@ from rclpy.task import Future
 from std_msgs.msg import Float64
 
 from cpg_walker.node_main import ClockJumps, run_node, spin_events
+from cpg_walker.node_parameters import declare_checked
+from cpg_walker.parameters import NodeParameterError, Param
 from gait_supervisor import messages
 from gait_supervisor.errors import ConfigError
-from gait_supervisor.params import check_number
 from gait_supervisor.scenarios import load_scenario, resolve_scenario_path, ScenarioPlayer
 
 ON_END = ('idle', 'exit')
@@ -30,32 +30,33 @@ def share_directories():
     return found
 
 
+#: The node's parameters (cpg_walker.parameters checks them all at start).
+PARAMS = (
+    Param('scenario', '', 'scenario file path, or a name in share/cpg_walker/config/scenarios',
+          kind='str'),
+    Param('on_end', 'idle', "at end_time: 'idle' (keep republishing the last target) or "
+          "'exit'", kind='str', choices=ON_END),
+    Param('republish_period', 1.0, 's of sim time between republications of the current '
+          'target', above=0.0, high=3600.0, unit='s'),
+    Param('tick_period', 0.01, 's of sim time between checks of the timeline', low=1e-4,
+          high=1.0, unit='s'),
+)
+
+
 class ScenarioPlayerNode(Node):
     """Plays one scenario file against the sim clock."""
 
     def __init__(self):
         super().__init__('scenario_player',
                          parameter_overrides=[Parameter('use_sim_time', value=True)])
-        self.declare_parameter('scenario', '', ParameterDescriptor(
-            description='scenario file path, or a name in share/cpg_walker/config/scenarios',
-            read_only=True))
-        self.declare_parameter('on_end', 'idle', ParameterDescriptor(
-            description="at end_time: 'idle' (keep republishing the last target) or 'exit'",
-            read_only=True))
-        self.declare_parameter('republish_period', 1.0, ParameterDescriptor(
-            description='s of sim time between republications of the current target',
-            read_only=True))
-        self.declare_parameter('tick_period', 0.01, ParameterDescriptor(
-            description='s of sim time between checks of the timeline', read_only=True))
-        self.on_end = self.get_parameter('on_end').value
-        if self.on_end not in ON_END:
-            raise ConfigError(f'on_end = {self.on_end!r} is not one of {ON_END}')
-        tick = check_number('tick_period', self.get_parameter('tick_period').value, 1e-4,
-                            1.0, 's')
-        path = resolve_scenario_path(self.get_parameter('scenario').value or '',
-                                     share_directories())
-        self.player = ScenarioPlayer(load_scenario(path),
-                                     self.get_parameter('republish_period').value)
+        try:
+            settings = declare_checked(self, PARAMS)
+        except NodeParameterError as err:
+            raise ConfigError(str(err)) from None
+        self.on_end = settings['on_end']
+        tick = settings['tick_period']
+        path = resolve_scenario_path(settings['scenario'], share_directories())
+        self.player = ScenarioPlayer(load_scenario(path), settings['republish_period'])
         self.done = Future()
         self._ended = False
         self._speed_pub = self.create_publisher(Float64, 'gait/desired_speed', 10)

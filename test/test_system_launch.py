@@ -26,12 +26,15 @@ def literal_assignment(path, name):
 
 
 def declared_parameters(module_path):
-    """Names of the parameters a node file declares with declare_parameter('<name>', ...)."""
+    """Names of the parameters a node file declares, with declare_parameter('<name>', ...) or
+    as Param('<name>', ...) of cpg_walker.parameters."""
     names = set()
     for node in ast.walk(ast.parse(module_path.read_text())):
-        if (isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
-                and node.func.attr == 'declare_parameter' and node.args
+        if not (isinstance(node, ast.Call) and node.args
                 and isinstance(node.args[0], ast.Constant)):
+            continue
+        if (isinstance(node.func, ast.Attribute) and node.func.attr == 'declare_parameter') \
+                or (isinstance(node.func, ast.Name) and node.func.id == 'Param'):
             names.add(node.args[0].value)
     return names | {'use_sim_time'}
 

@@ -10,7 +10,7 @@ import time
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 import numpy as np
-from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
+from rcl_interfaces.msg import SetParametersResult
 import rclpy
 from rclpy.clock import Clock, ClockType
 from rclpy.exceptions import ParameterException
@@ -21,6 +21,8 @@ from sensor_msgs.msg import JointState
 
 from cpg_walker.info_subscription import InfoSubscription
 from cpg_walker.node_main import make_executor
+from cpg_walker.node_parameters import declare_checked
+from cpg_walker.parameters import NodeParameterError, Param
 from cpg_walker.pairing import gid_text, Pairing
 from cpg_walker.wire import JointStateReader, WireError
 from walker_sim import messages as mg
@@ -82,10 +84,30 @@ class Counters:
     lag_hist: dict = dataclasses.field(default_factory=dict)
 
 
-def _descriptor(text: str, read_only: bool = True, low=None, high=None):
-    ranges = [FloatingPointRange(from_value=low, to_value=high)] if low is not None else []
-    return ParameterDescriptor(description=text, read_only=read_only,
-                               floating_point_range=ranges)
+#: The node's parameters (cpg_walker.parameters checks them all at start).
+PARAMS = (
+    Param('params_file', '', "walker YAML (sections walker:, simulation:); '' = the "
+          "package's config/walker.yaml", kind='str'),
+    Param('mode', 'lockstep', "'lockstep': advance when the command for the published step "
+          "arrives; 'free': advance at real_time_factor with the latest command", kind='str',
+          choices=MODES),
+    Param('real_time_factor', 1.0, 'free mode: sim seconds per wall second', low=0.01,
+          high=100.0, read_only=False),
+    Param('free_start_lockstep', 0.2, 'free mode: sim s stepped in lockstep after the start '
+          'and after each reset, before running free (the CPG start transient needs every '
+          'command on time)', low=0.0, high=60.0, unit='s'),
+    Param('lockstep_timeout', 1.0, 'lockstep: wall s to wait for a command before holding '
+          'the last one', low=0.001, high=3600.0, unit='s', read_only=False),
+    Param('max_sim_time', 0.0, 'sim s after which the node stops stepping and exits '
+          '(0 = unlimited)', low=0.0, unit='s'),
+    Param('on_fall', 'stop', "'stop': stop stepping, keep publishing diagnostics; 'reset': "
+          'start again', kind='str', choices=ON_FALL),
+    Param('initial_state', 'orbit', f'one of {INITIAL_STATES}', kind='str',
+          choices=tuple(INITIAL_STATES)),
+    Param('executor', 'events', "'events' (rclpy.experimental.EventsExecutor, about 4x "
+          "faster lockstep round trips) or 'single_threaded'", kind='str', choices=EXECUTORS),
+)
+PARAM_BY_NAME = {p.name: p for p in PARAMS}
 
 
 class WalkerSim(Node):
@@ -93,7 +115,6 @@ class WalkerSim(Node):
 
     def __init__(self) -> None:
         super().__init__('walker_sim')
-        self._declare()
         self.settings = self._settings()
         path = Path(self.settings['params_file'] or default_params_file())
         self.params, self.sim = load_walker_config(path)
@@ -137,57 +158,25 @@ class WalkerSim(Node):
             f"{self.settings['mode']} mode, initial state {self.settings['initial_state']!r}, "
             f'parameters from {path}; waiting for the first joint_commands')
 
-    def _declare(self) -> None:
-        self.declare_parameter('params_file', '', _descriptor(
-            "walker YAML (sections walker:, simulation:); '' = the package's config/walker.yaml"))
-        self.declare_parameter('mode', 'lockstep', _descriptor(
-            "'lockstep': advance when the command for the published step arrives; 'free': "
-            'advance at real_time_factor with the latest command'))
-        self.declare_parameter('real_time_factor', 1.0, _descriptor(
-            'free mode: sim seconds per wall second', False, 0.01, 100.0))
-        self.declare_parameter('free_start_lockstep', 0.2, _descriptor(
-            'free mode: sim s stepped in lockstep after the start and after each reset, '
-            'before running free (the CPG start transient needs every command on time)',
-            True, 0.0, 60.0))
-        self.declare_parameter('lockstep_timeout', 1.0, _descriptor(
-            'lockstep: wall s to wait for a command before holding the last one', False,
-            0.001, 3600.0))
-        self.declare_parameter('max_sim_time', 0.0, _descriptor(
-            'sim s after which the node stops stepping and exits (0 = unlimited)'))
-        self.declare_parameter('on_fall', 'stop', _descriptor(
-            "'stop': stop stepping, keep publishing diagnostics; 'reset': start again"))
-        self.declare_parameter('initial_state', 'orbit', _descriptor(
-            f'one of {INITIAL_STATES}'))
-        self.declare_parameter('executor', 'events', _descriptor(
-            "'events' (rclpy.experimental.EventsExecutor, about 4x faster lockstep round trips) "
-            "or 'single_threaded'"))
-
     def _settings(self) -> dict:
-        """The node parameters, checked; ParameterError names the bad one."""
-        values = {name: self.get_parameter(name).value for name in (
-            'params_file', 'mode', 'real_time_factor', 'lockstep_timeout', 'max_sim_time',
-            'on_fall', 'initial_state', 'executor', 'free_start_lockstep')}
-        for name, allowed in (('mode', MODES), ('on_fall', ON_FALL),
-                              ('initial_state', INITIAL_STATES), ('executor', EXECUTORS)):
-            if values[name] not in allowed:
-                raise ParameterError(f'parameter {name} = {values[name]!r} is not one of '
-                                     f'{allowed}')
-        if not (math.isfinite(values['max_sim_time']) and values['max_sim_time'] >= 0.0):
-            raise ParameterError(f"parameter max_sim_time = {values['max_sim_time']} s must be "
-                                 '>= 0 (0 = unlimited)')
-        return values
+        """The node parameters, declared and checked; ParameterError names the bad one."""
+        try:
+            return declare_checked(self, PARAMS)
+        except NodeParameterError as err:
+            raise ParameterError(str(err)) from None
 
     def _on_set_parameters(self, params) -> SetParametersResult:
+        checked = {}
         for param in params:
-            if param.name in ('real_time_factor', 'lockstep_timeout'):
-                if not (isinstance(param.value, float) and math.isfinite(param.value)
-                        and param.value > 0.0):
-                    return SetParametersResult(
-                        successful=False, reason=f'{param.name} must be a number > 0')
-        for param in params:
-            if param.name in self.settings:
-                self.settings[param.name] = param.value
-                if param.name == 'real_time_factor':
+            if param.name in PARAM_BY_NAME:
+                try:
+                    checked[param.name] = PARAM_BY_NAME[param.name].check(param.value)
+                except NodeParameterError as err:
+                    return SetParametersResult(successful=False, reason=str(err))
+        for name, value in checked.items():
+            if name in self.settings:
+                self.settings[name] = value
+                if name == 'real_time_factor':
                     self._free_origin = (time.monotonic(), self.walker.t)
         return SetParametersResult(successful=True)
 
