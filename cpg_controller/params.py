@@ -12,9 +12,8 @@ import math
 from pathlib import Path
 from typing import Any, Mapping
 
-import yaml
-
 from cpg_controller.errors import CpgParamError
+from cpg_walker.yaml_config import ConfigFileError, read_yaml
 
 SI, SP = 'stand-in gait', 'starting point'
 
@@ -289,9 +288,9 @@ def load_cpg_params(path: str | Path) -> CpgParams:
     """
     path = Path(path)
     try:
-        data = yaml.safe_load(path.read_text())
-    except (OSError, yaml.YAMLError) as err:
-        raise CpgParamError(f'{path}: cannot read CPG parameters: {err}') from None
+        data = read_yaml(path)
+    except ConfigFileError as err:
+        raise CpgParamError(f'cannot read CPG parameters: {err}') from None
     data = {} if data is None else data
     if not isinstance(data, dict):
         raise CpgParamError(f'{path}: the top level must be a mapping of sections')

@@ -16,7 +16,7 @@ from rosbags.rosbag2.metadata import parse_qos
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 from cpg_walker.bags import check_output_path, find_storage_file
-from cpg_walker.errors import BagNotFoundError, ForeignBagError, RecoveryError
+from cpg_walker.errors import BagNotFoundError, EmptyBagError, ForeignBagError, RecoveryError
 
 if sys.version_info >= (3, 14):
     from compression import zstd
@@ -256,6 +256,7 @@ def recover(
         BagNotFoundError, ForeignBagError: src is missing or holds no storage file.
         BagExistsError: dst exists.
         RecoveryError: The storage file cannot be parsed.
+        EmptyBagError: It holds no message (a zero-byte file, say); nothing is written.
     """
     src = Path(src).absolute()
     if not src.is_dir():
@@ -264,6 +265,9 @@ def recover(
     if file is None:
         raise ForeignBagError(
             f'bag {str(src)!r} is not a rosbag2 bag: it has no .mcap or .db3 file')
+    if file.stat().st_size == 0:
+        raise EmptyBagError(f'bag {str(src)!r} holds no messages: nothing to recover from '
+                            f'{file.name} (0 bytes)')
     if in_place:
         final = src
     else:
@@ -275,6 +279,10 @@ def recover(
         with Writer(work, version=9, storage_plugin=plugin) as writer:
             builder = _BagBuilder(writer, result)
             (_recover_mcap if plugin == StoragePlugin.MCAP else _recover_sqlite)(file, builder)
+        if result.message_count == 0:
+            size = file.stat().st_size
+            raise EmptyBagError(f'bag {str(src)!r} holds no messages: nothing to recover from '
+                                f'{file.name} ({size} bytes)')
     except BaseException:
         shutil.rmtree(work, ignore_errors=True)
         raise

@@ -4,8 +4,7 @@ import dataclasses
 import math
 from pathlib import Path
 
-import yaml
-
+from cpg_walker.yaml_config import ConfigFileError, read_yaml
 from gait_supervisor.errors import ConfigError
 from gait_supervisor.params import DriveLimits, DriveRegion, FeedForwardTable, InitialTarget
 from gait_supervisor.params import PdGains
@@ -32,13 +31,9 @@ def read_yaml_mapping(path):
     """
     path = Path(path)
     try:
-        text = path.read_text(encoding='utf-8')
-    except OSError as error:
-        raise ConfigError(f'{path}: cannot read ({error.strerror})') from error
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as error:
-        raise ConfigError(f'{path}: not valid YAML ({error})') from error
+        data = read_yaml(path)
+    except ConfigFileError as error:
+        raise ConfigError(str(error)) from None
     if not isinstance(data, dict):
         raise ConfigError(f'{path}: expected a mapping of keys, found {type(data).__name__}')
     return data

@@ -8,8 +8,8 @@ from pathlib import Path
 from typing import Any, Mapping
 
 import numpy as np
-import yaml
 
+from cpg_walker.yaml_config import ConfigFileError, read_yaml
 from walker_sim.errors import ParameterError
 
 
@@ -187,9 +187,9 @@ def load_walker_config(path: str | Path) -> tuple[WalkerParams, SimParams]:
     """
     path = Path(path)
     try:
-        data = yaml.safe_load(path.read_text()) or {}
-    except (OSError, yaml.YAMLError) as err:
-        raise ParameterError(f'{path}: cannot read parameters: {err}') from None
+        data = read_yaml(path) or {}
+    except ConfigFileError as err:
+        raise ParameterError(f'cannot read parameters: {err}') from None
     if not isinstance(data, dict):
         raise ParameterError(f'{path}: top level must be a mapping')
     unknown = sorted(set(data) - {'walker', 'simulation'})
