@@ -186,8 +186,11 @@ def test_garbage_on_every_topic_is_refused_counted_and_changes_nothing(hostile_r
     walker = hostile.latest_diagnostics('walker_sim')
     assert walker['lockstep_timeouts'] == '0' and walker['falls'] == '0'
     # Every node counted what it refused (diagnostics), and the undisturbed one nothing.
-    assert int(walker['commands_rejected']) >= 5 and int(walker['commands_stale']) >= 1
+    # walker_sim steps only on its paired controller: every command of the test's publisher
+    # is refused as another publisher's, before its content is looked at.
+    assert int(walker['commands_foreign']) >= 6 and walker['command_publishers'] == '2'
     assert diag_int(ref, 'walker_sim', 'commands_rejected') == 0
+    assert diag_int(ref, 'walker_sim', 'commands_foreign') == 0
     cpg, cpg_ref = (o.latest_diagnostics('cpg_controller') for o in (hostile, ref))
     assert int(cpg['rejected_drive']) >= 6 and int(cpg['rejected_input']) >= 20
     assert cpg_ref['rejected_drive'] == '0' and cpg_ref['rejected_input'] == '0'
@@ -200,8 +203,8 @@ def test_garbage_on_every_topic_is_refused_counted_and_changes_nothing(hostile_r
     assert len(sup.diagnostics['gait_supervisor']) >= 3   # 1 Hz through the burst
     # And each logged a clear error.
     logs = {name: p.output() for name, p in hostile_run['processes'].items()}
-    assert 'joint_commands rejected' in logs['/hostile/walker_sim']
-    assert 'joint_commands rejected' not in logs['/ref/walker_sim']
+    assert 'joint_commands from a second publisher' in logs['/hostile/walker_sim']
+    assert 'joint_commands from a second publisher' not in logs['/ref/walker_sim']
     for text in ('cpg/drive rejected', 'joint_states ignored', 'odom ignored',
                  'foot_contacts ignored', 'gait_events entry ignored'):
         assert text in logs['/hostile/cpg_controller'], text
