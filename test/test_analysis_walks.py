@@ -86,3 +86,30 @@ def test_no_plausible_step_is_an_error(tmp_path):
     write_synthetic_bag(tmp_path / 'b', gait)
     with pytest.raises(AnalysisError, match=r'none of the 9 steps has a period within'):
         step_table(load_run(tmp_path / 'b'))
+
+
+def test_repeats_of_the_initial_state_are_one_walk(tmp_path):
+    # walker_sim repeats its first state while it waits for a controller (same stamp).
+    gait = SyntheticGait(step_length_m=0.5, step_period_s=0.8, n_steps=6, rate_hz=250.0)
+    write_synthetic_bag(tmp_path / 'b', gait)
+    from rosbags.highlevel import AnyReader
+    from rosbags.rosbag2 import Writer
+    from rosbags.typesys import get_typestore, Stores
+    store = get_typestore(Stores.ROS2_JAZZY)
+    with AnyReader([tmp_path / 'b']) as reader:
+        messages = [(c.topic, c.msgtype, t, bytes(r)) for c, t, r in reader.messages()]
+    first = messages[0][2]
+    with Writer(tmp_path / 'repeated', version=9) as writer:
+        conns = {}
+        for topic, msgtype, _, _ in messages:
+            if topic not in conns:
+                conns[topic] = writer.add_connection(topic, msgtype, typestore=store)
+        starts = [m for m in messages if m[2] == first]
+        for _ in range(3):
+            for topic, _, stamp, raw in starts:
+                writer.write(conns[topic], stamp, raw)
+        for topic, _, stamp, raw in messages:
+            writer.write(conns[topic], stamp, raw)
+    walks = load_walks(tmp_path / 'repeated')
+    assert len(walks.runs) == 1 and walks.how == ''
+    assert len(step_table(walks.runs[0])['step']) == 5

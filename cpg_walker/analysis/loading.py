@@ -302,7 +302,10 @@ def load_walks(
         conns = _open(reader, bag, namespace)
         data = _read_raw(reader, conns, log)
         joint_stamps = np.sort(np.asarray(data['stamp']['joint_states'], dtype=np.int64))
-        if len(joint_stamps) < 2 or np.all(np.diff(joint_stamps) > 0):
+        # walker_sim repeats its initial state while it waits for a controller: repeats of
+        # one stamp are one walk; a second walk repeats the stamps of the first it overlaps.
+        repeated = np.unique(joint_stamps[1:][np.diff(joint_stamps) == 0])
+        if len(repeated) < 2:
             run = _build(bag, reader, conns, data)
             resets = sorted({e.time_s for e in run.events if e.kind == 'reset'})
             if not resets:
@@ -322,6 +325,8 @@ def load_walks(
             per_topic[names[topic]].append((stamp, raw))
         cuts = {name: _segments([s for s, _ in items]) for name, items in per_topic.items()}
         count = len(cuts['joint_states']) + 1
+        if count == 1:   # repeated stamps, but never going back: one walk
+            return Walks([_build(bag, reader, conns, data)])
         walks, dropped = [], []
         for k in range(count):
             part = {'raw': {}, 'stamp': {}}

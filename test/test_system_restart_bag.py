@@ -1,0 +1,54 @@
+"""A walker restarted while bag_recorder records: the bag holds two walks, which the analysis
+separates and analyses each on its own (before, the two interleaved by sim time and gave
+steps of microseconds)."""
+
+import json
+
+import numpy as np
+import pytest
+
+from cpg_walker.analysis.loading import load_run, load_walks
+from cpg_walker.analysis.metrics import step_table
+from cpg_walker.analysis.report import analyze
+from system_harness import node_argv, Observer
+
+WALK_S = 2.6   # sim s of each walk: heel strikes near 0.85, 1.69 and 2.53 s
+
+
+@pytest.mark.slow
+def test_a_bag_across_a_walker_restart_is_split_into_its_two_walks(start_process, tmp_path):
+    observer = Observer()
+    bag = tmp_path / 'bag'
+    try:
+        recorder = start_process(node_argv('bag_recorder', params=[('output', bag)]))
+        recorder.wait_for_output('recording', 60.0)
+        for walk in range(2):
+            walker = start_process(node_argv('walker_sim', params=[('max_sim_time', WALK_S)]))
+            observer.wait_for(lambda n=walk: sum(e[1] == 'start' for e in observer.events) > n,
+                              120.0, 'the walker waiting for its controller')
+            if walk == 0:
+                controller = start_process(node_argv('cpg_controller'))
+            assert walker.popen.wait(timeout=120) == 0, walker.output()
+        # The controller answered the restarted walker (a start before its last step).
+        assert controller.popen.poll() is None, controller.output()
+        assert recorder.stop() == 0, recorder.output()
+    finally:
+        observer.close()
+    whole = load_run(bag)
+    # The walks interleave by stamp (not only the initial state, which walker_sim repeats
+    # while it waits for its controller).
+    assert np.count_nonzero(np.diff(whole.joint_t[whole.joint_t > 0.1]) == 0) > 100
+    walks = load_walks(bag)
+    assert len(walks.runs) == 2 and 'restarted' in walks.how
+    for run in walks.runs:
+        moving = run.joint_t[run.joint_t > 0.0]   # after the repeated initial state
+        assert np.all(np.diff(moving) > 0) and run.joint_t[-1] == pytest.approx(WALK_S)
+        steps = step_table(run)
+        assert len(steps['step']) >= 2
+        assert np.all((steps['period_s'] > 0.6) & (steps['period_s'] < 1.2)), steps['period_s']
+    out = analyze(bag, tmp_path / 'analysis')
+    assert 'This bag holds 2 walks' in (out / 'report.md').read_text()
+    for k in (1, 2):
+        summary = json.loads((out / f'walk_{k}' / 'summary.json').read_text())
+        assert summary['implausible_steps_left_out'] == 0
+        assert 0.3 < summary['summary']['speed_m_s']['mean'] < 0.8
