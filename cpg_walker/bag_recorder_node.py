@@ -6,8 +6,8 @@ import importlib
 import time
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.clock import Clock, ClockType
+from rclpy.task import Future
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -20,16 +20,34 @@ from cpg_walker.bags import (
     BagRecorder,
     stamp_from_cdr,
 )
-from cpg_walker.errors import CpgWalkerError
-from cpg_walker.node_main import ClockJumps, run_node
+from cpg_walker.errors import BagWriteError, CpgWalkerError
+from cpg_walker.node_main import ClockJumps, run_node, spin_events
+from cpg_walker.node_parameters import declare_checked
+from cpg_walker.parameters import NodeParameterError, Param
 
 __all__ = ['BagRecorderNode', 'main', 'message_class']
+
+#: Wall s the recorder stays up after a write error, publishing diagnostics that say so,
+#: before it exits with status 1.
+CUT_LINGER_S = 2.0
 
 
 def message_class(msgtype: str):
     """The rclpy message class of 'pkg/msg/Name'."""
     package, _, name = msgtype.split('/')
     return getattr(importlib.import_module(f'{package}.msg'), name)
+
+
+#: The node's parameters (cpg_walker.parameters checks them all at start).
+PARAMS = (
+    Param('topics', list(TOPIC_TYPES), 'relative topic names to record (types from '
+          'docs/topics.md, others discovered on the graph)', kind='str_list', nonempty=True),
+    Param('output', '', "new bag directory (default 'bag_<date>_<time>'); never overwritten",
+          kind='str'),
+    Param('storage', 'mcap', "'mcap' or 'sqlite3'", kind='str', choices=('mcap', 'sqlite3')),
+    Param('queue_depth', 2000, 'reliable KEEP_LAST depth per subscription (messages)',
+          kind='int', low=1, high=1_000_000),
+)
 
 
 class BagRecorderNode(Node):
@@ -42,24 +60,19 @@ class BagRecorderNode(Node):
     def __init__(self) -> None:
         super().__init__('bag_recorder',
                          parameter_overrides=[Parameter('use_sim_time', value=True)])
-        self.declare_parameter('topics', list(TOPIC_TYPES), ParameterDescriptor(
-            description='relative topic names to record (types from docs/topics.md, others '
-                        'discovered on the graph)'))
-        self.declare_parameter('output', '', ParameterDescriptor(
-            description="new bag directory (default 'bag_<date>_<time>'); never overwritten"))
-        self.declare_parameter('storage', 'mcap', ParameterDescriptor(
-            description="'mcap' or 'sqlite3'"))
-        self.declare_parameter('queue_depth', 2000, ParameterDescriptor(
-            description='reliable KEEP_LAST depth per subscription (messages)'))
-        output = self.get_parameter('output').value or time.strftime('bag_%Y%m%d_%H%M%S')
-        self.recorder = BagRecorder(output, self.get_parameter('storage').value)
+        settings = declare_checked(self, PARAMS)
+        output = settings['output'] or time.strftime('bag_%Y%m%d_%H%M%S')
+        self.recorder = BagRecorder(output, settings['storage'])
         self._qos = QoSProfile(reliability=ReliabilityPolicy.RELIABLE,
-                               history=HistoryPolicy.KEEP_LAST,
-                               depth=int(self.get_parameter('queue_depth').value),
+                               history=HistoryPolicy.KEEP_LAST, depth=settings['queue_depth'],
                                durability=DurabilityPolicy.VOLATILE)
         self._pending: dict[str, str] = {}
-        for name in self.get_parameter('topics').value:
-            topic = self.resolve_topic_name(name)
+        for name in settings['topics']:
+            try:
+                topic = self.resolve_topic_name(name)
+            except (ValueError, RuntimeError) as err:   # rclpy's invalid-name errors
+                raise NodeParameterError(f'parameter topics: {name!r} is not a topic name: '
+                                         f'{err}') from None
             if name in TOPIC_TYPES:
                 self._subscribe(topic, TOPIC_TYPES[name])
             else:
@@ -69,6 +82,9 @@ class BagRecorderNode(Node):
         wall = Clock(clock_type=ClockType.STEADY_TIME)
         self.create_timer(FLUSH_PERIOD_S / 2.0, self._tick, clock=wall)
         self.write_errors = 0
+        self.cut = ''   # why and where the recording was cut, '' while it records
+        self.exit_code = 0
+        self.stopped = Future()
         self._diag_pub = self.create_publisher(DiagnosticArray, 'diagnostics', 10)
         self._diag_mark = (time.monotonic(), 0)
         self.create_timer(1.0, self._publish_diagnostics, clock=wall)
@@ -83,9 +99,13 @@ class BagRecorderNode(Node):
             stamp = stamp_from_cdr(data) if stamped else None
             if stamp is None:
                 stamp = max(self.get_clock().now().nanoseconds, 0)
+            if self.cut:
+                return
             try:
                 self.recorder.write(topic, stamp, data)
-            except (OSError, WriterError) as err:
+            except BagWriteError as err:
+                self._cut(err)
+            except WriterError as err:
                 self.write_errors += 1
                 self.get_logger().error(f'{topic}: cannot write to the bag: {err}',
                                         throttle_duration_sec=5.0)
@@ -99,7 +119,35 @@ class BagRecorderNode(Node):
                     del self._pending[topic]
                     self._subscribe(topic, types[0])
                     self.get_logger().info(f'recording {topic} ({types[0]})')
-        self.recorder.flush()
+        if self.cut:
+            return
+        try:
+            self.recorder.flush()
+        except BagWriteError as err:
+            self._cut(err)
+
+    def _cut(self, err: BagWriteError) -> None:
+        """A write failed (full disk): stop recording, keep what is on disk recoverable,
+        say so in the log and on /diagnostics, and exit with status 1 soon after."""
+        self.write_errors += 1
+        sim = max(self.get_clock().now().nanoseconds, 0) * 1e-9
+        closed = self.recorder.abandon()
+        path = self.recorder.path
+        kept = (f'the bag {path} was closed' if closed else
+                f'what reached the disk is in {path} (rebuild it with `cpg-walker '
+                f'bag-recover {path}`; analyze and bag_replay do so themselves)')
+        self.cut = (f'recording cut at {sim:.3f} s sim time after '
+                    f'{self.recorder.message_count} messages: {err}; {kept}')
+        self.get_logger().error(self.cut)
+        self.exit_code = 1
+        self._publish_diagnostics()
+        self._cut_timer = self.create_timer(CUT_LINGER_S, self._end, clock=Clock(
+            clock_type=ClockType.STEADY_TIME))
+
+    def _end(self) -> None:
+        self._cut_timer.cancel()
+        if not self.stopped.done():
+            self.stopped.set_result(self.exit_code)
 
     def _publish_diagnostics(self) -> None:
         """Health at 1 Hz wall time: messages written (and their rate), topics, errors."""
@@ -109,11 +157,15 @@ class BagRecorderNode(Node):
         values = {'bag': str(self.recorder.path), 'messages': count,
                   'messages_per_s': f'{rate:.1f}', 'topics': len(self.recorder.topics),
                   'topics_not_seen_yet': len(self._pending), 'write_errors': self.write_errors,
-                  'clock_jumps': self.clock_jumps.count}
+                  'clock_jumps': self.clock_jumps.count,
+                  'state': 'cut' if self.cut else 'recording'}
+        if self.cut:
+            values['error'] = self.cut
+        level = DiagnosticStatus.ERROR if self.cut else (
+            DiagnosticStatus.WARN if self.write_errors else DiagnosticStatus.OK)
         status = DiagnosticStatus(
-            name='bag_recorder', hardware_id='bag_recorder',
-            level=DiagnosticStatus.WARN if self.write_errors else DiagnosticStatus.OK,
-            message='write errors' if self.write_errors else 'recording',
+            name='bag_recorder', hardware_id='bag_recorder', level=level,
+            message=self.cut or ('write errors' if self.write_errors else 'recording'),
             values=[KeyValue(key=k, value=str(v)) for k, v in values.items()])
         msg = DiagnosticArray(status=[status])
         msg.header.stamp = self.get_clock().now().to_msg()
@@ -121,15 +173,32 @@ class BagRecorderNode(Node):
 
     def destroy_node(self) -> None:
         """Close the bag (summary, footer, metadata.yaml), then the node."""
-        self.recorder.close()
-        self.get_logger().info(f'wrote {self.recorder.message_count} messages to '
-                               f'{self.recorder.path}')
+        if not self.cut:
+            try:
+                self.recorder.close()
+                self.get_logger().info(f'wrote {self.recorder.message_count} messages to '
+                                       f'{self.recorder.path}')
+            except (OSError, WriterError) as err:
+                self.exit_code = 1
+                self.recorder.abandon()
+                self.get_logger().error(f'cannot close the bag {self.recorder.path}: {err}; '
+                                        f'`cpg-walker bag-recover {self.recorder.path}` '
+                                        'rebuilds what reached the disk')
         super().destroy_node()
 
 
 def main(args=None) -> int:
-    """Run bag_recorder until SIGINT or SIGTERM; 1 on an unusable output."""
-    return run_node('bag_recorder', BagRecorderNode, (CpgWalkerError,), args=args)
+    """Run bag_recorder until SIGINT or SIGTERM; 1 on an unusable output or after the
+    recording was cut by a write error (a full disk)."""
+    made = []
+
+    def factory() -> BagRecorderNode:
+        made.append(BagRecorderNode())
+        return made[0]
+
+    code = run_node('bag_recorder', factory, (CpgWalkerError,),
+                    spin=lambda node: spin_events(node, node.stopped), args=args)
+    return code or (made[0].exit_code if made else 0)
 
 
 if __name__ == '__main__':

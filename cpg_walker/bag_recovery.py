@@ -16,14 +16,14 @@ from rosbags.rosbag2.metadata import parse_qos
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 from cpg_walker.bags import check_output_path, find_storage_file
-from cpg_walker.errors import BagNotFoundError, ForeignBagError, RecoveryError
+from cpg_walker.errors import BagNotFoundError, EmptyBagError, ForeignBagError, RecoveryError
 
 if sys.version_info >= (3, 14):
     from compression import zstd
 else:
     from backports import zstd
 
-__all__ = ['RecoveryResult', 'recover']
+__all__ = ['RecoveryResult', 'recover', 'storage_messages']
 
 _MAGIC = b'\x89MCAP0\r\n'
 _OP_HEADER, _OP_FOOTER, _OP_SCHEMA, _OP_CHANNEL, _OP_MESSAGE, _OP_CHUNK = 1, 2, 3, 4, 5, 6
@@ -171,7 +171,8 @@ def _recover_mcap(file: Path, builder: _BagBuilder) -> None:
             _handle_record(op, rec, builder, schemas)
             if op in (_OP_FOOTER, _OP_DATA_END):
                 consumed = size
-        builder.result.dropped_bytes = size - consumed
+        if hasattr(builder, 'result'):
+            builder.result.dropped_bytes = size - consumed
 
 
 def _recover_sqlite(file: Path, builder: _BagBuilder) -> None:
@@ -190,6 +191,43 @@ def _recover_sqlite(file: Path, builder: _BagBuilder) -> None:
             conn.close()
     except sqlite3.DatabaseError as err:
         raise RecoveryError(f'{str(file)!r}: cannot read the sqlite3 database: {err}') from err
+
+
+class _Collector:
+    """The builder interface of _recover_mcap/_recover_sqlite, keeping what it is given."""
+
+    def __init__(self, topics: set[str] | None) -> None:
+        self.topics = topics
+        self.names: dict[int, str] = {}
+        self.messages: list[tuple[str, int, bytes]] = []
+
+    def add(self, key: int, topic: str, msgtype: str, msgdef: str, qos: str) -> None:
+        if self.topics is None or topic in self.topics:
+            self.names[key] = topic
+
+    def write(self, key: int, stamp_ns: int, data: bytes) -> None:
+        topic = self.names.get(key)
+        if topic is not None:
+            self.messages.append((topic, stamp_ns, data))
+
+
+def storage_messages(file: Path | str, topics: set[str] | None = None
+                     ) -> list[tuple[str, int, bytes]]:
+    """(topic, stamp ns, CDR bytes) of every message of a storage file in the order it was
+    written (the recorder's order of arrival; a reader sorts by stamp instead), up to the
+    first cut record.
+
+    Args:
+        file: The bag's .mcap or .db3 file.
+        topics: Only these topics (None: all).
+
+    Raises:
+        RecoveryError: The file cannot be parsed.
+    """
+    file = Path(file)
+    collector = _Collector(topics)
+    (_recover_mcap if file.suffix == '.mcap' else _recover_sqlite)(file, collector)
+    return collector.messages
 
 
 def _backup_path(path: Path) -> Path:
@@ -218,6 +256,7 @@ def recover(
         BagNotFoundError, ForeignBagError: src is missing or holds no storage file.
         BagExistsError: dst exists.
         RecoveryError: The storage file cannot be parsed.
+        EmptyBagError: It holds no message (a zero-byte file, say); nothing is written.
     """
     src = Path(src).absolute()
     if not src.is_dir():
@@ -226,6 +265,9 @@ def recover(
     if file is None:
         raise ForeignBagError(
             f'bag {str(src)!r} is not a rosbag2 bag: it has no .mcap or .db3 file')
+    if file.stat().st_size == 0:
+        raise EmptyBagError(f'bag {str(src)!r} holds no messages: nothing to recover from '
+                            f'{file.name} (0 bytes)')
     if in_place:
         final = src
     else:
@@ -237,6 +279,10 @@ def recover(
         with Writer(work, version=9, storage_plugin=plugin) as writer:
             builder = _BagBuilder(writer, result)
             (_recover_mcap if plugin == StoragePlugin.MCAP else _recover_sqlite)(file, builder)
+        if result.message_count == 0:
+            size = file.stat().st_size
+            raise EmptyBagError(f'bag {str(src)!r} holds no messages: nothing to recover from '
+                                f'{file.name} ({size} bytes)')
     except BaseException:
         shutil.rmtree(work, ignore_errors=True)
         raise

@@ -7,10 +7,12 @@ __all__ = [
     'BagNotFoundError',
     'BagPathError',
     'BagReadError',
+    'BagWriteError',
     'CpgWalkerError',
     'EmptyBagError',
     'ForeignBagError',
     'MissingTopicError',
+    'NodeParameterError',
     'RecoveryError',
     'ReferenceDataError',
     'TruncatedBagError',
@@ -19,6 +21,10 @@ __all__ = [
 
 class CpgWalkerError(Exception):
     """Base class of every error raised by cpg_walker."""
+
+
+class NodeParameterError(CpgWalkerError, ValueError):
+    """A node parameter holds a value it does not allow (named in the message)."""
 
 
 class BagError(CpgWalkerError):
@@ -31,6 +37,10 @@ class BagExistsError(BagError):
 
 class BagPathError(BagError):
     """The output path cannot be written (missing parent, no permission, not a directory)."""
+
+
+class BagWriteError(BagError):
+    """Writing to an open bag failed (a full disk, an I/O error): the recording is cut."""
 
 
 class BagNotFoundError(BagError):

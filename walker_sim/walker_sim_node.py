@@ -10,7 +10,7 @@ import time
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 import numpy as np
-from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
+from rcl_interfaces.msg import SetParametersResult
 import rclpy
 from rclpy.clock import Clock, ClockType
 from rclpy.exceptions import ParameterException
@@ -20,7 +20,11 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 
 from cpg_walker import node_main
+from cpg_walker.info_subscription import InfoSubscription
 from cpg_walker.node_main import make_executor
+from cpg_walker.node_parameters import declare_checked
+from cpg_walker.parameters import NodeParameterError, Param
+from cpg_walker.pairing import gid_text, Pairing
 from cpg_walker.share import data_file
 from cpg_walker.wire import JointStateReader, WireError
 from walker_sim import messages as mg
@@ -48,6 +52,8 @@ LINGER_S = 0.3               # wall s of spinning after the last step, to delive
 #: Wall s, at most, that walker_sim waits at max_sim_time for its readers to acknowledge
 #: every sample before it exits (a slow recorder still gets the end of the run).
 ACK_WAIT_S = 5.0
+#: Wall s between looks at the graph for the publishers of joint_commands.
+GRAPH_PERIOD_S = 0.25
 
 
 def default_params_file() -> Path:
@@ -73,10 +79,30 @@ class Counters:
     lag_hist: dict = dataclasses.field(default_factory=dict)
 
 
-def _descriptor(text: str, read_only: bool = True, low=None, high=None):
-    ranges = [FloatingPointRange(from_value=low, to_value=high)] if low is not None else []
-    return ParameterDescriptor(description=text, read_only=read_only,
-                               floating_point_range=ranges)
+#: The node's parameters (cpg_walker.parameters checks them all at start).
+PARAMS = (
+    Param('params_file', '', "walker YAML (sections walker:, simulation:); '' = the "
+          "package's config/walker.yaml", kind='str'),
+    Param('mode', 'lockstep', "'lockstep': advance when the command for the published step "
+          "arrives; 'free': advance at real_time_factor with the latest command", kind='str',
+          choices=MODES),
+    Param('real_time_factor', 1.0, 'free mode: sim seconds per wall second', low=0.01,
+          high=100.0, read_only=False),
+    Param('free_start_lockstep', 0.2, 'free mode: sim s stepped in lockstep after the start '
+          'and after each reset, before running free (the CPG start transient needs every '
+          'command on time)', low=0.0, high=60.0, unit='s'),
+    Param('lockstep_timeout', 1.0, 'lockstep: wall s to wait for a command before holding '
+          'the last one', low=0.001, high=3600.0, unit='s', read_only=False),
+    Param('max_sim_time', 0.0, 'sim s after which the node stops stepping and exits '
+          '(0 = unlimited)', low=0.0, unit='s'),
+    Param('on_fall', 'stop', "'stop': stop stepping, keep publishing diagnostics; 'reset': "
+          'start again', kind='str', choices=ON_FALL),
+    Param('initial_state', 'orbit', f'one of {INITIAL_STATES}', kind='str',
+          choices=tuple(INITIAL_STATES)),
+    Param('executor', 'events', "'events' (rclpy.experimental.EventsExecutor, about 4x "
+          "faster lockstep round trips) or 'single_threaded'", kind='str', choices=EXECUTORS),
+)
+PARAM_BY_NAME = {p.name: p for p in PARAMS}
 
 
 class WalkerSim(Node):
@@ -84,7 +110,6 @@ class WalkerSim(Node):
 
     def __init__(self) -> None:
         super().__init__('walker_sim')
-        self._declare()
         self.settings = self._settings()
         path = Path(self.settings['params_file'] or default_params_file())
         self.params, self.sim = load_walker_config(path)
@@ -111,9 +136,14 @@ class WalkerSim(Node):
         lockstep = self.settings['mode'] == 'lockstep'
         # Raw bytes, read in place (cpg_walker.wire): no message object per period.
         self._command_reader = JointStateReader()
-        self.create_subscription(JointState, 'joint_commands', self._on_command, QoSProfile(
+        # With each sample's publisher GID: walker_sim steps only on the controller it is
+        # paired with (cpg_walker.pairing).
+        self.pairing = Pairing('joint_commands')
+        self._graph_at = 0.0
+        self._commands_topic = self.resolve_topic_name('joint_commands')
+        InfoSubscription(self, JointState, 'joint_commands', QoSProfile(
             depth=1000 if lockstep else 1, reliability=ReliabilityPolicy.RELIABLE if lockstep
-            else ReliabilityPolicy.BEST_EFFORT), raw=True)
+            else ReliabilityPolicy.BEST_EFFORT), self._on_command, raw=True)
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.create_timer(self._poll_period(), self._poll, clock=steady)
         self.create_timer(1.0, self._publish_diagnostics, clock=steady)
@@ -123,57 +153,25 @@ class WalkerSim(Node):
             f"{self.settings['mode']} mode, initial state {self.settings['initial_state']!r}, "
             f'parameters from {path}; waiting for the first joint_commands')
 
-    def _declare(self) -> None:
-        self.declare_parameter('params_file', '', _descriptor(
-            "walker YAML (sections walker:, simulation:); '' = the package's config/walker.yaml"))
-        self.declare_parameter('mode', 'lockstep', _descriptor(
-            "'lockstep': advance when the command for the published step arrives; 'free': "
-            'advance at real_time_factor with the latest command'))
-        self.declare_parameter('real_time_factor', 1.0, _descriptor(
-            'free mode: sim seconds per wall second', False, 0.01, 100.0))
-        self.declare_parameter('free_start_lockstep', 0.2, _descriptor(
-            'free mode: sim s stepped in lockstep after the start and after each reset, '
-            'before running free (the CPG start transient needs every command on time)',
-            True, 0.0, 60.0))
-        self.declare_parameter('lockstep_timeout', 1.0, _descriptor(
-            'lockstep: wall s to wait for a command before holding the last one', False,
-            0.001, 3600.0))
-        self.declare_parameter('max_sim_time', 0.0, _descriptor(
-            'sim s after which the node stops stepping and exits (0 = unlimited)'))
-        self.declare_parameter('on_fall', 'stop', _descriptor(
-            "'stop': stop stepping, keep publishing diagnostics; 'reset': start again"))
-        self.declare_parameter('initial_state', 'orbit', _descriptor(
-            f'one of {INITIAL_STATES}'))
-        self.declare_parameter('executor', 'events', _descriptor(
-            "'events' (rclpy.experimental.EventsExecutor, about 4x faster lockstep round trips) "
-            "or 'single_threaded'"))
-
     def _settings(self) -> dict:
-        """The node parameters, checked; ParameterError names the bad one."""
-        values = {name: self.get_parameter(name).value for name in (
-            'params_file', 'mode', 'real_time_factor', 'lockstep_timeout', 'max_sim_time',
-            'on_fall', 'initial_state', 'executor', 'free_start_lockstep')}
-        for name, allowed in (('mode', MODES), ('on_fall', ON_FALL),
-                              ('initial_state', INITIAL_STATES), ('executor', EXECUTORS)):
-            if values[name] not in allowed:
-                raise ParameterError(f'parameter {name} = {values[name]!r} is not one of '
-                                     f'{allowed}')
-        if not (math.isfinite(values['max_sim_time']) and values['max_sim_time'] >= 0.0):
-            raise ParameterError(f"parameter max_sim_time = {values['max_sim_time']} s must be "
-                                 '>= 0 (0 = unlimited)')
-        return values
+        """The node parameters, declared and checked; ParameterError names the bad one."""
+        try:
+            return declare_checked(self, PARAMS)
+        except NodeParameterError as err:
+            raise ParameterError(str(err)) from None
 
     def _on_set_parameters(self, params) -> SetParametersResult:
+        checked = {}
         for param in params:
-            if param.name in ('real_time_factor', 'lockstep_timeout'):
-                if not (isinstance(param.value, float) and math.isfinite(param.value)
-                        and param.value > 0.0):
-                    return SetParametersResult(
-                        successful=False, reason=f'{param.name} must be a number > 0')
-        for param in params:
-            if param.name in self.settings:
-                self.settings[param.name] = param.value
-                if param.name == 'real_time_factor':
+            if param.name in PARAM_BY_NAME:
+                try:
+                    checked[param.name] = PARAM_BY_NAME[param.name].check(param.value)
+                except NodeParameterError as err:
+                    return SetParametersResult(successful=False, reason=str(err))
+        for name, value in checked.items():
+            if name in self.settings:
+                self.settings[name] = value
+                if name == 'real_time_factor':
                     self._free_origin = (time.monotonic(), self.walker.t)
         return SetParametersResult(successful=True)
 
@@ -196,7 +194,54 @@ class WalkerSim(Node):
         self._expected_ns = self.out.last_ns
         self._published_at = time.monotonic()
 
-    def _on_command(self, data: bytes) -> None:
+    def command_publishers(self) -> list[str]:
+        """GIDs (hex) of the publishers of joint_commands on the graph now."""
+        return [gid_text(info.endpoint_gid)
+                for info in self.get_publishers_info_by_topic(self._commands_topic)]
+
+    def _foreign_command(self, gid: str) -> None:
+        """A command from a publisher other than the paired controller: counted, reported."""
+        self.get_logger().warning(
+            f'joint_commands from a second publisher ({gid}) ignored: walker_sim steps only on '
+            f'the controller it is paired with ({self.pairing.gid}); '
+            f'{self.pairing.foreign} ignored so far', throttle_duration_sec=1.0)
+        if self.pairing.new_sender(gid):
+            self._announce_foreign(f'publisher {gid} sent joint_commands')
+
+    def _announce_foreign(self, text: str) -> None:
+        """A `foreign_publisher` event on gait_events (recorded); value = publishers seen."""
+        state = self.walker.state
+        count = len(self.command_publishers())
+        self.out.publish_events([Event(state.t, 'foreign_publisher', state.stance_side, (
+            f'{text}; its commands are ignored', float(count)))], state.step_index)
+
+    def _check_publishers(self, now: float) -> None:
+        """Report new publishers of joint_commands; give the pairing up when the paired
+        controller left the graph or stayed silent past lockstep_timeout while running."""
+        if now - self._graph_at < GRAPH_PERIOD_S:
+            return
+        self._graph_at = now
+        publishers = self.command_publishers()
+        fresh = self.pairing.new_on_graph(publishers)
+        if fresh:
+            nodes = ', '.join(sorted({f'{i.node_namespace.rstrip("/")}/{i.node_name}'
+                                      for i in self.get_publishers_info_by_topic(
+                                          self._commands_topic)}))
+            self.get_logger().warning(
+                f'{len(publishers)} publishers on joint_commands ({nodes}): walker_sim steps '
+                f'only on the one it is paired with ({self.pairing.gid or "none yet"})')
+            self._announce_foreign(f'{len(publishers)} publishers on joint_commands')
+        timeout = self.settings['lockstep_timeout'] if self.phase == 'running' else 1e9
+        reason = self.pairing.check(now, timeout, publishers)
+        if reason is not None:
+            self.get_logger().warning(f'pairing with the controller given up ({reason}); the '
+                                      'next accepted command pairs again')
+
+    def _on_command(self, data: bytes, info: dict) -> None:
+        gid, now = info['publisher_gid'].hex(), time.monotonic()
+        if not self.pairing.own(gid, now):
+            self._foreign_command(gid)
+            return
         try:
             msg = self._command_reader.read(data)
             command = mg.command_from_joint_state(msg.name, msg.position, msg.effort, self.sim)
@@ -210,6 +255,7 @@ class WalkerSim(Node):
             return
         self.count.commands += 1
         if self._free():
+            self._pair(gid, now)
             self.command = command
             self._command_ns = msg.stamp_ns
             if self.phase == 'waiting':
@@ -221,6 +267,7 @@ class WalkerSim(Node):
         if msg.stamp_ns != self._expected_ns:
             self.count.stale += 1   # not the awaited answer: neither held nor stepped
             return
+        self._pair(gid, now)
         self.command = command
         self._command_ns = self._expected_ns
         self.phase = 'running'
@@ -230,6 +277,11 @@ class WalkerSim(Node):
                 f'wall without them (at {self.walker.t:.4f} s sim time)')
             self._timed_out_at = None
         self._advance()
+
+    def _pair(self, gid: str, now: float) -> None:
+        if self.pairing.pair(gid, now):
+            self.get_logger().info(f'paired with the controller publishing joint_commands as '
+                                   f'{gid}')
 
     def _free(self) -> bool:
         """Whether the walker runs free now (free mode, past its lockstep start)."""
@@ -320,6 +372,7 @@ class WalkerSim(Node):
 
     def _poll(self) -> None:
         now = time.monotonic()
+        self._check_publishers(now)
         if self.phase == 'waiting':
             if now - self._published_at >= REPUBLISH_PERIOD_S:
                 self._publish_start()
@@ -378,6 +431,9 @@ class WalkerSim(Node):
             'lockstep_timeouts': c.timeouts, 'commands_received': c.commands,
             'commands_rejected': c.rejected, 'commands_stale': c.stale, 'falls': c.falls,
             'resets': c.resets, 'step_index': self.walker.step_index,
+            'command_publishers': len(self.command_publishers()),
+            'commands_foreign': self.pairing.foreign,
+            'paired_controller': self.pairing.gid or 'none',
         }
         if self.settings['mode'] == 'free':
             values['command_age_max_periods'] = c.lag_max
