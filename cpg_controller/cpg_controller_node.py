@@ -116,8 +116,8 @@ class CpgController(Node):
         self.wait_for_drive = settings['wait_for_drive']
         self.latest_only = settings['latest_only']
         self.drive_wait = settings['drive_wait']
-        path = settings['config']
-        params = load_cpg_params(path or default_config_path())
+        path = settings['config'] or default_config_path()
+        params = load_cpg_params(path)
         self.cpg = Cpg(params)
         # Compile the kernels now (numba, cached after the first run), not on the first step.
         Cpg(params).step(Sensors(), params.drive.u_e_nominal, params.drive.u_s_nominal)
@@ -182,7 +182,7 @@ class CpgController(Node):
         wall = rclpy.clock.Clock(clock_type=rclpy.clock.ClockType.STEADY_TIME)
         self.create_timer(1.0, self.publish_diagnostics, clock=wall)
         self.create_timer(POLL_S, self.check_stale, clock=wall)
-        self.get_logger().info(f'cpg_controller ready (config {path or "defaults"})')
+        self.get_logger().info(f'cpg_controller ready (config {path})')
 
     def problem(self, counter: str, message: str) -> None:
         self.counts[counter] += 1
