@@ -100,3 +100,27 @@ def test_a_full_disk_cuts_the_recording_cleanly(small_disk, start_process, ros_e
         with AnyReader([result.path]) as reader:
             stamps = [t for c, t, _ in reader.messages() if c.topic == '/joint_states']
     assert len(stamps) > 10 and stamps == sent[:len(stamps)]
+
+
+@pytest.mark.slow
+def test_cpg_walker_run_says_the_recording_was_cut_and_where(start_process, tmp_path):
+    mount = tmp_path / 'small'
+    mount.mkdir()
+    done = subprocess.run(['mount', '-t', 'tmpfs', '-o', 'size=3m', 'tmpfs', str(mount)],
+                          capture_output=True, text=True)
+    if done.returncode != 0:
+        pytest.skip(f'cannot mount a tmpfs here: {done.stderr.strip() or done.returncode}')
+    try:
+        run = start_process([sys.executable, '-m', 'cpg_walker.cli', 'run', '--duration', '30',
+                             '--output-dir', str(mount)])
+        assert run.popen.wait(timeout=240) == 1, run.output()
+        output = run.output()
+        assert 'Traceback' not in output, output
+        bag = next(mount.glob('*/bag'))
+        assert ('error: the recording was cut (the walk was stopped): recording cut at '
+                in output), output
+        assert 'No space left on device' in output and f'bag-recover {bag}`' in output
+        result = recover(bag, tmp_path / 'recovered')
+        assert result.topic_counts['/joint_states'] > 100
+    finally:
+        subprocess.run(['umount', '-l', str(mount)], check=False)
