@@ -113,3 +113,15 @@ def test_repeats_of_the_initial_state_are_one_walk(tmp_path):
     walks = load_walks(tmp_path / 'repeated')
     assert len(walks.runs) == 1 and walks.how == ''
     assert len(step_table(walks.runs[0])['step']) == 5
+
+
+def test_figures_of_a_restart_bag_use_the_last_walk_or_the_one_asked_for(restart_bag,
+                                                                         tmp_path):
+    from cpg_walker.analysis.report import make_figures
+    lines = []
+    paths = make_figures([restart_bag], tmp_path / 'last', log=lines.append)
+    assert len(paths) == 4 and any('using the last one' in line for line in lines)
+    assert len(make_figures([restart_bag], tmp_path / 'first', walk=1)) == 4
+    with pytest.raises(AnalysisError, match='--walk 3: the bag holds 2 walk'):
+        make_figures([restart_bag], tmp_path / 'none', walk=3)
+    assert not (tmp_path / 'none').exists()
