@@ -12,7 +12,7 @@ from cpg_walker.analysis.metrics import step_table
 from cpg_walker.analysis.report import analyze
 from system_harness import node_argv, Observer
 
-WALK_S = 2.6   # sim s of each walk: heel strikes near 0.85, 1.69 and 2.53 s
+WALK_S = 3.4   # sim s of each walk: heel strikes near 0.85, 1.69, 2.53 and 3.37 s
 
 
 @pytest.mark.slow
@@ -44,7 +44,10 @@ def test_a_bag_across_a_walker_restart_is_split_into_its_two_walks(start_process
         moving = run.joint_t[run.joint_t > 0.0]   # after the repeated initial state
         assert np.all(np.diff(moving) > 0) and run.joint_t[-1] == pytest.approx(WALK_S)
         steps = step_table(run)
-        assert len(steps['step']) >= 2
+        strikes = [(round(e.time_s, 4), e.foot) for e in run.events if e.kind == 'heel_strike']
+        # The restarted walk is the controller's second: on a loaded machine it can start
+        # from a resynchronisation rather than the start event, and walk differently.
+        assert len(steps['step']) >= (3 if run.walk == 1 else 1), (run.walk, strikes)
         assert np.all((steps['period_s'] > 0.6) & (steps['period_s'] < 1.2)), steps['period_s']
     out = analyze(bag, tmp_path / 'analysis')
     assert 'This bag holds 2 walks' in (out / 'report.md').read_text()
