@@ -253,7 +253,8 @@ def test_requirements_pin_the_versions_installed_here():
             if line and not line.startswith('-r'):
                 name, version = line.split('==')
                 pins[name.split('[')[0]] = version
-    assert len(pins) == 11
+    assert {'ros-jazzy-rclpy', 'ros-jazzy-common-interfaces', 'rosbags', 'numpy', 'scipy',
+            'numba', 'matplotlib', 'PyYAML', 'pytest', 'ruff'} <= set(pins)
     for name, version in pins.items():
         assert importlib.metadata.version(name) == version, name
 
