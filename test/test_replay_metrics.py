@@ -68,7 +68,8 @@ def test_replayed_bag_gives_the_supervisor_the_same_step_metrics(listener, start
         executor.spin_once(timeout_sec=0.05)
     replay = start_process([sys.executable, '-m', 'cpg_walker.bag_replay_node', '--ros-args',
                             '-r', '__ns:=/replay', '-p', f'bag:={bag}', '-p', 'rate:=1.0',
-                            '-p', 'start_delay:=3.0',
+                            # a missed discovery announcement repeats after ~3 s
+                            '-p', 'start_delay:=8.0',
                             '-p', 'topics:=[clock, odom, foot_contacts, gait_events]'])
     deadline = time.monotonic() + 60.0
     while len(received) < len(expected) and time.monotonic() < deadline:

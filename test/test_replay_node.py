@@ -13,6 +13,11 @@ from sensor_msgs.msg import JointState
 from cpg_walker.analysis.synthetic import SyntheticGait, write_synthetic_bag
 
 GAIT = SyntheticGait(n_steps=3, rate_hz=100.0)
+#: Wall s bag_replay waits before playing. Discovery between two processes usually takes well
+#: under a second, but a participant announcement that is missed is repeated only after
+#: ~3 s: with a 3 s delay, about one run in eight lost every message (all published before
+#: the listener was matched).
+START_DELAY_S = 8.0
 
 
 @pytest.fixture
@@ -45,15 +50,15 @@ def test_replay_republishes_every_message_unchanged(listener, start_process, tmp
     started = time.monotonic()
     replay = start_process([sys.executable, '-m', 'cpg_walker.bag_replay_node', '--ros-args',
                             '-p', f'bag:={tmp_path / "bag"}', '-p', f'rate:={rate}',
-                            '-p', 'start_delay:=3.0'])
+                            '-p', f'start_delay:={START_DELAY_S}'])
     deadline = time.monotonic() + 30.0
     while (len(got['joint_states']) < len(expected) or len(got['clock']) < len(clocks)) and (
             time.monotonic() < deadline):
         rclpy.spin_once(node, timeout_sec=0.05)
     elapsed = time.monotonic() - started
     assert replay.stop() in (0, -2), replay.output()
-    assert got['joint_states'] == expected
-    assert got['clock'] == clocks
+    assert got['joint_states'] == expected, replay.output()
+    assert got['clock'] == clocks, replay.output()
     if rate == 2.0:
-        # 2.6 s of sim time at twice real time, after the 3 s start delay
-        assert elapsed > 3.0 + 1.2
+        # 2.6 s of sim time at twice real time, after the start delay
+        assert elapsed > START_DELAY_S + 1.2
