@@ -21,6 +21,7 @@ __all__ = ['COMMAND_MODULES', 'build_parser', 'main', 'register']
 COMMAND_MODULES = (
     'cpg_walker.cli',
     'cpg_walker.bringup',
+    'cpg_walker.sweeps.cli',
 )
 
 

@@ -11,6 +11,9 @@ respect to (u_e, u_s) at the nominal drive by central differences.
 
     python scripts/gait_map.py [--workers 1] [--duration 40] [--out data/gait_map]
 
+The continuation makes the points depend on each other; `cpg-walker sweep gait-map`
+(cpg_walker.sweeps, docs/sweeps.md) walks each point on its own, on Dask, resumably.
+
 Writes gait_map.csv, gait_map.json and gait_map.png into --out.
 """
 
@@ -18,7 +21,6 @@ import argparse
 import csv
 import json
 import subprocess
-import math
 import multiprocessing
 from pathlib import Path
 import sys
@@ -29,27 +31,14 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from cpg_walker.closed_loop import rebased, run, steady_metrics  # noqa: E402
+from cpg_walker.sweeps.gait_map import judge  # noqa: E402 (the criteria, shared)
+from cpg_walker.sweeps.gait_map import MAX_DRIFT, MAX_PERIOD_CHANGE  # noqa: E402
+from cpg_walker.sweeps.gait_map import MAX_SPEED_CHANGE, WINDOW  # noqa: E402
 
 NOMINAL = (0.5, 1.0)
-WINDOW = 10                 # steps judged at the end of a run
-MAX_SPEED_CHANGE = 0.02     # m/s, largest |V(n) - V(n-1)| over the window
-MAX_PERIOD_CHANGE = 0.02    # s, largest |T(n) - T(n-1)| over the window
-MAX_DRIFT = 0.01            # m/s, mean of the last 5 steps minus the 5 before
 FIELDS = ('u_e', 'u_s', 'start', 'fell', 'reason', 'sim_time', 'steps', 'speed',
           'step_length', 'step_period', 'step_frequency', 'speed_change', 'period_change',
           'drift', 'stable', 'retry')
-
-
-def judge(result):
-    """Steady metrics of a run and whether it counts as stable (see the module docstring)."""
-    m = steady_metrics(result, WINDOW)
-    v = result.speed
-    m['drift'] = float(v[-5:].mean() - v[-10:-5].mean()) if len(v) >= 10 else math.nan
-    m['stable'] = bool(not result.fell and m['speed_change'] < MAX_SPEED_CHANGE
-                       and m['period_change'] < MAX_PERIOD_CHANGE
-                       and abs(m['drift']) < MAX_DRIFT)
-    m.update(fell=result.fell, reason=result.reason, sim_time=float(result.final.walker.t))
-    return m
 
 
 def walk_point(task):

@@ -14,6 +14,9 @@ still walking `duration` s after that heel strike's level-ground time.
 
     python scripts/robustness.py [--duration 20] [--set group.field=value,...]
     python scripts/robustness.py --step-down [--set ankle.offset_stance=0,...]
+
+The same push over a grid of impulses and push times, on Dask and resumable:
+`cpg-walker sweep basin` (cpg_walker.sweeps.basin, docs/sweeps.md).
 """
 
 import argparse
@@ -21,13 +24,11 @@ import dataclasses
 import sys
 from pathlib import Path
 
-import numpy as np
-
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from cpg_controller.params import load_cpg_params  # noqa: E402
 from cpg_walker.closed_loop import ClosedLoop, run  # noqa: E402
-from walker_sim import kernels as kn  # noqa: E402
+from cpg_walker.sweeps.basin import push  # noqa: E402 (shared with the sweep)
 from walker_sim.params import load_walker_config  # noqa: E402
 from walker_sim.standin import orbit_state  # noqa: E402
 
@@ -85,18 +86,6 @@ def walk(loop, seconds):
         if result.fallen:
             return False, loop.walker.fallen
     return True, ''
-
-
-def push(loop, impulse):
-    """Apply a horizontal impulse (N s) at the upper body's CoM."""
-    w = loop.walker
-    _, jac, _ = kn.kinematics(w.model.arms, w.q, w.qd)
-    j_body = np.zeros(8)
-    j_body[kn.XH] = 1.0
-    j_body[2:] = jac[kn.PT_BODY, 0]
-    dqd = np.linalg.solve(w.model.mass_matrix(w.q), j_body * impulse)
-    qd, _ = w.model.impact(w.q, w.qd + dqd, w.mode)
-    w.qd = qd
 
 
 def pushed(impulse, duration):
