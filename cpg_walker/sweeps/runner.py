@@ -54,6 +54,10 @@ class Progress:
         self.start = time.perf_counter()
         self.ran = self.failed = 0
 
+    def restart(self) -> None:
+        """Time the rate from now (e.g. once the cluster is up)."""
+        self.start = time.perf_counter()
+
     def line(self) -> str:
         """The current progress line."""
         elapsed = time.perf_counter() - self.start
@@ -146,15 +150,17 @@ def run_sweep(tasks: Sequence[Task], store: ResultStore, *, workers: Optional[in
         for task in todo:
             finish(execute(task))
     else:
-        _distributed(todo, store.name, workers, scheduler, processes, finish)
+        _distributed(todo, store.name, workers, scheduler, processes, finish,
+                     progress.restart)
     report.wall_s = time.perf_counter() - wall
     return report
 
 
-def _distributed(todo, name, workers, scheduler, processes, finish) -> None:
+def _distributed(todo, name, workers, scheduler, processes, finish, ready) -> None:
     from dask.distributed import as_completed
 
     client, cluster = _client(workers, scheduler, processes)
+    ready()
     futures = []
     try:
         by_future = {}

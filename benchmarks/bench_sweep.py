@@ -1,0 +1,113 @@
+"""Benchmark: sweep throughput on Dask distributed, 1 against 2 workers, and the per-task cost.
+
+1. Speedup: the same gait-map points (closed-loop walks of --duration s from the orbit state,
+   each at its own drive) on a warm LocalCluster of 1 and of 2 worker processes (one
+   thread each); the time from submitting the points to the last result. Cluster start-up
+   is timed separately.
+2. Overhead: --trivial tasks that do nothing (`builtins:dict`) through the same path, on 1
+   worker: wall time per task with the client alone, and through run_sweep with its CSV
+   store (a row written and fsync'ed per point) and progress line.
+
+Every number is printed with the 1-minute load average when it was taken; --repeats runs
+give the best and the spread.
+
+    python benchmarks/bench_sweep.py [--points 8] [--duration 8] [--trivial 500] [--repeats 3]
+"""
+
+import argparse
+import io
+import logging
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from cpg_walker.sweeps import ResultStore, Task, execute, run_sweep  # noqa: E402
+from cpg_walker.sweeps import gait_map  # noqa: E402
+
+
+def load() -> str:
+    return f'load {os.getloadavg()[0]:.2f}'
+
+
+def timed_points(client, tasks) -> float:
+    """(s from submitting `tasks` to having every result, sim s walked in all)."""
+    t0 = time.perf_counter()
+    futures = client.map(execute, tasks, pure=False)
+    records = client.gather(futures)
+    wall = time.perf_counter() - t0
+    bad = [r['error'] for r in records if r['error']]
+    if bad:
+        raise SystemExit(f'a benchmark point failed: {bad[0]}')
+    return wall, sum(r['sim_time'] for r in records)
+
+
+def spread(values) -> str:
+    return f'best {min(values):.3f}, worst {max(values):.3f}'
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument('--points', type=int, default=8, help='gait-map points per run')
+    ap.add_argument('--duration', type=float, default=8.0, help='sim s per point')
+    ap.add_argument('--trivial', type=int, default=500, help='empty tasks for the overhead')
+    ap.add_argument('--repeats', type=int, default=3)
+    args = ap.parse_args()
+    from dask.distributed import Client, LocalCluster
+
+    # Drives inside the built-in defaults' stable region (docs/gait_map.md): every point
+    # walks the whole duration, so the points cost alike.
+    half = (args.points + 1) // 2
+    u_e = [round(0.40 + 0.10 * k / max(1, half - 1), 6) for k in range(half)]
+    tasks = gait_map.tasks(u_e, [0.95, 1.05], args.duration)[:args.points]
+    walls = {}
+    for workers in (1, 2):
+        t0 = time.perf_counter()
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                               dashboard_address=None, silence_logs=logging.ERROR)
+        client = Client(cluster)
+        try:
+            start = time.perf_counter() - t0
+            # Warm every worker: imports and the numba cache, as a long sweep amortises.
+            timed_points(client, gait_map.tasks([0.5] * workers, [1.0], 0.1)[:1] * workers)
+            walls[workers] = []
+            for r in range(args.repeats):
+                wall, sim = timed_points(client, tasks)
+                walls[workers].append(wall)
+                print(f'{workers} worker(s): {len(tasks)} points, {sim:.1f} s sim walked in '
+                      f'{wall:.3f} s wall (sim/wall {sim / wall:.1f}; {load()})', flush=True)
+            print(f'{workers} worker(s): cluster start {start:.2f} s; {spread(walls[workers])}')
+            if workers == 1:
+                trivial = [Task('builtins:dict', {'i': i}) for i in range(args.trivial)]
+                per = []
+                for _ in range(args.repeats):
+                    t1 = time.perf_counter()
+                    client.gather(client.map(execute, trivial, pure=False))
+                    per.append((time.perf_counter() - t1) / args.trivial * 1e6)
+                print(f'scheduler overhead, client.map of {args.trivial} empty tasks: '
+                      f'{min(per):.0f} us per task (worst {max(per):.0f}; {load()})')
+        finally:
+            client.close()
+            cluster.close()
+    speedups = [walls[1][k] / walls[2][k] for k in range(args.repeats)]
+    per_repeat = ', '.join(f'{s:.2f}' for s in speedups)
+    print(f'speedup 1 -> 2 workers (best time against best time): '
+          f'{min(walls[1]) / min(walls[2]):.2f}x; per repeat {per_repeat} ({load()})')
+    # The whole layer: run_sweep with its store and progress, one worker, empty tasks.
+    with tempfile.TemporaryDirectory() as out:
+        per = []
+        for r in range(args.repeats):
+            trivial = [Task('builtins:dict', {'i': i, 'r': r}) for i in range(args.trivial)]
+            with ResultStore(out, f'trivial{r}', ('key', 'i', 'r', 'error', 'wall_s')) as st:
+                report = run_sweep(trivial, st, workers=1, stream=io.StringIO())
+            per.append(report.wall_s / args.trivial * 1e6)
+        print(f'run_sweep with CSV store, {args.trivial} empty tasks on a new 1-worker '
+              f'LocalCluster (start included): {min(per):.0f} us per task (worst '
+              f'{max(per):.0f}; {load()})')
+
+
+if __name__ == '__main__':
+    main()
