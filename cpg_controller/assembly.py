@@ -230,6 +230,25 @@ class SensorAssembler:
                                 ) from None
         return self._assemble(stamp)
 
+    @property
+    def raw(self) -> np.ndarray:
+        """The raw topic values (fast_kernels R_* layout) that pack_raw assembles.
+
+        A caller that has the topic values as numbers fills this array in place (joint
+        angles rad and rates rad/s in JOINT_NAMES order, hip x, y m, pitch rad, pitch rate
+        rad/s, CONTACT_NAMES flags and normal forces N) and then calls pack_raw; the
+        geometry slots (R_THIGH ...) must be left alone.
+        """
+        return self._raw
+
+    def pack_raw(self, stamp: int) -> np.ndarray:
+        """Packed sensors of the values in `raw` at stamp (ns), as pack after its parsing.
+
+        Raises:
+            CpgInputError: a non-finite value; nothing is consumed then.
+        """
+        return self._assemble(stamp)
+
     def _assemble(self, stamp: int) -> np.ndarray:
         """Packed sensors of the raw values; heel strikes are consumed only on success."""
         due = [event for event in self._pending if event[0] <= stamp] if self._pending else ()

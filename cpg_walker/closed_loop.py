@@ -25,12 +25,16 @@ from typing import Optional
 
 import numpy as np
 
-from cpg_controller.assembly import CONTACT_NAMES, SensorAssembler
+from cpg_controller.assembly import SensorAssembler
 from cpg_controller.errors import CpgError
+from cpg_controller.fast_kernels import R_PITCH as _R_PITCH
+from cpg_controller.kinematics import pitch_from_quaternion
 from cpg_controller.network import Cpg, CpgState
 from cpg_controller.params import CpgParams
 from cpg_controller.signals import JOINT_NAMES
+from cpg_walker.loop_kernels import clamped_commands, topic_values
 from walker_sim import messages
+from walker_sim.kernels import NF_SIZE, THB as _THB
 from walker_sim.errors import WalkerError
 from walker_sim.params import SimParams, WalkerParams
 from walker_sim.simulator import JointCommands, Walker, WalkerState
@@ -39,6 +43,8 @@ from walker_sim.standin import orbit_state
 __all__ = ['ClosedLoop', 'LoopState', 'RunResult', 'rebased', 'run', 'steady_metrics']
 
 NS = 1_000_000_000
+_FORCE_INDEX = np.arange(NF_SIZE, dtype=np.float64)  # forces whose values are their indices
+_SLOTS = {'left': np.arange(6), 'right': np.array([3, 4, 5, 0, 1, 2])}  # messages.leg_to_sides
 TICK_PERIOD = 0.01  # s of sim time between the scenario player's ticks (its default)
 
 
@@ -134,6 +140,9 @@ class ClosedLoop:
             from gait_supervisor.scenarios import ScenarioPlayer
             self.player = ScenarioPlayer(scenario)
         self._tick_every = max(1, int(round(TICK_PERIOD / self.sim.control_period)))
+        self._layouts: dict = {}
+        self._max_step = self.cpg.params.timing.max_step
+        self._max_eq, self._max_k = self.sim.max_equilibrium, self.sim.max_stiffness
         self._periods = 0
         start = orbit_state() if start is None else start
         if isinstance(start, LoopState):
@@ -179,25 +188,39 @@ class ClosedLoop:
                                for ns, leg in self.assembler._pending),
                          self.last_ns, self.drive)
 
-    def _control(self, state: WalkerState) -> JointCommands:
-        """The CPG's answer to the topics of `state` (steps 1-3 of the module docstring)."""
-        ns = stamp_ns(state.t)
-        position, velocity, _ = messages.joint_state_values(state, self.sim, self.command)
-        flags, _, normal = messages.contact_values(state.mode, self.forces, state.stance_side)
-        odom = messages.odometry_values(state.q, state.qd)
-        # The packed fast path: the same checks and numbers as build + step (fast_kernels).
-        sensors = self.assembler.pack(
-            ns, JOINT_NAMES, position, velocity,
-            (odom.x, odom.y, *odom.quaternion_zw, odom.pitch_rate), CONTACT_NAMES, flags,
-            normal)
+    def _contact_layout(self, mode, stance: str):
+        """(flags, index of each normal force in the named forces) of messages.contact_values
+        for a mode and stance side (cached: they depend on nothing else)."""
+        key = (mode.foot1, mode.foot2, stance)
+        cached = self._layouts.get(key)
+        if cached is None:
+            flags, _, index = messages.contact_values(mode, _FORCE_INDEX, stance)
+            cached = self._layouts[key] = (flags, index.astype(np.int64))
+        return cached
+
+    def _control(self) -> JointCommands:
+        """The CPG's answer to the topics of the walker's state (steps 1-3 of the module
+        docstring), computed as walker_sim.messages and SensorAssembler.pack compute them."""
+        w = self.walker
+        ns = stamp_ns(w.t)
+        flags, index = self._contact_layout(w.mode, w.stance)
+        raw = self.assembler.raw
+        pitch = float(w.q[_THB])   # odom's orientation quaternion, read back as the CPG does
+        raw[_R_PITCH] = pitch_from_quaternion(math.sin(0.5 * pitch), math.cos(0.5 * pitch))
+        topic_values(w.q, w.qd, _SLOTS[w.stance], flags, index, self.forces, raw)
+        sensors = self.assembler.pack_raw(ns)
         if self.last_ns is None:
             cmd = self.cpg.output_packed(sensors, self.drive[1])
         else:
-            dt = min((ns - self.last_ns) * 1e-9, self.cpg.params.timing.max_step)
+            dt = min((ns - self.last_ns) * 1e-9, self._max_step)
             cmd = self.cpg.step_packed(sensors, self.drive[0], self.drive[1], dt)
         self.last_ns = ns
-        return messages.command_from_joint_state(JOINT_NAMES, cmd.equilibrium.tolist(),
-                                                 cmd.stiffness.tolist(), self.sim)
+        ok, eq, k = clamped_commands(cmd.equilibrium, cmd.stiffness, self._max_eq,
+                                     self._max_k)
+        if not ok:  # raises the joint_commands check's CommandError
+            return messages.command_from_joint_state(JOINT_NAMES, cmd.equilibrium.tolist(),
+                                                     cmd.stiffness.tolist(), self.sim)
+        return JointCommands(eq, k)
 
     def step(self):
         """One control period; returns the walker's StepResult.
@@ -208,7 +231,7 @@ class ClosedLoop:
         """
         if self.player is not None and self._periods % self._tick_every == 0:
             self._play(self.walker.t)
-        command = self._control(self.walker.state)
+        command = self._control()
         result = self.walker.step(command)
         self.command, self.forces = command, result.forces
         self._periods += 1
@@ -235,8 +258,7 @@ class ClosedLoop:
                 sup.fall()
         seconds = stamp_seconds(stamp_ns(result.state.t))
         sup.add_hip_sample(seconds, float(result.state.q[0]))
-        flags = messages.contact_values(result.state.mode, result.forces,
-                                        result.state.stance_side)[0]
+        flags = self._contact_layout(result.state.mode, result.state.stance_side)[0]
         sup.add_contacts(seconds, flags[0] > 0.5 or flags[1] > 0.5,
                          flags[2] > 0.5 or flags[3] > 0.5)
         # As the node: a heel strike in this period resolves with this period's hip and

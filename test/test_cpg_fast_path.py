@@ -220,7 +220,8 @@ class ReferenceLoop(closed_loop.ClosedLoop):
         super().__init__(**args)
         self.cpg.reference = self.assembler.reference = True
 
-    def _control(self, state):
+    def _control(self):
+        state = self.walker.state
         ns = closed_loop.stamp_ns(state.t)
         m = closed_loop.messages
         position, velocity, _ = m.joint_state_values(state, self.sim, self.command)
