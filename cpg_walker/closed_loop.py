@@ -249,10 +249,10 @@ class ClosedLoop:
             self.supervisor.set_desired_step_frequency(waypoint.step_frequency)
 
     def _supervise(self, result) -> None:
-        from gait_supervisor.steps import parse_foot
         sup = self.supervisor
         for event in result.events:
             if event.kind == 'heel_strike':
+                from gait_supervisor.steps import parse_foot
                 sup.add_heel_strike(float(event.time), parse_foot(event.side))
             elif event.kind == 'fall':
                 sup.fall()

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import collections
 import dataclasses
+import math
 from typing import Optional
 
 import numpy as np
@@ -155,7 +156,7 @@ class Walker:
             rem = t_end - self.t
             if rem <= 1e-12:
                 break
-            n = max(1, int(np.ceil(rem / self.sim.dt - 1e-9)))
+            n = max(1, math.ceil(rem / self.sim.dt - 1e-9))  # as int(np.ceil(...))
             eq, k, c = self._leg_arrays(commands)
             m, anchors = self.mode.arrays()
             try:
