@@ -126,3 +126,19 @@ def test_the_sweep_modules_do_not_import_rclpy():
     out = subprocess.run([sys.executable, '-c', probe], capture_output=True, text=True,
                          env=source_environment(), timeout=120, check=True).stdout
     assert out.strip() == '[]'
+
+
+def test_a_scenario_point_reports_the_clipped_target_it_chased(tmp_path):
+    from gait_supervisor.config import load_supervisor_params
+    from gait_supervisor.scenarios import Scenario, Waypoint
+    from cpg_walker.sweeps import scenarios
+    from conftest import REPO_ROOT
+    supervisor = load_supervisor_params(REPO_ROOT / 'config' / 'supervisor.yaml')
+    fast = Scenario('too_fast', 'beyond the walker', 2.0, (Waypoint(0.0, 1.5, 1.2),))
+    tasks = scenarios.tasks([fast], supervisor)
+    with ResultStore(tmp_path, 'scenarios', scenarios.COLUMNS) as store:
+        report = run_sweep(tasks, store, workers=0)
+    (record,) = report.records
+    assert not record['error'] and record['name'] == 'too_fast'
+    assert record['clipped'] and record['target_speed'] < 1.0
+    assert record['sim_time'] == pytest.approx(2.0) and not record['fell']

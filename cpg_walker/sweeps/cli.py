@@ -4,6 +4,7 @@
         [--duration 40] [--start orbit|ramp] [--multipliers]
         [--workers N | --scheduler tcp://HOST:PORT] [--retry-failed]
     cpg-walker sweep basin --out DIR [--impulses ...] [--after-strike ...] [--strike 10]
+    cpg-walker sweep scenarios --out DIR [NAME ...]
 
 Parameters come from config/cpg.yaml and config/walker.yaml (the source tree's, or an
 installed share/cpg_walker's) unless --cpg-config / --walker-config name others.
@@ -88,6 +89,22 @@ def _basin(args) -> int:
     return _run(args, 'basin', basin, tasks, session, configs)
 
 
+def _scenarios(args) -> int:
+    from cpg_walker.bringup import load_scenario
+    from cpg_walker.sweeps import scenarios
+    from gait_supervisor.config import load_supervisor_params
+    cpg, walker, sim, configs = _params(args)
+    sup_path = _config('supervisor.yaml', args.supervisor_config)
+    names = args.names or sorted(p.stem for p in (_config('cpg.yaml', None).parent /
+                                                   'scenarios').glob('*.yaml'))
+    loaded = [load_scenario(name) for name in names]
+    tasks = scenarios.tasks([s for _, s in loaded], load_supervisor_params(sup_path), cpg,
+                            walker, sim)
+    session = {'scenarios': names}
+    return _run(args, 'scenarios', scenarios, tasks, session,
+                (*configs, sup_path, *(p for p, _ in loaded)))
+
+
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument('--out', type=Path, required=True,
                    help='directory of the results (CSV, provenance JSON, figure); a rerun '
@@ -105,7 +122,7 @@ def _common(p: argparse.ArgumentParser) -> None:
 
 
 def register(subparsers) -> None:
-    """Add `sweep gait-map` and `sweep basin`."""
+    """Add `sweep gait-map`, `sweep basin` and `sweep scenarios`."""
     sweep = subparsers.add_parser('sweep', help='many closed-loop runs on Dask (resumable)')
     kinds = sweep.add_subparsers(dest='sweep', required=True, metavar='SWEEP')
     p = kinds.add_parser('gait-map', help='speed, cadence, stability over (u_e, u_s)')
@@ -133,3 +150,11 @@ def register(subparsers) -> None:
                    help="default: the CPG config's nominal drive")
     _common(p)
     p.set_defaults(handler=_basin)
+
+    p = kinds.add_parser('scenarios', help='the scenarios (paper experiments) in one process')
+    p.add_argument('names', nargs='*', metavar='NAME',
+                   help='scenario names or files (default: every config/scenarios/*.yaml)')
+    p.add_argument('--supervisor-config', type=Path, default=None,
+                   help='default config/supervisor.yaml')
+    _common(p)
+    p.set_defaults(handler=_scenarios)
