@@ -2,7 +2,7 @@
 #   make run        create the venv if needed, install everything, run the main job
 #   make test       the full test suite (what CI runs)
 #   make test-fast  the suite without the tests marked slow
-#   make bench      every benchmarks/*.py script
+#   make bench      every benchmarks/*.py script (installs requirements-bench.txt first)
 #   make clean      remove the venv and build artifacts
 
 VENV ?= .venv
@@ -59,7 +59,14 @@ run: $(INSTALL_STAMP)
 	AMENT_PREFIX_PATH=$(VENV_DIR)$(if $(AMENT_PREFIX_PATH),:$(AMENT_PREFIX_PATH)) \
 		$(BIN)/cpg-walker run $(ARGS)
 
-bench: $(INSTALL_STAMP)
+BENCH_STAMP := $(VENV_DIR)/.cpg_walker-bench.stamp
+
+# The benchmark-only extra (mujoco), installed for `make bench` only.
+$(BENCH_STAMP): requirements-bench.txt | $(BIN)/python
+	$(BIN)/python -m pip install --quiet -r requirements-bench.txt
+	touch $@
+
+bench: $(INSTALL_STAMP) $(BENCH_STAMP)
 	@set -e; scripts="$$(ls benchmarks/*.py 2>/dev/null || true)"; \
 	if [ -z "$$scripts" ]; then echo 'make bench: no benchmarks/*.py scripts' >&2; exit 1; fi; \
 	for script in $$scripts; do \
