@@ -141,6 +141,7 @@ class ClosedLoop:
             self.player = ScenarioPlayer(scenario)
         self._tick_every = max(1, int(round(TICK_PERIOD / self.sim.control_period)))
         self._layouts: dict = {}
+        self._last_layout = (None, None, None)
         self._max_step = self.cpg.params.timing.max_step
         self._max_eq, self._max_k = self.sim.max_equilibrium, self.sim.max_stiffness
         self._periods = 0
@@ -191,11 +192,15 @@ class ClosedLoop:
     def _contact_layout(self, mode, stance: str):
         """(flags, index of each normal force in the named forces) of messages.contact_values
         for a mode and stance side (cached: they depend on nothing else)."""
+        last = self._last_layout
+        if last[0] is mode and last[1] == stance:  # the mode object changes at events only
+            return last[2]
         key = (mode.foot1, mode.foot2, stance)
         cached = self._layouts.get(key)
         if cached is None:
             flags, _, index = messages.contact_values(mode, _FORCE_INDEX, stance)
             cached = self._layouts[key] = (flags, index.astype(np.int64))
+        self._last_layout = (mode, stance, cached)
         return cached
 
     def _control(self) -> JointCommands:
