@@ -2,8 +2,8 @@
 
 1. Speedup: the same gait-map points (closed-loop walks of --duration s from the orbit state,
    each at its own drive) on a warm LocalCluster of 1 and of 2 worker processes (one
-   thread each); the time from submitting the points to the last result. Cluster start-up
-   is timed separately.
+   thread each), the two alternating; the time from submitting the points to the last
+   result. Cluster start-up is timed separately.
 2. Overhead: --trivial tasks that do nothing (`builtins:dict`) through the same path, on 1
    worker: wall time per task with the client alone, and through run_sweep with its CSV
    store (a row written and fsync'ed per point) and progress line.
@@ -57,41 +57,47 @@ def main() -> None:
     ap.add_argument('--repeats', type=int, default=3)
     args = ap.parse_args()
     from dask.distributed import Client, LocalCluster
+    logging.getLogger('distributed').setLevel(logging.ERROR)   # two clusters: set it once
 
     # Drives inside the built-in defaults' stable region (docs/gait_map.md): every point
     # walks the whole duration, so the points cost alike.
     half = (args.points + 1) // 2
     u_e = [round(0.40 + 0.10 * k / max(1, half - 1), 6) for k in range(half)]
     tasks = gait_map.tasks(u_e, [0.95, 1.05], args.duration)[:args.points]
-    walls = {}
-    for workers in (1, 2):
-        t0 = time.perf_counter()
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                               dashboard_address=None, silence_logs=logging.ERROR)
-        client = Client(cluster)
-        try:
-            start = time.perf_counter() - t0
+    walls = {1: [], 2: []}
+    clusters, clients = {}, {}
+    try:
+        for workers in (1, 2):
+            t0 = time.perf_counter()
+            clusters[workers] = LocalCluster(n_workers=workers, threads_per_worker=1,
+                                             processes=True, dashboard_address=None,
+                                             silence_logs=False)
+            client = clients[workers] = Client(clusters[workers])
+            print(f'{workers} worker(s): cluster start {time.perf_counter() - t0:.2f} s')
             # Warm every worker: imports and the numba cache, as a long sweep amortises.
             timed_points(client, gait_map.tasks([0.5] * workers, [1.0], 0.1)[:1] * workers)
-            walls[workers] = []
-            for r in range(args.repeats):
-                wall, sim = timed_points(client, tasks)
+        # Alternate 1 and 2 workers, so that both see the same load from other jobs (the
+        # idle cluster's workers only wait).
+        for r in range(args.repeats):
+            for workers in (1, 2):
+                wall, sim = timed_points(clients[workers], tasks)
                 walls[workers].append(wall)
                 print(f'{workers} worker(s): {len(tasks)} points, {sim:.1f} s sim walked in '
                       f'{wall:.3f} s wall (sim/wall {sim / wall:.1f}; {load()})', flush=True)
-            print(f'{workers} worker(s): cluster start {start:.2f} s; {spread(walls[workers])}')
-            if workers == 1:
-                trivial = [Task('builtins:dict', {'i': i}) for i in range(args.trivial)]
-                per = []
-                for _ in range(args.repeats):
-                    t1 = time.perf_counter()
-                    client.gather(client.map(execute, trivial, pure=False))
-                    per.append((time.perf_counter() - t1) / args.trivial * 1e6)
-                print(f'scheduler overhead, client.map of {args.trivial} empty tasks: '
-                      f'{min(per):.0f} us per task (worst {max(per):.0f}; {load()})')
-        finally:
-            client.close()
-            cluster.close()
+        for workers in (1, 2):
+            print(f'{workers} worker(s): {spread(walls[workers])}')
+        trivial = [Task('builtins:dict', {'i': i}) for i in range(args.trivial)]
+        per = []
+        for _ in range(args.repeats):
+            t1 = time.perf_counter()
+            clients[1].gather(clients[1].map(execute, trivial, pure=False))
+            per.append((time.perf_counter() - t1) / args.trivial * 1e6)
+        print(f'scheduler overhead, client.map of {args.trivial} empty tasks on 1 worker: '
+              f'{min(per):.0f} us per task (worst {max(per):.0f}; {load()})')
+    finally:
+        for workers in clients:
+            clients[workers].close()
+            clusters[workers].close()
     speedups = [walls[1][k] / walls[2][k] for k in range(args.repeats)]
     per_repeat = ', '.join(f'{s:.2f}' for s in speedups)
     print(f'speedup 1 -> 2 workers (best time against best time): '
