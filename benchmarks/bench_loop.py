@@ -4,7 +4,11 @@ Runs cpg_walker.closed_loop.run for --sim-time s of sim time with the project's 
 (config/walker.yaml, config/cpg.yaml), once at the nominal fixed drive and once with the gait
 supervisor (config/supervisor.yaml) in the loop, --repeats times each, and prints the
 real-time factor (sim s per wall s) and the wall time per control period with the 1-minute
-load average; best and spread. --profile prints the cProfile top entries of one run.
+load average; best and spread. Each run alternates with the same walk through the node
+route (the plain-value functions of walker_sim.messages, SensorAssembler.pack and
+messages.command_from_joint_state, as the loop did before its compiled glue), so that the
+ratio of the two is measured under the same load. --profile prints the cProfile top entries
+of one run.
 
 With mujoco installed (requirements-bench.txt), also steps benchmarks/planar_walker.xml, a
 planar seven-link walker of this project's own (hip slider x/y, body pitch, hips, knees,
@@ -26,7 +30,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from cpg_controller.assembly import CONTACT_NAMES  # noqa: E402
 from cpg_controller.params import load_cpg_params  # noqa: E402
+from cpg_controller.signals import JOINT_NAMES  # noqa: E402
+from cpg_walker import closed_loop  # noqa: E402
 from cpg_walker.closed_loop import run  # noqa: E402
 from gait_supervisor.config import load_supervisor_params  # noqa: E402
 from gait_supervisor.supervisor import GaitSupervisor  # noqa: E402
@@ -47,12 +54,41 @@ def loop_args(supervised: bool) -> dict:
     return args
 
 
-def timed(sim_time: float, supervised: bool) -> tuple[float, float, int]:
+class NodeRouteLoop(closed_loop.ClosedLoop):
+    """The loop as it was before its compiled glue: the nodes' plain-value functions."""
+
+    def _control(self):
+        state = self.walker.state
+        ns = closed_loop.stamp_ns(state.t)
+        m = closed_loop.messages
+        position, velocity, _ = m.joint_state_values(state, self.sim, self.command)
+        flags, _, normal = m.contact_values(state.mode, self.forces, state.stance_side)
+        odom = m.odometry_values(state.q, state.qd)
+        sensors = self.assembler.pack(
+            ns, JOINT_NAMES, position, velocity,
+            (odom.x, odom.y, *odom.quaternion_zw, odom.pitch_rate), CONTACT_NAMES, flags,
+            normal)
+        if self.last_ns is None:
+            cmd = self.cpg.output_packed(sensors, self.drive[1])
+        else:
+            dt = min((ns - self.last_ns) * 1e-9, self.cpg.params.timing.max_step)
+            cmd = self.cpg.step_packed(sensors, self.drive[0], self.drive[1], dt)
+        self.last_ns = ns
+        return m.command_from_joint_state(JOINT_NAMES, cmd.equilibrium.tolist(),
+                                          cmd.stiffness.tolist(), self.sim)
+
+
+def timed(sim_time: float, supervised: bool, node_route: bool = False):
     """(sim s walked, wall s, control periods) of one run."""
     args = loop_args(supervised)
-    t0 = time.perf_counter()
-    result = run(sim_time, record_every=0, **args)
-    wall = time.perf_counter() - t0
+    fast = closed_loop.ClosedLoop
+    closed_loop.ClosedLoop = NodeRouteLoop if node_route else fast
+    try:
+        t0 = time.perf_counter()
+        result = run(sim_time, record_every=0, **args)
+        wall = time.perf_counter() - t0
+    finally:
+        closed_loop.ClosedLoop = fast
     if result.fell:
         raise SystemExit(f'the benchmark walk fell: {result.reason}')
     walked = float(result.final.walker.t)
@@ -88,16 +124,22 @@ def main() -> None:
     best = {}
     for supervised in (False, True):
         label = 'with supervisor' if supervised else 'fixed drive    '
-        rtfs = []
-        for _ in range(args.repeats):
+        rtfs, olds = [], []
+        for _ in range(args.repeats):   # the node route alternating, under the same load
             walked, wall, periods = timed(args.sim_time, supervised)
             rtfs.append(walked / wall)
             print(f'closed loop {label}: {walked:.1f} s sim in {wall:.3f} s wall, real-time '
                   f'factor {rtfs[-1]:.1f}, {wall / periods * 1e6:.1f} us per 2 ms period '
                   f'({load()})', flush=True)
+            walked, wall, periods = timed(args.sim_time, supervised, node_route=True)
+            olds.append(walked / wall)
+            print(f'  the same through the node route (before): real-time factor '
+                  f'{olds[-1]:.1f}, {wall / periods * 1e6:.1f} us per period', flush=True)
         best[supervised] = max(rtfs)
+        ratios = ', '.join(f'{a / b:.2f}' for a, b in zip(rtfs, olds))
         print(f'closed loop {label}: real-time factor best {max(rtfs):.1f}, worst '
-              f'{min(rtfs):.1f} over {args.repeats} runs')
+              f'{min(rtfs):.1f} over {args.repeats} runs (node route: best {max(olds):.1f}, '
+              f'worst {min(olds):.1f}; speedup per pair {ratios})')
     if args.profile:
         profile = cProfile.Profile()
         profile.runcall(run, args.sim_time / 2, record_every=0, **loop_args(True))
