@@ -120,7 +120,7 @@ def main() -> None:
     ap.add_argument('--repeats', type=int, default=3)
     ap.add_argument('--profile', action='store_true', help='cProfile one supervised run')
     args = ap.parse_args()
-    timed(0.2, True)  # load the compiled kernels before timing
+    timed(3.0, True)  # load every compiled kernel (events included) before timing
     best = {}
     for supervised in (False, True):
         label = 'with supervisor' if supervised else 'fixed drive    '

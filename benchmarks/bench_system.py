@@ -151,7 +151,7 @@ def main() -> None:
     from gait_supervisor.supervisor import GaitSupervisor
     from walker_sim.params import load_walker_config
     params, sim_params = load_walker_config(ROOT / 'config/walker.yaml')
-    run(0.2, walker_params=params, sim=sim_params)  # load the compiled kernels before timing
+    run(3.0, walker_params=params, sim=sim_params)  # load the compiled kernels before timing
     t0 = time.perf_counter()
     result = run(args.sim_time, walker_params=params, sim=sim_params,
                  cpg_params=load_cpg_params(ROOT / 'config/cpg.yaml'),
