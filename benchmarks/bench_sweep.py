@@ -57,7 +57,6 @@ def main() -> None:
     ap.add_argument('--repeats', type=int, default=3)
     args = ap.parse_args()
     from dask.distributed import Client, LocalCluster
-    logging.getLogger('distributed').setLevel(logging.ERROR)   # two clusters: set it once
 
     # Drives inside the built-in defaults' stable region (docs/gait_map.md): every point
     # walks the whole duration, so the points cost alike.
@@ -70,8 +69,8 @@ def main() -> None:
         for workers in (1, 2):
             t0 = time.perf_counter()
             clusters[workers] = LocalCluster(n_workers=workers, threads_per_worker=1,
-                                             processes=True, dashboard_address=None,
-                                             silence_logs=False)
+                                             processes=True, dashboard_address=':0',
+                                             silence_logs=logging.ERROR)
             client = clients[workers] = Client(clusters[workers])
             print(f'{workers} worker(s): cluster start {time.perf_counter() - t0:.2f} s')
             # Warm every worker: imports and the numba cache, as a long sweep amortises.
@@ -95,7 +94,8 @@ def main() -> None:
         print(f'scheduler overhead, client.map of {args.trivial} empty tasks on 1 worker: '
               f'{min(per):.0f} us per task (worst {max(per):.0f}; {load()})')
     finally:
-        for workers in clients:
+        # Newest first: each cluster restores the log level it found when it closes.
+        for workers in sorted(clients, reverse=True):
             clients[workers].close()
             clusters[workers].close()
     speedups = [walls[1][k] / walls[2][k] for k in range(args.repeats)]

@@ -92,7 +92,7 @@ def _client(workers: Optional[int], scheduler: Optional[str], processes: bool):
         except (OSError, TimeoutError) as err:
             raise SweepError(f'cannot reach the scheduler {scheduler}: {err}') from None
     cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
-                           processes=processes, dashboard_address=None,
+                           processes=processes, dashboard_address=':0',
                            silence_logs=logging.ERROR)
     return Client(cluster), cluster
 
