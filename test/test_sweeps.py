@@ -142,3 +142,14 @@ def test_a_scenario_point_reports_the_clipped_target_it_chased(tmp_path):
     assert not record['error'] and record['name'] == 'too_fast'
     assert record['clipped'] and record['target_speed'] < 1.0
     assert record['sim_time'] == pytest.approx(2.0) and not record['fell']
+
+
+def test_the_gait_map_point_gives_a_multiplier_only_for_a_stable_gait():
+    stable = gait_map.gait_map_point(0.45, 1.0, 16.0, multipliers=True)
+    assert stable['stable'] and not stable['multiplier_note']
+    assert 0.0 < stable['largest_multiplier'] < 10.0
+    short = gait_map.gait_map_point(0.45, 1.0, 1.0, multipliers=True)
+    assert not short['stable'] and math.isnan(short['largest_multiplier'])
+    assert short['multiplier_note'] == 'not a stable gait'
+    with pytest.raises(SweepError):
+        gait_map.gait_map_point(0.45, 1.0, 1.0, start='nowhere')
