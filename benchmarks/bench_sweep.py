@@ -11,7 +11,7 @@
 Every number is printed with the 1-minute load average when it was taken; --repeats runs
 give the best and the spread.
 
-    python benchmarks/bench_sweep.py [--points 8] [--duration 8] [--trivial 500] [--repeats 3]
+    python benchmarks/bench_sweep.py [--points 8] [--duration 20] [--trivial 500] [--repeats 3]
 """
 
 import argparse
@@ -52,7 +52,7 @@ def spread(values) -> str:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--points', type=int, default=8, help='gait-map points per run')
-    ap.add_argument('--duration', type=float, default=8.0, help='sim s per point')
+    ap.add_argument('--duration', type=float, default=20.0, help='sim s per point')
     ap.add_argument('--trivial', type=int, default=500, help='empty tasks for the overhead')
     ap.add_argument('--repeats', type=int, default=3)
     args = ap.parse_args()
