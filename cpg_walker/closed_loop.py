@@ -9,7 +9,6 @@ Each control period goes as in a lockstep run over DDS (docs/topics.md):
    first answer is Cpg.output, without a step;
 3. the command goes through the same checks and clamps as a joint_commands message
    (messages.command_from_joint_state), and the walker advances one period holding it;
-
 4. the period's events go to the CPG's assembler (heel strikes) and, with a supervisor, in
    the gait_supervisor node's order: gait_events, then odom (the supervisor polls here),
    then foot_contacts. A drive the supervisor produces is used from the next CPG step on.
