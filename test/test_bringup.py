@@ -259,7 +259,7 @@ def test_a_recording_cut_by_a_full_disk_stops_the_run_and_says_where(tmp_path):
         recorder.popen.wait(timeout=10)
         with _Signals() as signals:
             outcome = _check([walker, recorder], Progress(), time.monotonic(),
-                             Limits(duration=60.0, wall_limit=60.0), signals)
+                             Limits(duration=60.0, wall_limit=60.0), signals, set)
     finally:
         stop_all([walker, recorder], timeout_s=1.0, last=())
     assert outcome.reason == 'the recording was cut'
