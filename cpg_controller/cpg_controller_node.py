@@ -17,7 +17,7 @@ from cpg_controller.errors import CpgError, CpgInputError, CpgParamError
 from cpg_controller.network import Cpg
 from cpg_controller.params import load_cpg_params
 from cpg_controller.signals import JOINT_NAMES, LEGS, Sensors, UNIT_NAMES
-from cpg_walker.info_subscription import InfoSubscription
+from cpg_walker.info_subscription import destroy_info_subscriptions, InfoSubscription
 from cpg_walker.node_main import run_node
 from cpg_walker.node_parameters import declare_checked
 from cpg_walker.parameters import NodeParameterError, Param
@@ -104,6 +104,11 @@ PARAMS = (
 
 class CpgController(Node):
     """Subscribes to the walker's state, publishes joint_commands, cpg/state, diagnostics."""
+
+    def destroy_node(self) -> None:
+        """Destroy the publisher-GID subscriptions first (Node.destroy_node skips them)."""
+        destroy_info_subscriptions(self)
+        super().destroy_node()
 
     def __init__(self) -> None:
         # No use_sim_time: every step is timed by the stamp of the state it answers, and

@@ -18,7 +18,7 @@ from rclpy.node import Node
 from rclpy.serialization import deserialize_message
 from rclpy.waitable import NumberOfEntities, Waitable
 
-__all__ = ['InfoSubscription']
+__all__ = ['InfoSubscription', 'destroy_info_subscriptions']
 
 GID_SIZE = 16            # RMW_GID_STORAGE_SIZE
 TAKE_FAILED = 401        # RCL_RET_SUBSCRIPTION_TAKE_FAILED: nothing to take
@@ -160,6 +160,15 @@ class InfoSubscription(Waitable):
         node.remove_waitable(self)
         self.subscription.destroy()
         _rcl()[3](ctypes.byref(self._buffer))
+
+
+def destroy_info_subscriptions(node: Node) -> None:
+    """Destroy every InfoSubscription of node. Call before node.destroy_node(), which knows
+    neither the waitables nor their subscriptions (taken off its list): left alone, they keep
+    the node's handle, and its DDS endpoints, alive until the process ends."""
+    for waitable in list(node.waitables):
+        if isinstance(waitable, InfoSubscription):
+            waitable.destroy(node)
 
 
 def _unused(_message) -> None:

@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+import faulthandler
 import gc
+import os
 import signal
+import sys
+import threading
 from typing import Callable
 
 import rclpy
@@ -20,7 +24,9 @@ class StopRequest:
     moment (a 500 Hz publish) fails with "publisher's context is invalid". Instead: while a
     node is being built, a signal raises KeyboardInterrupt (the start is abandoned); once it
     spins, the first signal only sets `requested`, the spin loop ends after the callback it
-    is in, and the node is destroyed before the context; a second signal raises.
+    is in, and the node is destroyed before the context; a second signal raises. A stop
+    that takes longer than STOP_GRACE_S prints every thread's stack and ends the process
+    with exit code 1, so that Ctrl-C always ends a node and a hang says where it was.
     """
 
     def __init__(self) -> None:
@@ -30,8 +36,24 @@ class StopRequest:
     def __call__(self, signum, frame) -> None:
         first = not self.requested
         self.requested = True
+        if first and self.spinning:
+            watchdog = threading.Timer(STOP_GRACE_S, _stop_overdue)
+            watchdog.daemon = True
+            watchdog.start()
         if not self.spinning or not first:
             raise KeyboardInterrupt
+
+
+#: Wall s a node may take to stop after SIGINT/SIGTERM (the recorder's drain included).
+STOP_GRACE_S = 15.0
+
+
+def _stop_overdue() -> None:
+    sys.stderr.write(f'[ERROR] node did not stop within {STOP_GRACE_S:g} s of the signal; '
+                     'the stacks of its threads follow\n')
+    faulthandler.dump_traceback(file=sys.stderr, all_threads=True)
+    sys.stderr.flush()
+    os._exit(1)
 
 
 STOP = StopRequest()

@@ -9,7 +9,7 @@ from rclpy.experimental import EventsExecutor
 import rclpy.serialization
 from std_msgs.msg import Float64
 
-from cpg_walker.info_subscription import InfoSubscription
+from cpg_walker.info_subscription import destroy_info_subscriptions, InfoSubscription
 from cpg_walker.pairing import gid_text
 
 
@@ -18,9 +18,11 @@ from cpg_walker.pairing import gid_text
 def test_every_sample_comes_with_the_gid_the_graph_gives_its_publisher(ros_env, kind, raw):
     context = rclpy.Context()
     rclpy.init(context=context)
+    nodes = []
     try:
         node = rclpy.create_node('info_reader', context=context)
         other = rclpy.create_node('info_writer', context=context)
+        nodes += [node, other]
         got = []
         InfoSubscription(node, Float64, 'numbers', 100, lambda m, i: got.append((m, i)),
                          raw=raw)
@@ -53,4 +55,9 @@ def test_every_sample_comes_with_the_gid_the_graph_gives_its_publisher(ros_env, 
                 if i['publisher_gid'].hex() == graph['info_writer']] == list(range(1, 51))
         executor.shutdown()
     finally:
+        # Destroyed, not only shut down: a participant left to expire stays on the graph of
+        # the later tests of this process (the namespaces test lists every topic name).
+        for made in nodes:
+            destroy_info_subscriptions(made)
+            made.destroy_node()
         rclpy.try_shutdown(context=context)

@@ -19,6 +19,7 @@ from gait_supervisor.supervisor import GaitSupervisor
 from walker_sim import kernels as kn
 from walker_sim.messages import leg_to_sides
 from walker_sim.params import load_walker_config
+from system_harness import DRIVE_WAIT_S, STALE_TIMEOUT_S
 
 SIM_TIME_S = 4.0
 CPG_CONFIG = 'config/cpg.yaml'
@@ -74,9 +75,13 @@ def dds_run(start_process, supervised=False, walker_last=False):
                                         'gait_supervisor.gait_supervisor_node', '--ros-args',
                                         '-p', f'config:={SUPERVISOR_CONFIG}'])
             supervisor.wait_for_output('nominal drive', 120.0)
+        # The harness's waits: the defaults (0.3 s for a drive, 0.5 s for odom) can pass on
+        # a loaded machine, and a step taken without them changes the walk.
         controller_argv = [sys.executable, '-m', 'cpg_controller.cpg_controller_node',
                            '--ros-args', '-p', f'config:={CPG_CONFIG}',
-                           '-p', f'wait_for_drive:={str(supervised).lower()}']
+                           '-p', f'wait_for_drive:={str(supervised).lower()}',
+                           '-p', f'drive_wait:={DRIVE_WAIT_S}',
+                           '-p', f'stale_timeout:={STALE_TIMEOUT_S}']
         if walker_last:
             controller = start_process(controller_argv)
             controller.wait_for_output('cpg_controller ready', 120.0)

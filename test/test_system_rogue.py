@@ -20,7 +20,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
 from cpg_walker.wire import JointStateReader, JointStateWire
-from system_harness import RELIABLE
+from system_harness import DRIVE_WAIT_S, RELIABLE, STALE_TIMEOUT_S
 from test_system_reproducible import (assert_same_walk, CPG_CONFIG, in_process_run, Recorder,
                                       SIM_TIME_S, SUPERVISOR_CONFIG, WALKER_CONFIG)
 
@@ -112,7 +112,9 @@ def rogue_run(start_process):
         assert rec.joints and rec.odom, walker.output()
         controller = start_process([sys.executable, '-m', 'cpg_controller.cpg_controller_node',
                                     '--ros-args', '-p', f'config:={CPG_CONFIG}',
-                                    '-p', 'wait_for_drive:=true'])
+                                    '-p', 'wait_for_drive:=true',
+                                    '-p', f'drive_wait:={DRIVE_WAIT_S}',
+                                    '-p', f'stale_timeout:={STALE_TIMEOUT_S}'])
         rogue.active = True
         deadline = time.monotonic() + 180.0
         while walker.popen.poll() is None and time.monotonic() < deadline:

@@ -20,7 +20,7 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 
 from cpg_walker import node_main
-from cpg_walker.info_subscription import InfoSubscription
+from cpg_walker.info_subscription import destroy_info_subscriptions, InfoSubscription
 from cpg_walker.node_main import make_executor
 from cpg_walker.node_parameters import declare_checked
 from cpg_walker.parameters import NodeParameterError, Param
@@ -107,6 +107,11 @@ PARAM_BY_NAME = {p.name: p for p in PARAMS}
 
 class WalkerSim(Node):
     """ROS wrapper of walker_sim.simulator.Walker (docs/topics.md, docs/walker_sim_node.md)."""
+
+    def destroy_node(self) -> None:
+        """Destroy the publisher-GID subscriptions first (Node.destroy_node skips them)."""
+        destroy_info_subscriptions(self)
+        super().destroy_node()
 
     def __init__(self) -> None:
         super().__init__('walker_sim')
