@@ -25,19 +25,21 @@ class StopRequest:
     node is being built, a signal raises KeyboardInterrupt (the start is abandoned); once it
     spins, the first signal only sets `requested`, the spin loop ends after the callback it
     is in, and the node is destroyed before the context; a second signal raises. A stop
-    that takes longer than STOP_GRACE_S prints every thread's stack and ends the process
-    with exit code 1, so that Ctrl-C always ends a node and a hang says where it was.
+    that takes longer than grace_s prints every thread's stack and ends the process with
+    exit code 1, so that Ctrl-C always ends a node and a hang says where it was.
     """
 
-    def __init__(self) -> None:
+    def __init__(self, grace_s: float | None = None) -> None:
+        """grace_s: wall s a stop may take before the process is ended; None: no limit."""
         self.requested = False
         self.spinning = False
+        self.grace_s = grace_s
 
     def __call__(self, signum, frame) -> None:
         first = not self.requested
         self.requested = True
-        if first and self.spinning:
-            watchdog = threading.Timer(STOP_GRACE_S, _stop_overdue)
+        if first and self.spinning and self.grace_s is not None:
+            watchdog = threading.Timer(self.grace_s, _stop_overdue, args=(self.grace_s,))
             watchdog.daemon = True
             watchdog.start()
         if not self.spinning or not first:
@@ -46,17 +48,17 @@ class StopRequest:
 
 #: Wall s a node may take to stop after SIGINT/SIGTERM (the recorder's drain included).
 STOP_GRACE_S = 15.0
+STOP = StopRequest(STOP_GRACE_S)
 
 
-def _stop_overdue() -> None:
-    sys.stderr.write(f'[ERROR] node did not stop within {STOP_GRACE_S:g} s of the signal; '
+def _stop_overdue(grace_s: float) -> None:
+    sys.stderr.write(f'[ERROR] node did not stop within {grace_s:g} s of the signal; '
                      'the stacks of its threads follow\n')
     faulthandler.dump_traceback(file=sys.stderr, all_threads=True)
     sys.stderr.flush()
     os._exit(1)
 
 
-STOP = StopRequest()
 
 
 def init(args=None) -> None:

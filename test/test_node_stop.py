@@ -34,7 +34,7 @@ def test_a_node_that_does_not_stop_in_time_prints_its_stacks_and_exits_1(ros_env
         from rclpy.node import Node
         import cpg_walker.node_main as node_main
 
-        node_main.STOP_GRACE_S = 1.0
+        node_main.STOP.grace_s = 1.0
 
         class Stuck(Node):
             def __init__(self):
