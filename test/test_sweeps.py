@@ -3,8 +3,13 @@
 import hashlib
 import json
 import math
+from pathlib import Path
+import subprocess
+import sys
 
 import pytest
+
+from conftest import source_environment
 
 from cpg_controller.params import CpgParams
 from cpg_walker import cli
@@ -33,7 +38,22 @@ def test_a_point_key_is_a_hash_of_canonical_inputs():
         Task('m:f', {'x': object()})
 
 
+def in_fresh_interpreter(body, tmp_path):
+    """Run body(tmp_path) of this module in a child interpreter. A Dask cluster leaves
+    threads and its event loop running in the process that made it; in the pytest process
+    they slowed the system tests that came after them enough to fail them."""
+    code = (f'import sys, pathlib; sys.path.insert(0, {str(Path(__file__).parent)!r}); '
+            f'import test_sweeps; test_sweeps.{body.__name__}(pathlib.Path({str(tmp_path)!r}))')
+    result = subprocess.run([sys.executable, '-c', code], env=source_environment(),
+                            capture_output=True, text=True, timeout=600)
+    assert result.returncode == 0, result.stdout + result.stderr
+
+
 def test_the_cluster_gives_the_serial_results_point_for_point(tmp_path):
+    in_fresh_interpreter(cluster_gives_the_serial_results, tmp_path)
+
+
+def cluster_gives_the_serial_results(tmp_path):
     tasks = gait_map.tasks([0.45, 0.5], [0.95, 1.05], duration=3.0)
     serial = run_serial(tasks)
     assert all(not r['error'] and r['distance'] > 0.5 for r in serial)
@@ -52,6 +72,10 @@ def test_the_cluster_gives_the_serial_results_point_for_point(tmp_path):
 
 
 def test_an_interrupted_sweep_resumes_with_only_the_rest(tmp_path):
+    in_fresh_interpreter(interrupted_sweep_resumes, tmp_path)
+
+
+def interrupted_sweep_resumes(tmp_path):
     tasks = gait_map.tasks([0.45, 0.5, 0.55], [1.0], duration=0.4)
 
     def stop_after_two(record, report):

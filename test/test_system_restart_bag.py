@@ -26,11 +26,13 @@ def test_a_bag_across_a_walker_restart_is_split_into_its_two_walks(start_process
             walker = start_process(node_argv('walker_sim', params=[('max_sim_time', WALK_S)]))
             observer.wait_for(lambda n=walk: sum(e[1] == 'start' for e in observer.events) > n,
                               120.0, 'the walker waiting for its controller')
-            if walk == 0:
-                controller = start_process(node_argv('cpg_controller'))
+            # A controller of its own for each walk: one that outlives its walker joins the
+            # next walk from its old state or by resynchronising, and walks it differently
+            # (sometimes too short to analyse) depending on the machine's load.
+            controller = start_process(node_argv('cpg_controller',
+                                                 params=[('wait_for_drive', 'false')]))
             assert walker.popen.wait(timeout=120) == 0, walker.output()
-        # The controller answered the restarted walker (a start before its last step).
-        assert controller.popen.poll() is None, controller.output()
+            assert controller.stop() == 0, controller.output()
         assert recorder.stop() == 0, recorder.output()
     finally:
         observer.close()
@@ -45,9 +47,7 @@ def test_a_bag_across_a_walker_restart_is_split_into_its_two_walks(start_process
         assert np.all(np.diff(moving) > 0) and run.joint_t[-1] == pytest.approx(WALK_S)
         steps = step_table(run)
         strikes = [(round(e.time_s, 4), e.foot) for e in run.events if e.kind == 'heel_strike']
-        # The restarted walk is the controller's second: on a loaded machine it can start
-        # from a resynchronisation rather than the start event, and walk differently.
-        assert len(steps['step']) >= (3 if run.walk == 1 else 1), (run.walk, strikes)
+        assert len(steps['step']) >= 3, (run.walk, strikes)
         assert np.all((steps['period_s'] > 0.6) & (steps['period_s'] < 1.2)), steps['period_s']
     out = analyze(bag, tmp_path / 'analysis')
     assert 'This bag holds 2 walks' in (out / 'report.md').read_text()
