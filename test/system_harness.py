@@ -28,6 +28,7 @@ MODULES = {
     'gait_supervisor': 'gait_supervisor.gait_supervisor_node',
     'scenario_player': 'gait_supervisor.scenario_player_node',
     'bag_recorder': 'cpg_walker.bag_recorder_node',
+    'bag_replay': 'cpg_walker.bag_replay_node',
 }
 STALE_TIMEOUT_S = 5.0   # wall s, cpg_controller's wait for a state's odom and contacts
 #: Wall s cpg_controller waits for the supervisor's drive answering a heel strike: the 0.3 s
@@ -70,6 +71,17 @@ def node_argv(name, namespace='', params=(), params_file=None):
     if params_file is not None:
         argv += ['--params-file', str(params_file)]
     return argv
+
+
+def spin_until_shutdown(executor, context):
+    """Spin executor (in a thread of its own) until its context is shut down."""
+    while context.ok():
+        try:
+            executor.spin_once(timeout_sec=0.05)
+        except Exception:  # noqa: B902 - the context was shut down under the spin
+            if context.ok():
+                raise
+            return
 
 
 def wait_ended(processes, timeout_s=60.0):
@@ -134,13 +146,7 @@ class Observer:
         self._thread.start()
 
     def _spin(self):
-        while self.context.ok():
-            try:
-                self.executor.spin_once(timeout_sec=0.05)
-            except Exception:  # noqa: B902 - the context was shut down under the spin
-                if self.context.ok():
-                    raise
-                return
+        spin_until_shutdown(self.executor, self.context)
 
     def _check(self, topic, stamp, values):
         if not all_finite(values):

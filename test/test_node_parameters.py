@@ -7,15 +7,7 @@ import sys
 import pytest
 
 from cpg_walker.parameters import check_all, NodeParameterError, Param
-
-MODULES = {
-    'walker_sim': 'walker_sim.walker_sim_node',
-    'cpg_controller': 'cpg_controller.cpg_controller_node',
-    'gait_supervisor': 'gait_supervisor.gait_supervisor_node',
-    'scenario_player': 'gait_supervisor.scenario_player_node',
-    'bag_recorder': 'cpg_walker.bag_recorder_node',
-    'bag_replay': 'cpg_walker.bag_replay_node',
-}
+from system_harness import MODULES
 
 #: (node, parameter, value as given on the command line, what the message must say it allows)
 BAD = [

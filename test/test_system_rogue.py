@@ -20,7 +20,7 @@ from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
 from cpg_walker.wire import JointStateReader, JointStateWire
-from system_harness import DRIVE_WAIT_S, RELIABLE, STALE_TIMEOUT_S
+from system_harness import DRIVE_WAIT_S, RELIABLE, spin_until_shutdown, STALE_TIMEOUT_S
 from test_system_reproducible import (assert_same_walk, CPG_CONFIG, in_process_run, Recorder,
                                       SIM_TIME_S, SUPERVISOR_CONFIG, WALKER_CONFIG)
 
@@ -57,13 +57,7 @@ class Rogue:
         self.thread.start()
 
     def _spin(self):
-        while self.context.ok():
-            try:
-                self.executor.spin_once(timeout_sec=0.05)
-            except Exception:  # noqa: B902 - the context was shut down under the spin
-                if self.context.ok():
-                    raise
-                return
+        spin_until_shutdown(self.executor, self.context)
 
     def _on_state(self, data):
         stamp = self.reader.read(data).stamp_ns
