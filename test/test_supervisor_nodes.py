@@ -1,6 +1,7 @@
 """gait_supervisor and scenario_player as processes, driven by fake publishers over DDS."""
 
 import math
+import re
 from pathlib import Path
 import sys
 import time
@@ -303,10 +304,17 @@ def test_scenario_player_logs_clock_jumps_and_restarts_its_timeline_after_one_ba
                              '--ros-args', '-p', 'scenario:=transition_method1'])
     assert walker.spin_until(lambda: walker.node.count_subscribers('/clock') >= 1)
     assert walker.spin_until(lambda: walker.node.count_publishers('gait/desired_speed') >= 2)
-    for t in (0.0, 0.01):
-        walker.clock.publish(Clock(clock=stamp(t)))
-    assert walker.spin_until(lambda: (walker.clock.publish(Clock(clock=stamp(0.02))) or
-                                      bool(walker.received['speed'])), timeout=20.0)
+    # The first target may go out before the player has matched this subscription (volatile
+    # topic); the clock advances slowly (0.01 s per call) until a republication is heard.
+    sim = {'t': 0.0}
+
+    def tick():
+        walker.clock.publish(Clock(clock=stamp(sim['t'])))
+        sim['t'] = round(sim['t'] + 0.01, 2)
+        return bool(walker.received['speed'])
+    assert walker.spin_until(tick, timeout=30.0)
+    assert sim['t'] < 5.0                       # the scenario's first target lasts 20 s
+    last = sim['t'] - 0.01
     # Far ahead (past the scenario's end: the last target), then back to its start.
     for seconds in (1.0e6, 1.0e6 + 0.05, 0.5, 0.55, 0.6):
         walker.clock.publish(Clock(clock=stamp(seconds)))
@@ -316,7 +324,10 @@ def test_scenario_player_logs_clock_jumps_and_restarts_its_timeline_after_one_ba
             'clock_jumps') == '2' for m in walker.received['diagnostics'] for s in m.status),
         timeout=10.0), process.output()
     log = process.output()
-    assert 'the sim clock (/clock) jumped by +999999.98' in log
+    # /clock is best-effort, depth 1 (rclpy's time source): the player's time before the
+    # jump is one of the last few ticks.
+    ahead = re.search(r'the sim clock \(/clock\) jumped by \+(\d+\.\d{6}) s', log)
+    assert ahead and 1.0e6 - last - 0.1 < float(ahead.group(1)) <= 1.0e6, log
     assert 'jumped by -999999.5' in log
     speeds = [m.data for m in walker.received['speed']]
     assert speeds[0] == 0.56 and 1.0 in speeds   # the last target after the jump ahead
