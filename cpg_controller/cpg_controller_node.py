@@ -144,6 +144,10 @@ class CpgController(Node):
         self.prev_contacts = None   # foot_contacts of the last state answered
         self.drives: dict[int, tuple[float, float]] = {}   # stamp ns -> (u_e, u_s)
         self.warned_no_drive = False
+        # The start (or reset) event's stamp, and the wall s it was first heard.
+        self.start_ns: int | None = None
+        self.start_wall = 0.0
+        self.warned_no_start_answer = False
         self.last_problem = ''
         self.logged: dict[str, float] = {}   # wall s each kind of problem was last logged
         # Deep writer histories: a slow reader (the recorder) loses no sample (2 s of them).
@@ -283,7 +287,7 @@ class CpgController(Node):
                                           f'u_e={self.u_e}, u_s={self.u_s}')
             return False
         if self.last_ns is None:
-            return False
+            return self.awaiting_start_answer()
         strikes = [t for t, _ in self.strike_sides if self.last_ns < t <= ns]
         if not strikes or max(strikes) in self.drives:
             return False
@@ -293,6 +297,24 @@ class CpgController(Node):
             return False
         self.problem('drive_timeouts', f'no cpg/drive stamped {max(strikes) * 1e-9:.4f} s '
                      f'(the heel strike) within {self.drive_wait} s; stepping with the last')
+        return False
+
+    def awaiting_start_answer(self) -> bool:
+        """Whether the first step should wait for the supervisor's answer to the start
+        event (a drive stamped at it): the supervisor sends it once it has heard the start
+        and the walker's odom and foot_contacts, so a walk started after it misses nothing
+        there. At most FIRST_DRIVE_WAIT_S (a drive publisher that does not answer starts:
+        a person's `ros2 topic pub`); never free-running (drive_wait 0) or when joining a
+        walk in progress (no start event)."""
+        if self.start_ns is None or self.drive_wait == 0.0 or self.start_ns in self.drives:
+            return False
+        if time.monotonic() - self.start_wall < FIRST_DRIVE_WAIT_S:
+            return True
+        if not self.warned_no_start_answer:
+            self.warned_no_start_answer = True
+            self.get_logger().warning(f'no cpg/drive answering the start event at '
+                                      f'{self.start_ns * 1e-9:.4f} s within '
+                                      f'{FIRST_DRIVE_WAIT_S} s: stepping with the last drive')
         return False
 
     def plausible(self, ns: int, what: str, behind: int = 0) -> bool:
@@ -359,6 +381,8 @@ class CpgController(Node):
             return
         if status.name == 'reset' or self.last_ns is None or restarted:
             self.restart(status.hardware_id)
+        if stamp != self.start_ns:
+            self.start_ns, self.start_wall = stamp, time.monotonic()
         self.started = True
         if at_strike and self.assembler.last_strike_ns is None:
             self.assembler.last_strike_ns = stamp

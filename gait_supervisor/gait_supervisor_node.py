@@ -36,6 +36,7 @@ CLOCK_JUMP_S = 1.0   # s: a forward jump of /clock larger than this is logged
 #: heel strikes resolve without it. Longer than Fast DDS takes to repair a lost sample (a
 #: reliable reader holds every later one until then), so that a repair is waited for.
 CONTACTS_SILENCE_S = 5.0
+DRIVE_DEPTH = 10   # drives kept by the cpg/drive writer
 EVENT_SIDES = ('left', 'right')   # of fall and reset (heel strikes: the core checks)
 
 
@@ -69,7 +70,14 @@ class GaitSupervisorNode(Node):
         self._logged_target = None
         self.rejected = 0   # malformed samples and events, or stamped outside the window
         self._newest = None   # sim s of the newest accepted hip sample
-        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+        # Sim s of a start event not yet answered: the drive stamped at it goes out once
+        # odom and foot_contacts have come after it, so that the controller's first step
+        # (which waits for that answer) tells the walk starts with all three matched here.
+        self._start_pending = None
+        self._since_start = set()   # of 'odom', 'foot_contacts': arrived since the start
+        # Reliable, kept (a late controller gets the newest), and deep enough that drives
+        # answering strikes resolved together are all delivered (KEEP_LAST drops unacked).
+        latched = QoSProfile(depth=DRIVE_DEPTH, reliability=ReliabilityPolicy.RELIABLE,
                              durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self._drive_pub = self.create_publisher(JointState, 'cpg/drive', latched)
         self._metrics_pub = self.create_publisher(JointState, 'gait/step_metrics', 50)
@@ -139,6 +147,8 @@ class GaitSupervisorNode(Node):
     def _on_events(self, message):
         if any(status.name == 'start' for status in message.status):
             self._newest = None   # a walker (re)started: its time begins again
+            self._start_pending = messages.to_seconds(message.header.stamp)
+            self._since_start = set()
         try:
             events = messages.gait_events(message)
         except SupervisorError as error:
@@ -180,6 +190,7 @@ class GaitSupervisorNode(Node):
                 return
             self.core.add_hip_sample(*sample)
             self._newest = max(sample[0], self._newest or sample[0])
+            self._since_start.add('odom')
         except (SupervisorError, WireError) as error:
             self.rejected += 1
             self.get_logger().error(f'odom: {error}', throttle_duration_sec=5.0)
@@ -196,6 +207,7 @@ class GaitSupervisorNode(Node):
                 # Only a sample the measurement took counts as contacts still coming:
                 # refused ones (malformed, or stamped outside the hip's window) do not.
                 self._contacts_wall = time.monotonic()
+                self._since_start.add('foot_contacts')
         except (SupervisorError, WireError) as error:
             self.rejected += 1
             self.get_logger().error(f'foot_contacts: {error}', throttle_duration_sec=5.0)
@@ -212,6 +224,9 @@ class GaitSupervisorNode(Node):
                 self._metrics_pub.publish(
                     messages.step_metrics_message(update.step, update.drive_during_step))
             self._publish_drive(update.time)
+        if self._start_pending is not None and len(self._since_start) == 2:
+            self._publish_drive(self._start_pending)   # the answer to the start event
+            self._start_pending = None
 
     def _publish_drive(self, seconds):
         self._drive_pub.publish(messages.drive_message(self.core.drive, max(seconds, 0.0)))

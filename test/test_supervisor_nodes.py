@@ -106,7 +106,8 @@ def walker(ros_env):
 def start_supervisor(start_process, walker):
     process = start_process([sys.executable, '-m', 'gait_supervisor.gait_supervisor_node',
                              '--ros-args', '-p', f'config:={CONFIG}'])
-    assert walker.spin_until(lambda: walker.received['drive']), process.output()
+    assert walker.spin_until(lambda: walker.received['drive'], timeout=60.0), \
+        (process.popen.poll(), process.output())
     for publisher in (walker.odom, walker.contacts, walker.events, walker.speed):
         assert walker.spin_until(lambda p=publisher: p.get_subscription_count() > 0)
     return process
@@ -273,12 +274,19 @@ def test_scenario_player_publishes_targets_at_their_sim_times(start_process, wal
     assert walker.spin_until(lambda: walker.clock.get_subscription_count() > 0)
     assert walker.spin_until(lambda: walker.node.count_publishers('gait/desired_speed') >= 2)
     assert walker.spin_until(lambda: walker.node.count_subscribers('/clock') >= 1)
-    # Hold sim time at one tick until the first target arrives: discovery can lag the graph.
-    walker.clock.publish(Clock(clock=stamp(0.0)))
-    assert walker.spin_until(lambda: (walker.clock.publish(Clock(clock=stamp(0.01))) or
-                                      bool(walker.received['speed'])), timeout=20.0)
-    heard = [(0.01, m.data) for m in walker.received['speed']]
-    for i in range(2, 4101):
+    # Sim time creeps (0.01 s a call) until a target arrives: discovery can lag the graph,
+    # and the first target may go out before the player has matched this subscription
+    # (then its republication a second later is the first heard).
+    sim = {'i': 0}
+
+    def tick():
+        walker.clock.publish(Clock(clock=stamp(0.01 * sim['i'])))
+        sim['i'] += 1
+        return bool(walker.received['speed'])
+    assert walker.spin_until(tick, timeout=30.0)
+    assert sim['i'] < 300
+    heard = [(0.01 * (sim['i'] - 1), m.data) for m in walker.received['speed']]
+    for i in range(sim['i'], 4101):
         t = 0.01 * i
         walker.clock.publish(Clock(clock=stamp(t)))
         walker.executor.spin_once(timeout_sec=0.0005)
