@@ -11,12 +11,12 @@ PYTHON_PACKAGES = ('walker_sim', 'cpg_controller', 'gait_supervisor', 'cpg_walke
 
 # Executables that `ros2 run cpg_walker <name>` starts, each with a shim in shims/.
 NODE_EXECUTABLES = {
-    'walker_sim': 'walker_sim.walker_sim_node:main',
-    'cpg_controller': 'cpg_controller.cpg_controller_node:main',
-    'gait_supervisor': 'gait_supervisor.gait_supervisor_node:main',
-    'scenario_player': 'gait_supervisor.scenario_player_node:main',
-    'bag_recorder': 'cpg_walker.bag_recorder_node:main',
-    'bag_replay': 'cpg_walker.bag_replay_node:main',
+    'walker_sim': 'cpg_walker.nodes.walker_sim_node:main',
+    'cpg_controller': 'cpg_walker.nodes.cpg_controller_node:main',
+    'gait_supervisor': 'cpg_walker.nodes.gait_supervisor_node:main',
+    'scenario_player': 'cpg_walker.nodes.scenario_player_node:main',
+    'bag_recorder': 'cpg_walker.nodes.bag_recorder_node:main',
+    'bag_replay': 'cpg_walker.nodes.bag_replay_node:main',
 }
 # The user command line lives in bin/ only; it is not a node.
 USER_EXECUTABLES = {

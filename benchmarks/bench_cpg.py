@@ -6,7 +6,7 @@ state under the default CPG (config/cpg.yaml defaults, u_e 0.5, u_s 1.0) through
 message conversions the closed loop uses, and prints the steps walked, speed, step length
 and frequency, and microseconds per control period spent in the CPG (sensor assembly
 included) and in the simulator. --path picks the CPG side: 'packed' (SensorAssembler.pack
-and Cpg.step_packed, as cpg_walker.closed_loop), 'objects' (parse_odometry,
+and Cpg.step_packed, as cpg_walker.loop.closed_loop), 'objects' (parse_odometry,
 parse_contacts, build and step, as the node) or 'reference' (objects, pure Python).
 
     python benchmarks/bench_cpg.py [--duration 20] [--u-e 0.5] [--u-s 1.0] [--path packed]

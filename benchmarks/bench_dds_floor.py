@@ -98,7 +98,7 @@ def main() -> None:
     if args.role:
         run(args.role, args.topics, args.raw, args.rounds)
         return
-    from cpg_walker.bringup_processes import child_environment
+    from cpg_walker.bringup.processes import child_environment
     env = child_environment(os.environ, {
         'ROS_DOMAIN_ID': str(os.getpid() % 90 + 10), 'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST',
         'ROS_LOG_DIR': tempfile.mkdtemp(prefix='bench_dds_floor_')})

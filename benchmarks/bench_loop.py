@@ -1,6 +1,6 @@
 """Benchmark: the in-process closed loop (walker + CPG [+ supervisor]) at a 2 ms period.
 
-Runs cpg_walker.closed_loop.run for --sim-time s of sim time with the project's config
+Runs cpg_walker.loop.closed_loop.run for --sim-time s of sim time with the project's config
 (config/walker.yaml, config/cpg.yaml), once at the nominal fixed drive and once with the gait
 supervisor (config/supervisor.yaml) in the loop, --repeats times each, and prints the
 real-time factor (sim s per wall s) and the wall time per control period with the 1-minute
@@ -33,8 +33,8 @@ sys.path.insert(0, str(ROOT))
 from cpg_controller.assembly import CONTACT_NAMES  # noqa: E402
 from cpg_controller.params import load_cpg_params  # noqa: E402
 from cpg_controller.signals import JOINT_NAMES  # noqa: E402
-from cpg_walker import closed_loop  # noqa: E402
-from cpg_walker.closed_loop import run  # noqa: E402
+from cpg_walker.loop import closed_loop  # noqa: E402
+from cpg_walker.loop.closed_loop import run  # noqa: E402
 from gait_supervisor.config import load_supervisor_params  # noqa: E402
 from gait_supervisor.supervisor import GaitSupervisor  # noqa: E402
 from walker_sim.params import load_walker_config  # noqa: E402

@@ -4,7 +4,7 @@ Starts gait_supervisor, walker_sim (lockstep, stopping at --sim-time) and cpg_co
 separate processes on an isolated ROS domain, and prints the real-time factor, the control
 cycle time (wall time between consecutive joint_states, which holds one simulator step, one
 controller step and the DDS round trip; median and p99), and the CPU time of each node; then
-the same walk through the pure cores (cpg_walker.closed_loop) for comparison.
+the same walk through the pure cores (cpg_walker.loop.closed_loop) for comparison.
 
     python benchmarks/bench_system.py [--sim-time 20] [--profile DIR] [--no-supervisor]
 
@@ -30,8 +30,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from cpg_walker.bringup_processes import child_environment  # noqa: E402
-from cpg_walker.wire import stamp_from_cdr  # noqa: E402
+from cpg_walker.bringup.processes import child_environment  # noqa: E402
+from cpg_walker.ros.wire import stamp_from_cdr  # noqa: E402
 
 
 PROFILE_DIR = None   # set by --profile
@@ -73,9 +73,9 @@ def dds_run(sim_time, env, supervisor=True):
     import rclpy
     from sensor_msgs.msg import JointState
     from rclpy.qos import QoSProfile, ReliabilityPolicy
-    sup = start('gait_supervisor.gait_supervisor_node', [('config', 'config/supervisor.yaml')],
+    sup = start('cpg_walker.nodes.gait_supervisor_node', [('config', 'config/supervisor.yaml')],
                 env) if supervisor else None
-    walker = start('walker_sim.walker_sim_node', [('params_file', 'config/walker.yaml'),
+    walker = start('cpg_walker.nodes.walker_sim_node', [('params_file', 'config/walker.yaml'),
                                                   ('max_sim_time', sim_time)], env)
     rclpy.init()
     node = rclpy.create_node('bench_system_listener')
@@ -89,7 +89,7 @@ def dds_run(sim_time, env, supervisor=True):
     while not arrivals and time.monotonic() < deadline:   # walker_sim is up and waiting
         rclpy.spin_once(node, timeout_sec=0.05)
     arrivals.clear()
-    cpg = start('cpg_controller.cpg_controller_node',
+    cpg = start('cpg_walker.nodes.cpg_controller_node',
                 [('config', 'config/cpg.yaml'), ('wait_for_drive', str(supervisor).lower())],
                 env)
     walker_cpu, started_cpu = None, None
@@ -146,7 +146,7 @@ def main() -> None:
         print(f'  CPU {name:16s} {seconds:6.2f} s ({seconds / wall * 100:5.1f} % of wall, '
               f'{seconds / (len(arrivals) - 1) * 1e6:4.0f} us per period)')
     from cpg_controller.params import load_cpg_params
-    from cpg_walker.closed_loop import run
+    from cpg_walker.loop.closed_loop import run
     from gait_supervisor.config import load_supervisor_params
     from gait_supervisor.supervisor import GaitSupervisor
     from walker_sim.params import load_walker_config

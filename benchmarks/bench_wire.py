@@ -1,4 +1,4 @@
-"""Benchmark: one control period's messages as rclpy message objects and as cpg_walker.wire.
+"""Benchmark: one control period's messages as rclpy message objects and as cpg_walker.ros.wire.
 
 For each 500 Hz message, microseconds to fill and serialize it (what a publish converts)
 and to deserialize it (what a subscription rebuilds), with rclpy's message classes and with
@@ -18,7 +18,7 @@ from nav_msgs.msg import Odometry  # noqa: E402
 from rclpy.serialization import deserialize_message, serialize_message  # noqa: E402
 from sensor_msgs.msg import JointState  # noqa: E402
 
-from cpg_walker.wire import (JointStateReader, JointStateWire, OdometryReader,  # noqa: E402
+from cpg_walker.ros.wire import (JointStateReader, JointStateWire, OdometryReader,  # noqa: E402
                              OdometryWire)
 
 JOINTS = ['left_hip', 'left_knee', 'left_ankle', 'right_hip', 'right_knee', 'right_ankle']

@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from cpg_controller.errors import CpgParamError
-from cpg_walker.yaml_config import ConfigFileError, read_yaml
+from cpg_walker.common.yaml_config import ConfigFileError, read_yaml
 
 SI, SP = 'stand-in gait', 'starting point'
 

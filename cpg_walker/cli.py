@@ -13,14 +13,14 @@ import importlib
 import sys
 from pathlib import Path
 
-from cpg_walker.errors import CpgWalkerError
+from cpg_walker.common.errors import CpgWalkerError
 
 __all__ = ['COMMAND_MODULES', 'build_parser', 'main', 'register']
 
 #: Modules whose register(subparsers) adds subcommands, in help order.
 COMMAND_MODULES = (
     'cpg_walker.cli',
-    'cpg_walker.bringup',
+    'cpg_walker.bringup.launcher',
     'cpg_walker.sweeps.cli',
 )
 
@@ -48,7 +48,7 @@ def _figures(args: argparse.Namespace) -> int:
 
 
 def _recover(args: argparse.Namespace) -> int:
-    from cpg_walker.bag_recovery import recover
+    from cpg_walker.bags.recovery import recover
 
     if args.in_place and args.output:
         raise CpgWalkerError('bag-recover: give either -o OUT or --in-place, not both')

@@ -4,7 +4,7 @@ import dataclasses
 import math
 from pathlib import Path
 
-from cpg_walker.yaml_config import ConfigFileError, read_yaml
+from cpg_walker.common.yaml_config import ConfigFileError, read_yaml
 from gait_supervisor.errors import ConfigError
 from gait_supervisor.params import DriveLimits, DriveRegion, FeedForwardTable, InitialTarget
 from gait_supervisor.params import PdGains

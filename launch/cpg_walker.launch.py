@@ -1,7 +1,8 @@
 """Launch one walker (walker_sim, cpg_controller, gait_supervisor, scenario_player, recorder).
 
-The same nodes and parameters as `cpg-walker run` (cpg_walker/bringup.py), for a full ROS 2
-install: `ros2 launch cpg_walker cpg_walker.launch.py scenario:=steady_0.83 namespace:=w1`.
+The same nodes and parameters as `cpg-walker run` (cpg_walker/bringup/launcher.py), for
+a full ROS 2 install:
+`ros2 launch cpg_walker cpg_walker.launch.py scenario:=steady_0.83 namespace:=w1`.
 Arguments: scenario, walker_params_file, cpg_config, supervisor_config, record, bag_output,
 namespace, on_fall, max_sim_time. walker_sim owns sim time; it publishes `clock` in the
 namespace, so every sim-time node remaps the absolute /clock to the relative `clock`.

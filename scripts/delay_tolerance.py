@@ -13,7 +13,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from cpg_controller.params import load_cpg_params  # noqa: E402
-from cpg_walker.closed_loop import ClosedLoop, stamp_ns  # noqa: E402
+from cpg_walker.loop.closed_loop import ClosedLoop, stamp_ns  # noqa: E402
 from walker_sim.params import load_walker_config  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -9,7 +9,7 @@ Subcommands (each reproducible; numbers land in data/experiments/):
         reachable region, drive limits and feed-forward grid of config/supervisor.yaml from
         a gait map; the analogue scenarios in config/scenarios/.
     python scripts/experiments.py in-process [NAME...]
-        each scenario through cpg_walker.closed_loop with the supervisor, one process.
+        each scenario through cpg_walker.loop.closed_loop with the supervisor, one process.
     python scripts/experiments.py dds [NAME...]
         each scenario as `cpg-walker run NAME --output-dir runs/experiments` over DDS.
     python scripts/experiments.py figures
@@ -57,7 +57,7 @@ def cpg_params():
 def gait_map(argv):
     """Run scripts/gait_map.py's sweep with the CPG of config/cpg.yaml."""
     import gait_map as gm
-    from cpg_walker import closed_loop
+    from cpg_walker.loop import closed_loop
 
     gm.run = functools.partial(closed_loop.run, cpg_params=cpg_params())
     if '--out' not in argv:
@@ -356,7 +356,7 @@ def evaluate(name, step_time, step_length, step_period, fell, reason):
 
 def in_process_run(name):
     """One scenario through closed_loop with the supervisor; returns its metrics."""
-    from cpg_walker.closed_loop import run
+    from cpg_walker.loop.closed_loop import run
     from gait_supervisor.supervisor import GaitSupervisor
     wall = time.perf_counter()
     result = run(None, record_every=0, cpg_params=cpg_params(),

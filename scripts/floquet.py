@@ -3,7 +3,7 @@ small difference between two walks grows.
 
 For each drive (u_e, u_s): walk 40 s from the stand-in orbit state at the nominal drive,
 move the drive there in steps of at most 0.05 (20 s each), walk 40 s more, and take the
-section state after the last heel strike (cpg_walker.step_map). Then:
+section state after the last heel strike (cpg_walker.loop.step_map). Then:
 
 - the Jacobian of the mirrored step map by central differences at two step sizes, and its
   eigenvalues (the multipliers; |m| < 1e-6 counted as structural zeros);
@@ -37,9 +37,9 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from cpg_controller.params import CpgParams  # noqa: E402
-from cpg_walker.closed_loop import rebased, run  # noqa: E402
-from cpg_walker.step_map import jacobian, mirror, next_section, SECTION_NAMES  # noqa: E402
-from cpg_walker.step_map import section_vector, with_section  # noqa: E402
+from cpg_walker.loop.closed_loop import rebased, run  # noqa: E402
+from cpg_walker.loop.step_map import jacobian, mirror, next_section, SECTION_NAMES  # noqa: E402
+from cpg_walker.loop.step_map import section_vector, with_section  # noqa: E402
 from walker_sim.params import SimParams  # noqa: E402
 
 NOMINAL = (0.5, 1.0)
@@ -226,7 +226,8 @@ def provenance():
             return ''
 
     changed = git('status', '--porcelain', '--', 'walker_sim', 'cpg_controller',
-                  'gait_supervisor', 'cpg_walker/closed_loop.py', 'cpg_walker/step_map.py',
+                  'gait_supervisor', 'cpg_walker/loop/closed_loop.py',
+                  'cpg_walker/loop/step_map.py',
                   'config')
     return {'commit': git('rev-parse', 'HEAD'), 'uncommitted_core_changes': changed}
 

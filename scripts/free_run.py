@@ -31,7 +31,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from cpg_walker.bringup_processes import child_environment  # noqa: E402
+from cpg_walker.bringup.processes import child_environment  # noqa: E402
 
 PERIOD_S = 0.002
 
@@ -64,7 +64,7 @@ def listen(sim_time, rtf, env, drive_wait=0.0):
     import rclpy
     from diagnostic_msgs.msg import DiagnosticArray
     from rclpy.qos import QoSProfile, ReliabilityPolicy
-    procs = [start('gait_supervisor.gait_supervisor_node',
+    procs = [start('cpg_walker.nodes.gait_supervisor_node',
                    [('config', 'config/supervisor.yaml')], env)]
     rclpy.init()
     node = rclpy.create_node('free_run_listener')
@@ -92,10 +92,10 @@ def listen(sim_time, rtf, env, drive_wait=0.0):
     node.create_subscription(DiagnosticArray, 'diagnostics', on_diagnostics, qos)
     node.create_subscription(DiagnosticArray, 'gait_events', on_events, qos)
     try:
-        procs.append(start('walker_sim.walker_sim_node', [
+        procs.append(start('cpg_walker.nodes.walker_sim_node', [
             ('params_file', 'config/walker.yaml'), ('mode', 'free'),
             ('real_time_factor', rtf), ('max_sim_time', sim_time), ('on_fall', 'stop')], env))
-        procs.append(start('cpg_controller.cpg_controller_node', [
+        procs.append(start('cpg_walker.nodes.cpg_controller_node', [
             ('config', 'config/cpg.yaml'), ('wait_for_drive', 'true'),
             ('drive_wait', drive_wait), ('latest_only', 'true')], env))
         deadline = time.monotonic() + 180.0 + sim_time / rtf * 2

@@ -30,7 +30,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from cpg_walker.closed_loop import rebased, run, steady_metrics  # noqa: E402
+from cpg_walker.loop.closed_loop import rebased, run, steady_metrics  # noqa: E402
 from cpg_walker.sweeps.gait_map import judge  # noqa: E402 (the criteria, shared)
 from cpg_walker.sweeps.gait_map import MAX_DRIFT, MAX_PERIOD_CHANGE  # noqa: E402
 from cpg_walker.sweeps.gait_map import MAX_SPEED_CHANGE, WINDOW  # noqa: E402
@@ -246,7 +246,8 @@ def provenance():
             return ''
 
     changed = git('status', '--porcelain', '--', 'walker_sim', 'cpg_controller',
-                  'gait_supervisor', 'cpg_walker/closed_loop.py', 'cpg_walker/step_map.py',
+                  'gait_supervisor', 'cpg_walker/loop/closed_loop.py',
+                  'cpg_walker/loop/step_map.py',
                   'config')
     return {'commit': git('rev-parse', 'HEAD'), 'uncommitted_core_changes': changed}
 

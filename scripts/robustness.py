@@ -1,6 +1,6 @@
 """Basin of the CPG gait: pushes on the upper body and scaled initial speeds.
 
-The walker and CPG cores in one process (cpg_walker.closed_loop), default config. A push is a
+The walker and CPG cores in one process (cpg_walker.loop.closed_loop), default config. A push is a
 horizontal impulse P (N s, forward positive) at the upper body's centre of mass at mid-stance
 of the 10th step, applied as dq = M^-1 J_b' P and then made consistent with the contacts (an
 inelastic projection). A run counts as survived when it walks 20 s after the disturbance. The
@@ -27,7 +27,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from cpg_controller.params import load_cpg_params  # noqa: E402
-from cpg_walker.closed_loop import ClosedLoop, run  # noqa: E402
+from cpg_walker.loop.closed_loop import ClosedLoop, run  # noqa: E402
 from cpg_walker.sweeps.basin import push  # noqa: E402 (shared with the sweep)
 from walker_sim.params import load_walker_config  # noqa: E402
 from walker_sim.standin import orbit_state  # noqa: E402

@@ -3,7 +3,7 @@
 An evaluation takes a candidate (a few `group.field=value` changes over the CPG of
 config/cpg.yaml, and optionally u_e / u_s), walks the closed loop from the stand-in orbit
 state with it for --settle s (scripts/floquet.converge), takes the section after the last
-heel strike and the Jacobian of the mirrored step map there (cpg_walker.step_map, central
+heel strike and the Jacobian of the mirrored step map there (cpg_walker.loop.step_map, central
 differences, h = 1e-6), and reports the speed, step frequency and step length over the last
 10 steps, the step-period range there, and the largest multiplier modulus rho. rho < 1 is
 an asymptotically stable period-1 gait.
@@ -37,7 +37,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from cpg_controller.errors import CpgParamError  # noqa: E402
 from cpg_controller.params import load_cpg_params  # noqa: E402
-from cpg_walker.step_map import jacobian, StepMapError  # noqa: E402
+from cpg_walker.loop.step_map import jacobian, StepMapError  # noqa: E402
 import floquet  # noqa: E402
 
 CONFIG = Path(__file__).resolve().parents[1] / 'config' / 'cpg.yaml'
@@ -112,8 +112,8 @@ def evaluate(values: dict, settle: float = 40.0, config: Path = CONFIG, legs: in
 
 def kick_falls(base, params, factors, seconds=10.0) -> list:
     """The kick factors (every walker rate at the section scaled) after which it falls."""
-    from cpg_walker.closed_loop import run
-    from cpg_walker.step_map import section_vector, with_section
+    from cpg_walker.loop.closed_loop import run
+    from cpg_walker.loop.step_map import section_vector, with_section
     fell = []
     for factor in factors:
         z = section_vector(base)

@@ -6,7 +6,7 @@ CPG walks from (it does not initiate gait from standing, docs/gait_map.md). Then
 steps walked, whether any fall or scuff happened, the means of the last 10 steps (speed,
 step length, step frequency, V/sqrt(g l) with l = 0.8 m the leg length), the largest
 |V(n) - V(n-1)| over them (how close to period-1 the gait has settled), the largest
-step-to-step multiplier at the section after the last heel strike (cpg_walker.step_map,
+step-to-step multiplier at the section after the last heel strike (cpg_walker.loop.step_map,
 central differences, h = 1e-6) and which of the kicks (every walker rate at that section
 scaled by 0.95 and 1.05) fall within 10 s.
 
@@ -30,8 +30,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from cpg_controller.params import load_cpg_params  # noqa: E402
-from cpg_walker.closed_loop import rebased, run, steady_metrics  # noqa: E402
-from cpg_walker.step_map import jacobian, section_vector, with_section  # noqa: E402
+from cpg_walker.loop.closed_loop import rebased, run, steady_metrics  # noqa: E402
+from cpg_walker.loop.step_map import jacobian, section_vector, with_section  # noqa: E402
 
 SETTINGS = ((0.48, 0.90), (0.54, 1.00), (0.62, 1.15))
 LEG_LENGTH_M = 0.8

@@ -17,18 +17,18 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 
-from cpg_walker.wire import JointStateReader, OdometryReader, stamp_from_cdr, WireError
+from cpg_walker.ros.wire import JointStateReader, OdometryReader, stamp_from_cdr, WireError
 
 REPO = Path(__file__).resolve().parents[1]
 CPG_CONFIG = REPO / 'config' / 'cpg.yaml'
 SUPERVISOR_CONFIG = REPO / 'config' / 'supervisor.yaml'
 MODULES = {
-    'walker_sim': 'walker_sim.walker_sim_node',
-    'cpg_controller': 'cpg_controller.cpg_controller_node',
-    'gait_supervisor': 'gait_supervisor.gait_supervisor_node',
-    'scenario_player': 'gait_supervisor.scenario_player_node',
-    'bag_recorder': 'cpg_walker.bag_recorder_node',
-    'bag_replay': 'cpg_walker.bag_replay_node',
+    'walker_sim': 'cpg_walker.nodes.walker_sim_node',
+    'cpg_controller': 'cpg_walker.nodes.cpg_controller_node',
+    'gait_supervisor': 'cpg_walker.nodes.gait_supervisor_node',
+    'scenario_player': 'cpg_walker.nodes.scenario_player_node',
+    'bag_recorder': 'cpg_walker.nodes.bag_recorder_node',
+    'bag_replay': 'cpg_walker.nodes.bag_replay_node',
 }
 STALE_TIMEOUT_S = 5.0   # wall s, cpg_controller's wait for a state's odom and contacts
 #: Wall s cpg_controller waits for the supervisor's drive answering a heel strike: the 0.3 s

@@ -24,12 +24,12 @@ import pytest
 
 PACKAGE = 'cpg_walker'
 NODE_EXECUTABLES = {
-    'walker_sim': 'walker_sim.walker_sim_node:main',
-    'cpg_controller': 'cpg_controller.cpg_controller_node:main',
-    'gait_supervisor': 'gait_supervisor.gait_supervisor_node:main',
-    'scenario_player': 'gait_supervisor.scenario_player_node:main',
-    'bag_recorder': 'cpg_walker.bag_recorder_node:main',
-    'bag_replay': 'cpg_walker.bag_replay_node:main',
+    'walker_sim': 'cpg_walker.nodes.walker_sim_node:main',
+    'cpg_controller': 'cpg_walker.nodes.cpg_controller_node:main',
+    'gait_supervisor': 'cpg_walker.nodes.gait_supervisor_node:main',
+    'scenario_player': 'cpg_walker.nodes.scenario_player_node:main',
+    'bag_recorder': 'cpg_walker.nodes.bag_recorder_node:main',
+    'bag_replay': 'cpg_walker.nodes.bag_replay_node:main',
 }
 CONSOLE_SCRIPTS = {**NODE_EXECUTABLES, 'cpg-walker': 'cpg_walker.cli:main'}
 SHARE_GLOBS = ('config/*.yaml', 'config/scenarios/*.yaml', 'launch/*.launch.py', 'reference/*')

@@ -20,7 +20,7 @@ from cpg_walker.analysis.loading import load_run
 from cpg_walker.analysis.metrics import step_table, steady_summary
 from cpg_walker.analysis.report import analyze, make_figures
 from cpg_walker.analysis.synthetic import SyntheticGait, write_synthetic_bag
-from cpg_walker.errors import BagExistsError, MissingTopicError
+from cpg_walker.common.errors import BagExistsError, MissingTopicError
 
 GAIT = SyntheticGait(step_length_m=0.5, step_period_s=0.8, n_steps=14, rate_hz=250.0,
                      double_support_fraction=0.2)
@@ -165,7 +165,7 @@ def test_figures_of_several_bags(bag, tmp_path):
 
 
 def test_a_malformed_human_reference_is_refused(tmp_path):
-    from cpg_walker.errors import ReferenceDataError
+    from cpg_walker.common.errors import ReferenceDataError
     bad = tmp_path / 'ref.json'
     bad.write_text('{"percent": [0, 50, 100], "speed_m_s": 1.26, "source": "x", '
                    '"hip": {"mean": [1, 2], "sd": [1, 1, 1]}, '

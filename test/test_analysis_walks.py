@@ -11,7 +11,7 @@ from cpg_walker.analysis.loading import GaitEvent, load_run, load_walks
 from cpg_walker.analysis.metrics import implausible_steps, step_table
 from cpg_walker.analysis.report import analyze
 from cpg_walker.analysis.synthetic import SyntheticGait, write_synthetic_bag
-from cpg_walker.errors import AnalysisError
+from cpg_walker.common.errors import AnalysisError
 
 FIRST = SyntheticGait(step_length_m=0.5, step_period_s=0.8, n_steps=14, rate_hz=250.0)
 #: The restarted walker walks faster, and its sim time starts again from the same time.

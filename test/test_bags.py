@@ -11,10 +11,10 @@ import pytest
 from rosbags.highlevel import AnyReader
 from rosbags.typesys import Stores, get_typestore
 
-from cpg_walker.bag_recovery import recover
-from cpg_walker.bags import BagRecorder, check_output_path, is_complete, open_for_reading
-from cpg_walker.bags import stamp_from_cdr
-from cpg_walker.errors import (
+from cpg_walker.bags.recovery import recover
+from cpg_walker.bags.io import BagRecorder, check_output_path, is_complete, open_for_reading
+from cpg_walker.bags.io import stamp_from_cdr
+from cpg_walker.common.errors import (
     BagExistsError,
     BagNotFoundError,
     BagPathError,
@@ -86,7 +86,7 @@ def test_output_checks_name_the_problem(tmp_path):
 KILLED_WRITER = textwrap.dedent('''
     import os, sys, time
     from test_bags import clock_bytes
-    from cpg_walker.bags import BagRecorder
+    from cpg_walker.bags.io import BagRecorder
     recorder = BagRecorder(sys.argv[1], storage=sys.argv[2])
     recorder.add_topic('/clock', 'rosgraph_msgs/msg/Clock')
     start = time.monotonic()

@@ -12,9 +12,9 @@ from conftest import is_alive
 import pytest
 from rosbags.highlevel import AnyReader
 
-from cpg_walker import bringup
-from cpg_walker.bags import open_for_reading
-from cpg_walker.bringup_processes import child_environment, NodeProcess, stop_all
+from cpg_walker.bringup import launcher as bringup
+from cpg_walker.bags.io import open_for_reading
+from cpg_walker.bringup.processes import child_environment, NodeProcess, stop_all
 from cpg_walker.cli import build_parser
 
 NODES = ('bag_recorder', 'gait_supervisor', 'scenario_player', 'walker_sim', 'cpg_controller')
@@ -41,10 +41,10 @@ def test_node_command_lines_pass_sim_time_and_doubles_with_a_decimal_point(tmp_p
 
 
 def test_command_line_prefers_the_console_script_of_the_interpreters_bin(tmp_path):
-    spec = bringup.NodeSpec('walker_sim', 'walker_sim.walker_sim_node', sim_time=False)
+    spec = bringup.NodeSpec('walker_sim', 'cpg_walker.nodes.walker_sim_node', sim_time=False)
     fallback = bringup.command_line(spec, tmp_path)
     assert fallback[:2] == [sys.executable, '-c']
-    assert 'from walker_sim.walker_sim_node import main' in fallback[2]
+    assert 'from cpg_walker.nodes.walker_sim_node import main' in fallback[2]
     script = tmp_path / 'walker_sim'
     script.write_text('#!/bin/sh\n')
     script.chmod(0o755)
@@ -243,8 +243,8 @@ def test_sigint_stops_every_node_and_keeps_a_readable_bag(run_command, tmp_path)
 
 
 def test_a_recording_cut_by_a_full_disk_stops_the_run_and_says_where(tmp_path):
-    from cpg_walker.bringup_monitor import Progress
-    from cpg_walker.bringup_run import _check, _Signals, Limits
+    from cpg_walker.ros.run_monitor import Progress
+    from cpg_walker.bringup.run import _check, _Signals, Limits
     line = ("recording cut at 3.250 s sim time after 4100 messages: cannot write to "
             "'/runs/r/bag': No space left on device; what reached the disk is in /runs/r/bag "
             "(rebuild it with `cpg-walker bag-recover /runs/r/bag`)")

@@ -2,9 +2,9 @@
 
 import time
 
-from cpg_walker import bringup as cfg
-from cpg_walker.bringup_monitor import Progress
-from cpg_walker.bringup_run import _check, Limits
+from cpg_walker.bringup import settings as cfg
+from cpg_walker.ros.run_monitor import Progress
+from cpg_walker.bringup.run import _check, Limits
 
 NAMES = ('bag_recorder', 'gait_supervisor', 'scenario_player', 'walker_sim', 'cpg_controller')
 

@@ -7,9 +7,9 @@ import sys
 import numpy as np
 import pytest
 
-from cpg_walker.closed_loop import ClosedLoop, rebased, run
-from cpg_walker.step_map import mirror, section_vector, SECTION_NAMES, StepMapError
-from cpg_walker.step_map import next_section, with_section
+from cpg_walker.loop.closed_loop import ClosedLoop, rebased, run
+from cpg_walker.loop.step_map import mirror, section_vector, SECTION_NAMES, StepMapError
+from cpg_walker.loop.step_map import next_section, with_section
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'benchmarks'))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'scripts'))
@@ -132,7 +132,7 @@ def test_supervised_run_changes_the_drive_at_heel_strikes():
 
 
 def test_step_map_jacobian_predicts_a_small_difference_one_step_later(short_run):
-    from cpg_walker.step_map import jacobian
+    from cpg_walker.loop.step_map import jacobian
     base = rebased(short_run.snapshots[-1])
     out = jacobian(base, h=1e-6)
     jac = out['jacobian']

@@ -15,7 +15,7 @@ from cpg_controller.network import Cpg
 from cpg_controller.params import CpgParams
 from cpg_controller.signals import JOINT_NAMES, LEGS, leg_index, Sensors, STANCE, SWING
 from cpg_controller.signals import TRAILING
-from cpg_walker import closed_loop
+from cpg_walker.loop import closed_loop
 
 TOL = 1e-12
 

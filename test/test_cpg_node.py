@@ -102,7 +102,7 @@ class FakeWalker:
 
 @pytest.fixture
 def walker(start_process, ros_env):
-    controller = start_process([sys.executable, '-m', 'cpg_controller.cpg_controller_node',
+    controller = start_process([sys.executable, '-m', 'cpg_walker.nodes.cpg_controller_node',
                                 '--ros-args', '-p', 'stale_timeout:=0.3',
                                 # no supervisor here: do not wait for one
                                 '-p', 'wait_for_drive:=false'])

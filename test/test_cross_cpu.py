@@ -22,7 +22,7 @@ WALK_S = 10.0
 CHILD = f'''
 import hashlib
 import numpy as np
-from cpg_walker import closed_loop
+from cpg_walker.loop import closed_loop
 r = closed_loop.run({WALK_S})
 assert not r.fell, r.reason
 digest = hashlib.sha256()

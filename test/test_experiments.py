@@ -157,7 +157,7 @@ def test_bad_rate_limits_are_config_errors(value):
 @pytest.mark.slow
 def test_a_short_transition_analogue_in_process_reaches_its_target(tmp_path):
     from cpg_controller.params import load_cpg_params
-    from cpg_walker.closed_loop import run
+    from cpg_walker.loop.closed_loop import run
     from gait_supervisor.config import load_supervisor_params
     from gait_supervisor.scenarios import load_scenario
     from gait_supervisor.supervisor import GaitSupervisor

@@ -1,4 +1,4 @@
-"""cpg_walker.info_subscription: each sample with its publisher's GID, under both executors."""
+"""cpg_walker.ros.info_subscription: each sample with its publisher's GID, under both executors."""
 
 import time
 
@@ -9,8 +9,8 @@ from rclpy.experimental import EventsExecutor
 import rclpy.serialization
 from std_msgs.msg import Float64
 
-from cpg_walker.info_subscription import destroy_info_subscriptions, InfoSubscription
-from cpg_walker.pairing import gid_text
+from cpg_walker.ros.info_subscription import destroy_info_subscriptions, InfoSubscription
+from cpg_walker.ros.pairing import gid_text
 
 
 @pytest.mark.parametrize('kind', ['events', 'single_threaded'])

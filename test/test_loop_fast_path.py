@@ -5,8 +5,8 @@ import pytest
 
 from cpg_controller.assembly import CONTACT_NAMES, SensorAssembler
 from cpg_controller.signals import JOINT_NAMES
-from cpg_walker import closed_loop
-from cpg_walker.loop_kernels import clamped_commands
+from cpg_walker.loop import closed_loop
+from cpg_walker.loop.kernels import clamped_commands
 from walker_sim import messages
 from walker_sim.errors import CommandError
 from walker_sim.params import SimParams

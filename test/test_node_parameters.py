@@ -1,12 +1,12 @@
 """Every node refuses every bad parameter at start: exit 1 and one line naming the parameter,
-the value and what is allowed (cpg_walker.parameters, one check for all nodes)."""
+the value and what is allowed (cpg_walker.common.parameters, one check for all nodes)."""
 
 import math
 import sys
 
 import pytest
 
-from cpg_walker.parameters import check_all, NodeParameterError, Param
+from cpg_walker.common.parameters import check_all, NodeParameterError, Param
 from system_harness import MODULES
 
 #: (node, parameter, value as given on the command line, what the message must say it allows)

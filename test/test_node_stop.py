@@ -8,7 +8,7 @@ import time
 
 import pytest
 
-from cpg_walker.node_main import StopRequest
+from cpg_walker.ros.node_main import StopRequest
 
 
 def test_a_signal_while_the_node_is_built_abandons_the_start():
@@ -32,7 +32,7 @@ def test_a_node_that_does_not_stop_in_time_prints_its_stacks_and_exits_1(ros_env
     program = textwrap.dedent('''
         import os, signal, sys, time
         from rclpy.node import Node
-        import cpg_walker.node_main as node_main
+        import cpg_walker.ros.node_main as node_main
 
         node_main.STOP.grace_s = 1.0
 

@@ -1,6 +1,6 @@
-"""cpg_walker.pairing: which publisher of a topic a node listens to."""
+"""cpg_walker.ros.pairing: which publisher of a topic a node listens to."""
 
-from cpg_walker.pairing import gid_text, Pairing
+from cpg_walker.ros.pairing import gid_text, Pairing
 
 A, B = 'aa' * 16, 'bb' * 16
 

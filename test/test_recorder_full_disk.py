@@ -13,8 +13,8 @@ from rosbags.highlevel import AnyReader
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 
-from cpg_walker.bag_recovery import recover
-from cpg_walker.bags import is_complete
+from cpg_walker.bags.recovery import recover
+from cpg_walker.bags.io import is_complete
 
 DISK = '2m'   # tmpfs size: filled in a few seconds by the samples below
 POSITIONS = 500   # doubles per joint_states sample (4 kB)
@@ -47,7 +47,7 @@ def test_a_full_disk_cuts_the_recording_cleanly(small_disk, start_process, ros_e
         received = []
         node.create_subscription(DiagnosticArray, 'diagnostics', received.append, 10)
         bag = small_disk / 'bag'
-        recorder = start_process([sys.executable, '-m', 'cpg_walker.bag_recorder_node',
+        recorder = start_process([sys.executable, '-m', 'cpg_walker.nodes.bag_recorder_node',
                                   '--ros-args', '-p', f'output:={bag}', '-p',
                                   f'storage:={storage}', '-p',
                                   "topics:=['clock', 'joint_states']"])

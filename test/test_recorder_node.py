@@ -13,8 +13,8 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 
-from cpg_walker.bag_recovery import recover
-from cpg_walker.bags import is_complete
+from cpg_walker.bags.recovery import recover
+from cpg_walker.bags.io import is_complete
 
 NAMES = ['left_hip', 'left_knee', 'left_ankle', 'right_hip', 'right_knee', 'right_ankle']
 
@@ -32,7 +32,7 @@ def publisher_node(ros_env):
 
 
 def start_recorder(start_process, output, storage='mcap'):
-    return start_process([sys.executable, '-m', 'cpg_walker.bag_recorder_node', '--ros-args',
+    return start_process([sys.executable, '-m', 'cpg_walker.nodes.bag_recorder_node', '--ros-args',
                           '-p', f'output:={output}', '-p', f'storage:={storage}',
                           '-p', "topics:=['clock', 'joint_states']"])
 

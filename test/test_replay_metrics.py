@@ -10,7 +10,7 @@ from rosbags.highlevel import AnyReader
 from sensor_msgs.msg import JointState
 
 from cpg_walker.analysis.synthetic import SyntheticGait, write_synthetic_bag
-from gait_supervisor import messages
+from cpg_walker.ros import supervisor_messages as messages
 from gait_supervisor.config import load_supervisor_params
 from gait_supervisor.steps import parse_foot
 from gait_supervisor.supervisor import GaitSupervisor
@@ -61,12 +61,12 @@ def test_replayed_bag_gives_the_supervisor_the_same_step_metrics(listener, start
     write_synthetic_bag(bag, gait)
     expected = metrics_from_bag(bag)
     assert len(expected) == gait.n_steps - 1
-    start_process([sys.executable, '-m', 'gait_supervisor.gait_supervisor_node',
+    start_process([sys.executable, '-m', 'cpg_walker.nodes.gait_supervisor_node',
                    '--ros-args', '-r', '__ns:=/replay', '-p', 'use_sim_time:=true'])
     deadline = time.monotonic() + 30.0
     while node.count_subscribers('/replay/gait_events') < 1 and time.monotonic() < deadline:
         executor.spin_once(timeout_sec=0.05)
-    replay = start_process([sys.executable, '-m', 'cpg_walker.bag_replay_node', '--ros-args',
+    replay = start_process([sys.executable, '-m', 'cpg_walker.nodes.bag_replay_node', '--ros-args',
                             '-r', '__ns:=/replay', '-p', f'bag:={bag}', '-p', 'rate:=1.0',
                             # a missed discovery announcement repeats after ~3 s
                             '-p', 'start_delay:=8.0',

@@ -48,7 +48,7 @@ def test_replay_republishes_every_message_unchanged(listener, start_process, tmp
     clocks = bag_bytes(tmp_path / 'bag', '/clock')
     assert len(expected) == len(clocks) == 260
     started = time.monotonic()
-    replay = start_process([sys.executable, '-m', 'cpg_walker.bag_replay_node', '--ros-args',
+    replay = start_process([sys.executable, '-m', 'cpg_walker.nodes.bag_replay_node', '--ros-args',
                             '-p', f'bag:={tmp_path / "bag"}', '-p', f'rate:={rate}',
                             '-p', f'start_delay:={START_DELAY_S}'])
     deadline = time.monotonic() + 30.0

@@ -1,4 +1,5 @@
-"""cpg_walker.share: the package's data from the source tree, the ament index or the prefix."""
+"""cpg_walker.common.share: the package's data from the source tree, the ament index or
+the prefix."""
 
 import importlib.util
 from pathlib import Path
@@ -6,17 +7,17 @@ import shutil
 
 import pytest
 
-import cpg_walker.share as share
+import cpg_walker.common.share as share
 
 REPO = Path(__file__).resolve().parents[1]
 
 
 def installed_copy(prefix):
     """Load share.py as if pip had installed it under prefix; returns the module."""
-    package = prefix / 'lib' / 'python3.11' / 'site-packages' / 'cpg_walker'
+    package = prefix / 'lib' / 'python3.11' / 'site-packages' / 'cpg_walker' / 'common'
     package.mkdir(parents=True)
     path = package / 'share.py'
-    shutil.copy(REPO / 'cpg_walker' / 'share.py', path)
+    shutil.copy(REPO / 'cpg_walker' / 'common' / 'share.py', path)
     spec = importlib.util.spec_from_file_location('installed_share', path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)

@@ -231,7 +231,7 @@ def test_a_flat_contact_on_the_lower_level_is_held_at_its_anchors_level():
 
 def _cpg_run(walker_params, duration):
     from cpg_controller.params import load_cpg_params
-    from cpg_walker.closed_loop import run
+    from cpg_walker.loop.closed_loop import run
     _, sim = load_walker_config(ROOT / 'config/walker.yaml')
     cpg = load_cpg_params(ROOT / 'config/cpg.yaml')
     return run(duration, record_every=0, walker_params=walker_params, sim=sim, cpg_params=cpg,

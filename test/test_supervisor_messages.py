@@ -7,7 +7,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 import pytest
 from sensor_msgs.msg import JointState
 
-from gait_supervisor import messages
+from cpg_walker.ros import supervisor_messages as messages
 from gait_supervisor.control_law import Drive
 from gait_supervisor.errors import MeasurementError
 from gait_supervisor.steps import Foot, StepMetrics

@@ -20,7 +20,7 @@ from std_msgs.msg import Float64
 
 from gait_supervisor.config import load_supervisor_params
 from gait_supervisor.control_law import NeuralSignalController
-from gait_supervisor.messages import STEP_METRICS_NAMES
+from cpg_walker.ros.supervisor_messages import STEP_METRICS_NAMES
 from gait_supervisor.steps import Foot, StepMeter
 from test_supervisor_steps import synthetic_gait
 
@@ -104,7 +104,7 @@ def walker(ros_env):
 
 
 def start_supervisor(start_process, walker):
-    process = start_process([sys.executable, '-m', 'gait_supervisor.gait_supervisor_node',
+    process = start_process([sys.executable, '-m', 'cpg_walker.nodes.gait_supervisor_node',
                              '--ros-args', '-p', f'config:={CONFIG}'])
     assert walker.spin_until(lambda: walker.received['drive'], timeout=60.0), \
         (process.popen.poll(), process.output())
@@ -268,7 +268,7 @@ def expected_drives(strikes, hip, contacts):
 
 
 def test_scenario_player_publishes_targets_at_their_sim_times(start_process, walker):
-    process = start_process([sys.executable, '-m', 'gait_supervisor.scenario_player_node',
+    process = start_process([sys.executable, '-m', 'cpg_walker.nodes.scenario_player_node',
                              '--ros-args', '-p', 'scenario:=transition_method1',
                              '-p', 'on_end:=exit'])
     assert walker.spin_until(lambda: walker.clock.get_subscription_count() > 0)
@@ -308,7 +308,7 @@ def test_scenario_player_publishes_targets_at_their_sim_times(start_process, wal
 
 def test_scenario_player_logs_clock_jumps_and_restarts_its_timeline_after_one_back(
         start_process, walker):
-    process = start_process([sys.executable, '-m', 'gait_supervisor.scenario_player_node',
+    process = start_process([sys.executable, '-m', 'cpg_walker.nodes.scenario_player_node',
                              '--ros-args', '-p', 'scenario:=transition_method1'])
     assert walker.spin_until(lambda: walker.node.count_subscribers('/clock') >= 1)
     assert walker.spin_until(lambda: walker.node.count_publishers('gait/desired_speed') >= 2)
@@ -347,7 +347,7 @@ def test_scenario_player_refuses_a_bad_file_with_a_clear_error(start_process, tm
     bad = tmp_path / 'bad.yaml'
     bad.write_text('end_time: 10.0\ntimeline:\n  - {time: 0.0, speed: -1.0, '
                    'step_frequency: 1.0}\n')
-    process = start_process([sys.executable, '-m', 'gait_supervisor.scenario_player_node',
+    process = start_process([sys.executable, '-m', 'cpg_walker.nodes.scenario_player_node',
                              '--ros-args', '-p', f'scenario:={bad}'])
     process.popen.wait(timeout=20)
     assert process.popen.returncode == 1

@@ -26,11 +26,15 @@ FLOAT_FIELDS = {
 
 
 def bag_contents(path):
-    """(gait event kinds with their times, topics holding non-finite numbers, counts)."""
-    events, bad, counts = [], set(), {}
+    """(gait event kinds with their times, topics holding non-finite numbers, counts,
+    stamps ns of the joint_commands)."""
+    events, bad, counts, commands = [], set(), {}, []
     with AnyReader([path]) as reader:
         for connection, _, raw in reader.messages():
             counts[connection.topic] = counts.get(connection.topic, 0) + 1
+            if connection.topic.endswith('joint_commands'):
+                header = reader.deserialize(raw, connection.msgtype).header
+                commands.append(header.stamp.sec * 1_000_000_000 + header.stamp.nanosec)
             fields = FLOAT_FIELDS.get(connection.msgtype)
             if fields is None and not connection.topic.endswith('gait_events'):
                 continue
@@ -40,7 +44,7 @@ def bag_contents(path):
                            for s in msg.status]
             elif not all(math.isfinite(v) for v in fields(msg)):
                 bad.add(connection.topic)
-    return events, bad, counts
+    return events, bad, counts, commands
 
 
 def kill(process):
@@ -107,7 +111,7 @@ def test_killed_nodes_restart_and_the_walk_resynchronises(start_process, ros_env
     kinds = [kind for _, kind, _, _ in observer.events]
     fell = 'fall' in kinds
     recorder.stop()
-    events, bad, counts = bag_contents(bag)
+    events, bad, counts, commands = bag_contents(bag)
     assert not bad, f'non-finite numbers on {bad}'
     assert not observer.non_finite
     names = [name for name, _ in events]
@@ -116,7 +120,15 @@ def test_killed_nodes_restart_and_the_walk_resynchronises(start_process, ros_env
     assert abs(gap - killed_at * 1e-9) < 0.01
     assert ('fall' in names) == fell   # a fall, if any, is in the bag
     # The recorder subscribes volatile: it has what was published once it had matched each
-    # publisher (a controller that starts fast may send its first commands before that), so
-    # at least every command of the restarted controller, and the drives.
-    after_restart = int(final['commands_received']) - commands
-    assert counts['/joint_commands'] >= after_restart >= 100 and counts['/cpg/drive'] >= 1
+    # publisher (a controller that starts fast may send its first commands before that).
+    # From the first command of the restarted controller it holds, every one: a command for
+    # each 2 ms state up to the last (the states of the gap have none), and the drives.
+    assert int(final['commands_received']) - commands >= 100 and counts['/cpg/drive'] >= 1
+    stamps = sorted(set(commands))
+    gaps = [i for i in range(1, len(stamps)) if stamps[i] - stamps[i - 1] > 3_000_000]
+    tail = stamps[gaps[-1]:] if gaps else stamps
+    assert tail[0] > killed_at and max(stamps) == tail[-1]
+    assert len(tail) == round((tail[-1] - tail[0]) / 2e6) + 1
+    # Most of the walk after the restart (the recorder matches the new controller within
+    # a fraction of it).
+    assert len(tail) >= 0.5 * (tail[-1] - resumed) / 2e6, (len(tail), resumed, tail[-1])

@@ -27,7 +27,7 @@ def literal_assignment(path, name):
 
 def declared_parameters(module_path):
     """Names of the parameters a node file declares, with declare_parameter('<name>', ...) or
-    as Param('<name>', ...) of cpg_walker.parameters."""
+    as Param('<name>', ...) of cpg_walker.common.parameters."""
     names = set()
     for node in ast.walk(ast.parse(module_path.read_text())):
         if not (isinstance(node, ast.Call) and node.args

@@ -13,7 +13,7 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 
 from cpg_controller.params import load_cpg_params
-from cpg_walker.closed_loop import run
+from cpg_walker.loop.closed_loop import run
 from gait_supervisor.config import load_supervisor_params
 from gait_supervisor.supervisor import GaitSupervisor
 from walker_sim import kernels as kn
@@ -72,12 +72,12 @@ def dds_run(start_process, supervised=False, walker_last=False):
         supervisor = None
         if supervised:
             supervisor = start_process([sys.executable, '-m',
-                                        'gait_supervisor.gait_supervisor_node', '--ros-args',
+                                        'cpg_walker.nodes.gait_supervisor_node', '--ros-args',
                                         '-p', f'config:={SUPERVISOR_CONFIG}'])
             supervisor.wait_for_output('nominal drive', 120.0)
         # The harness's waits: the defaults (0.3 s for a drive, 0.5 s for odom) can pass on
         # a loaded machine, and a step taken without them changes the walk.
-        controller_argv = [sys.executable, '-m', 'cpg_controller.cpg_controller_node',
+        controller_argv = [sys.executable, '-m', 'cpg_walker.nodes.cpg_controller_node',
                            '--ros-args', '-p', f'config:={CPG_CONFIG}',
                            '-p', f'wait_for_drive:={str(supervised).lower()}',
                            '-p', f'drive_wait:={DRIVE_WAIT_S}',
@@ -85,7 +85,7 @@ def dds_run(start_process, supervised=False, walker_last=False):
         if walker_last:
             controller = start_process(controller_argv)
             controller.wait_for_output('cpg_controller ready', 120.0)
-        walker = start_process([sys.executable, '-m', 'walker_sim.walker_sim_node',
+        walker = start_process([sys.executable, '-m', 'cpg_walker.nodes.walker_sim_node',
                                 '--ros-args', '-p', f'params_file:={WALKER_CONFIG}',
                                 '-p', f'max_sim_time:={SIM_TIME_S}'])
         # The walker repeats its initial state while it waits for a first command: once
@@ -113,7 +113,7 @@ def dds_run(start_process, supervised=False, walker_last=False):
 
 
 def in_process_run(supervised=False):
-    """The same walk through the pure cores (cpg_walker.closed_loop)."""
+    """The same walk through the pure cores (cpg_walker.loop.closed_loop)."""
     params, sim = load_walker_config(WALKER_CONFIG)
     cpg = load_cpg_params(CPG_CONFIG)
     supervisor = None

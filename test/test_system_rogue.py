@@ -19,7 +19,7 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
-from cpg_walker.wire import JointStateReader, JointStateWire
+from cpg_walker.ros.wire import JointStateReader, JointStateWire
 from system_harness import DRIVE_WAIT_S, RELIABLE, spin_until_shutdown, STALE_TIMEOUT_S
 from test_system_reproducible import (assert_same_walk, CPG_CONFIG, in_process_run, Recorder,
                                       SIM_TIME_S, SUPERVISOR_CONFIG, WALKER_CONFIG)
@@ -94,17 +94,17 @@ def rogue_run(start_process):
     rclpy.init()
     rec, rogue = Recorder(), Rogue()
     try:
-        supervisor = start_process([sys.executable, '-m', 'gait_supervisor.gait_supervisor_node',
+        supervisor = start_process([sys.executable, '-m', 'cpg_walker.nodes.gait_supervisor_node',
                                     '--ros-args', '-p', f'config:={SUPERVISOR_CONFIG}'])
         supervisor.wait_for_output('nominal drive', 120.0)
-        walker = start_process([sys.executable, '-m', 'walker_sim.walker_sim_node',
+        walker = start_process([sys.executable, '-m', 'cpg_walker.nodes.walker_sim_node',
                                 '--ros-args', '-p', f'params_file:={WALKER_CONFIG}',
                                 '-p', f'max_sim_time:={SIM_TIME_S}'])
         deadline = time.monotonic() + 180.0
         while not (rec.joints and rec.odom) and time.monotonic() < deadline:
             rec.executor.spin_once(timeout_sec=0.05)
         assert rec.joints and rec.odom, walker.output()
-        controller = start_process([sys.executable, '-m', 'cpg_controller.cpg_controller_node',
+        controller = start_process([sys.executable, '-m', 'cpg_walker.nodes.cpg_controller_node',
                                     '--ros-args', '-p', f'config:={CPG_CONFIG}',
                                     '-p', 'wait_for_drive:=true',
                                     '-p', f'drive_wait:={DRIVE_WAIT_S}',

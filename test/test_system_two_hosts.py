@@ -15,7 +15,7 @@ import pytest
 from rosbags.highlevel import AnyReader
 
 from cpg_controller.params import load_cpg_params
-from cpg_walker.closed_loop import run
+from cpg_walker.loop.closed_loop import run
 from walker_sim.params import load_walker_config
 
 SIM_TIME_S = 3.0
@@ -66,13 +66,13 @@ def test_walker_and_controller_on_two_hosts_walk_as_in_one_process(two_hosts, st
     def on(host, argv):
         return start_process(['ip', 'netns', 'exec', host, *argv], env=env)
 
-    recorder = on(a, py + ['cpg_walker.bag_recorder_node', '--ros-args', '-p',
+    recorder = on(a, py + ['cpg_walker.nodes.bag_recorder_node', '--ros-args', '-p',
                            f'output:={bag}', '-p', 'topics:=[gait_events, joint_states]'])
-    walker = on(a, py + ['walker_sim.walker_sim_node', '--ros-args', '-p',
+    walker = on(a, py + ['cpg_walker.nodes.walker_sim_node', '--ros-args', '-p',
                          'params_file:=config/walker.yaml', '-p', f'max_sim_time:={SIM_TIME_S}'])
     walker.wait_for_output('waiting for the first', 120.0)
     time.sleep(2.0)   # the recorder finds walker_sim before the walk starts
-    on(b, py + ['cpg_controller.cpg_controller_node', '--ros-args', '-p',
+    on(b, py + ['cpg_walker.nodes.cpg_controller_node', '--ros-args', '-p',
                 'config:=config/cpg.yaml'])
     walker.popen.wait(timeout=240.0)
     assert walker.popen.returncode == 0, walker.output()

@@ -24,7 +24,7 @@ from walker_sim.simulator import JOINT_NAMES, JointCommands, Walker, WalkerState
 from walker_sim.standin import StandInController, orbit_state
 
 PERIOD_NS = 2_000_000
-NODE = [sys.executable, '-m', 'walker_sim.walker_sim_node', '--ros-args']
+NODE = [sys.executable, '-m', 'cpg_walker.nodes.walker_sim_node', '--ros-args']
 QOS = QoSProfile(depth=200, reliability=ReliabilityPolicy.RELIABLE)
 
 

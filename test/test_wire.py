@@ -14,7 +14,7 @@ from rosbags.typesys import get_typestore, Stores
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import JointState
 
-from cpg_walker.wire import (ClockWire, JointStateReader, JointStateWire, OdometryReader,
+from cpg_walker.ros.wire import (ClockWire, JointStateReader, JointStateWire, OdometryReader,
                              OdometryWire, WireError, WrenchWire)
 
 RNG = np.random.default_rng(20261212)

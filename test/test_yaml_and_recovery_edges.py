@@ -6,9 +6,9 @@ import sys
 import pytest
 
 from cpg_walker import cli
-from cpg_walker.yaml_config import ConfigFileError, read_yaml
-from cpg_walker.bag_recovery import recover
-from cpg_walker.errors import EmptyBagError
+from cpg_walker.common.yaml_config import ConfigFileError, read_yaml
+from cpg_walker.bags.recovery import recover
+from cpg_walker.common.errors import EmptyBagError
 from cpg_controller.errors import CpgParamError
 from cpg_controller.params import load_cpg_params
 from gait_supervisor.config import load_supervisor_params
@@ -55,7 +55,7 @@ def test_a_scenario_file_that_is_not_utf8_stops_the_player_with_one_line(start_p
                                                                          tmp_path):
     path = tmp_path / 'latin1.yaml'
     path.write_bytes(LATIN1.encode('latin-1'))
-    process = start_process([sys.executable, '-m', 'gait_supervisor.scenario_player_node',
+    process = start_process([sys.executable, '-m', 'cpg_walker.nodes.scenario_player_node',
                              '--ros-args', '-p', f'scenario:={path}'])
     assert process.popen.wait(timeout=60) == 1
     output = process.output()

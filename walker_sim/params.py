@@ -9,7 +9,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from cpg_walker.yaml_config import ConfigFileError, read_yaml
+from cpg_walker.common.yaml_config import ConfigFileError, read_yaml
 from walker_sim.errors import ParameterError
 
 

@@ -10,8 +10,8 @@ import numpy as np
 
 from cpg_walker.analysis.loading import RunData
 from cpg_walker.analysis.metrics import GRAVITY_M_S2, heel_strikes
-from cpg_walker.errors import AnalysisError, ReferenceDataError
-from cpg_walker.share import data_file, PackageDataError
+from cpg_walker.common.errors import AnalysisError, ReferenceDataError
+from cpg_walker.common.share import data_file, PackageDataError
 
 __all__ = [
     'HUMAN_LEG_LENGTH_M',
@@ -33,7 +33,7 @@ PERCENT = np.linspace(0.0, 100.0, 101)
 HUMAN_LEG_LENGTH_M = 0.90
 _REFERENCE_NAME = 'human_walk_fukuchi2018.json'
 def default_reference() -> Path:
-    """The package's reference/human_walk_fukuchi2018.json (cpg_walker.share's search).
+    """The package's reference/human_walk_fukuchi2018.json (cpg_walker.common.share's search).
 
     Raises:
         ReferenceDataError: it is installed nowhere (the message lists where it looked).

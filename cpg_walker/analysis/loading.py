@@ -13,7 +13,7 @@ from rosbags.highlevel import AnyReader, AnyReaderError
 
 from cpg_walker.analysis.cdr import decode_batch, joint_state_layout, odometry_layout
 from cpg_walker.analysis.kinematics import FOOT_POINT_NAMES, JOINT_NAMES
-from cpg_walker.errors import AnalysisError, BagReadError, EmptyBagError, MissingTopicError
+from cpg_walker.common.errors import AnalysisError, BagReadError, EmptyBagError, MissingTopicError
 
 __all__ = ['GaitEvent', 'RunData', 'Walks', 'load_run', 'load_walks', 'resolve_topic']
 
@@ -295,8 +295,8 @@ def load_walks(
         EmptyBagError, MissingTopicError, BagReadError: As their names say.
         RecoveryError: The storage file cannot be read in its written order.
     """
-    from cpg_walker.bag_recovery import storage_messages
-    from cpg_walker.bags import find_storage_file
+    from cpg_walker.bags.recovery import storage_messages
+    from cpg_walker.bags.io import find_storage_file
 
     with _reading(bag) as reader:
         conns = _open(reader, bag, namespace)

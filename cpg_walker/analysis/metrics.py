@@ -8,7 +8,7 @@ import numpy as np
 
 from cpg_walker.analysis.kinematics import SIDES, Geometry, heel_x
 from cpg_walker.analysis.loading import RunData
-from cpg_walker.errors import AnalysisError
+from cpg_walker.common.errors import AnalysisError
 
 __all__ = [
     'GRAVITY_M_S2',

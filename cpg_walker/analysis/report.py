@@ -32,8 +32,8 @@ from cpg_walker.analysis.metrics import (
     step_table,
     steady_summary,
 )
-from cpg_walker.bags import check_output_path, open_for_reading
-from cpg_walker.errors import AnalysisError
+from cpg_walker.bags.io import check_output_path, open_for_reading
+from cpg_walker.common.errors import AnalysisError
 
 __all__ = ['analyze', 'load_bag', 'make_figures', 'pick_walk']
 
@@ -195,7 +195,8 @@ def analyze(bag: Path | str, out: Path | str, last_n: int = 10, namespace: str |
         out.
 
     Raises:
-        CpgWalkerError: Any of the typed errors of cpg_walker.errors; nothing is left behind.
+        CpgWalkerError: Any of the typed errors of cpg_walker.common.errors; nothing is
+            left behind.
     """
     out = check_output_path(out)
     human = load_human_reference()

@@ -55,7 +55,7 @@ def push_point(impulse: float, after_strike: float, strike: int, duration: float
         'pushed_at' (s, NaN when it fell before), 'strikes_after' (heel strikes after the
         push).
     """
-    from cpg_walker.closed_loop import ClosedLoop
+    from cpg_walker.loop.closed_loop import ClosedLoop
     loop = ClosedLoop(drive=(u_e, u_s), cpg_params=cpg, walker_params=walker, sim=sim)
     out = {'survived': False, 'reason': '', 'fell_at': float('nan'),
            'pushed_at': float('nan'), 'strikes_after': 0}

@@ -25,7 +25,7 @@ def _config(name: str, given: Path | None) -> Path:
         if not given.is_file():
             raise SweepError(f'{given}: no such config file')
         return given
-    from cpg_walker.bringup import share_directories
+    from cpg_walker.bringup.launcher import share_directories
     for directory in share_directories():
         if (directory / 'config' / name).is_file():
             return directory / 'config' / name
@@ -90,7 +90,7 @@ def _basin(args) -> int:
 
 
 def _scenarios(args) -> int:
-    from cpg_walker.bringup import load_scenario
+    from cpg_walker.bringup.launcher import load_scenario
     from cpg_walker.sweeps import scenarios
     from gait_supervisor.config import load_supervisor_params
     cpg, walker, sim, configs = _params(args)

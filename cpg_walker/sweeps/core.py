@@ -12,7 +12,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from cpg_walker.errors import CpgWalkerError
+from cpg_walker.common.errors import CpgWalkerError
 
 __all__ = ['SweepError', 'Task', 'canonical', 'execute', 'point_key', 'resolve']
 

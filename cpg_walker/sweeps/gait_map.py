@@ -42,7 +42,7 @@ def judge(result) -> dict:
     step, and the mean speed of the last 5 steps is within MAX_DRIFT m/s of the 5 before.
     'distance' is the hip's travel over the run (m).
     """
-    from cpg_walker.closed_loop import steady_metrics
+    from cpg_walker.loop.closed_loop import steady_metrics
     m = steady_metrics(result, WINDOW)
     v = result.speed
     m['drift'] = float(v[-5:].mean() - v[-10:-5].mean()) if len(v) >= 10 else math.nan
@@ -56,7 +56,7 @@ def judge(result) -> dict:
 
 def _ramped(u_e, u_s, duration, loop_args, keep):
     """Walk RAMP_S s at the nominal drive, move to (u_e, u_s) in legs, walk `duration` s."""
-    from cpg_walker.closed_loop import rebased, run
+    from cpg_walker.loop.closed_loop import rebased, run
     drive = (loop_args['cpg_params'] or CpgParams()).drive
     origin = (drive.u_e_nominal, drive.u_s_nominal)
     legs = math.ceil(max(abs(u_e - origin[0]), abs(u_s - origin[1])) / MOVE - 1e-9)
@@ -84,7 +84,7 @@ def gait_map_point(u_e: float, u_s: float, duration: float, start: str = 'orbit'
         duration: s of sim time measured at the drive.
         start: 'orbit' or 'ramp' (module docstring).
         multipliers: also the largest step-to-step multiplier of a stable gait
-            (cpg_walker.step_map.jacobian, h = 1e-6; about 47 x 2 extra steps).
+            (cpg_walker.loop.step_map.jacobian, h = 1e-6; about 47 x 2 extra steps).
         cpg, walker, sim: parameter sets (None: the built-in defaults).
 
     Returns:
@@ -94,7 +94,7 @@ def gait_map_point(u_e: float, u_s: float, duration: float, start: str = 'orbit'
     Raises:
         SweepError: unknown start. CpgError, WalkerError: a bad drive or parameter.
     """
-    from cpg_walker.closed_loop import rebased, run
+    from cpg_walker.loop.closed_loop import rebased, run
     loop_args = dict(cpg_params=cpg, walker_params=walker, sim=sim)
     if start == 'orbit':
         result = run(duration, record_every=0, keep_snapshots=multipliers,
@@ -109,7 +109,7 @@ def gait_map_point(u_e: float, u_s: float, duration: float, start: str = 'orbit'
         if not m['stable'] or not result.snapshots:
             m['multiplier_note'] = 'not a stable gait'
         else:
-            from cpg_walker.step_map import StepMapError, jacobian
+            from cpg_walker.loop.step_map import StepMapError, jacobian
             try:
                 out = jacobian(rebased(result.snapshots[-1]), h=1e-6, **loop_args)
                 m['largest_multiplier'] = float(np.abs(out['multipliers'][0]))

@@ -1,6 +1,6 @@
 """The paper's experiments in one process as a sweep: one supervised scenario per point.
 
-Each point walks cpg_walker.closed_loop with the gait supervisor and a scenario (its speed and
+Each point walks cpg_walker.loop.closed_loop with the gait supervisor and a scenario (its speed and
 step-frequency targets at their times) to the scenario's end and reports the steady gait of
 its last 10 steps against the target the supervisor chased (the last waypoint, clipped to
 the reachable region). scripts/experiments.py in-process adds the transition metrics (rise
@@ -42,7 +42,7 @@ def scenario_point(name: str, scenario, supervisor, cpg: Optional[CpgParams] = N
         were walked), the chased 'target_speed' m/s and 'target_frequency' Hz and whether
         they were 'clipped', and the drive at the end ('final_u_e', 'final_u_s', -).
     """
-    from cpg_walker.closed_loop import run, steady_metrics
+    from cpg_walker.loop.closed_loop import run, steady_metrics
     from gait_supervisor.supervisor import GaitSupervisor
     from gait_supervisor.targets import RegionClipper, Target
     result = run(None, record_every=0, cpg_params=cpg, walker_params=walker, sim=sim,

@@ -19,8 +19,8 @@ __all__ = ['ResultStore', 'parse_cell', 'provenance']
 
 ROOT = Path(__file__).resolve().parents[2]
 #: Directories whose uncommitted changes would change the numbers.
-CORE_PATHS = ('walker_sim', 'cpg_controller', 'gait_supervisor', 'cpg_walker/closed_loop.py',
-              'cpg_walker/step_map.py', 'cpg_walker/sweeps', 'config')
+CORE_PATHS = ('walker_sim', 'cpg_controller', 'gait_supervisor', 'cpg_walker/loop/closed_loop.py',
+              'cpg_walker/loop/step_map.py', 'cpg_walker/sweeps', 'config')
 
 
 def _git(*cmd: str) -> str:

@@ -14,10 +14,10 @@ import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.signals import SignalHandlerOptions
 
-from cpg_walker import bringup as cfg
-from cpg_walker.bringup_monitor import Progress, RunMonitor
-from cpg_walker.bringup_processes import NodeProcess, stop_all
-from cpg_walker.errors import CpgWalkerError
+from cpg_walker.bringup import settings as cfg
+from cpg_walker.ros.run_monitor import Progress, RunMonitor
+from cpg_walker.bringup.processes import NodeProcess, stop_all
+from cpg_walker.common.errors import CpgWalkerError
 
 __all__ = ['Limits', 'Outcome', 'execute']
 

@@ -16,17 +16,17 @@ from rclpy.serialization import serialize_message
 from rosbags.highlevel import AnyReader
 from rosgraph_msgs.msg import Clock
 
-from cpg_walker import node_main
-from cpg_walker.bag_recorder_node import message_class
-from cpg_walker.bags import open_for_reading
-from cpg_walker.errors import CpgWalkerError
-from cpg_walker.node_parameters import declare_checked
-from cpg_walker.parameters import Param
+from cpg_walker.ros import node_main
+from cpg_walker.nodes.bag_recorder_node import message_class
+from cpg_walker.bags.io import open_for_reading
+from cpg_walker.common.errors import CpgWalkerError
+from cpg_walker.ros.node_parameters import declare_checked
+from cpg_walker.common.parameters import Param
 
 __all__ = ['BagReplayNode', 'main']
 
 
-#: The node's parameters (cpg_walker.parameters checks them all at start).
+#: The node's parameters (cpg_walker.common.parameters checks them all at start).
 PARAMS = (
     Param('bag', '', 'bag directory', kind='str', nonempty=True),
     Param('rate', 1.0, 'playback speed relative to sim time; <= 0 plays as fast as possible',

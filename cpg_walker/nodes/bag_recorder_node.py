@@ -13,17 +13,17 @@ from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rosbags.rosbag2 import WriterError
 
-from cpg_walker.bags import (
+from cpg_walker.bags.io import (
     FLUSH_PERIOD_S,
     STAMP_FIRST_TYPES,
     TOPIC_TYPES,
     BagRecorder,
     stamp_from_cdr,
 )
-from cpg_walker.errors import BagWriteError, CpgWalkerError
-from cpg_walker.node_main import ClockJumps, run_node, spin_events
-from cpg_walker.node_parameters import declare_checked
-from cpg_walker.parameters import NodeParameterError, Param
+from cpg_walker.common.errors import BagWriteError, CpgWalkerError
+from cpg_walker.ros.node_main import ClockJumps, run_node, spin_events
+from cpg_walker.ros.node_parameters import declare_checked
+from cpg_walker.common.parameters import NodeParameterError, Param
 
 __all__ = ['BagRecorderNode', 'main', 'message_class']
 
@@ -38,7 +38,7 @@ def message_class(msgtype: str):
     return getattr(importlib.import_module(f'{package}.msg'), name)
 
 
-#: The node's parameters (cpg_walker.parameters checks them all at start).
+#: The node's parameters (cpg_walker.common.parameters checks them all at start).
 PARAMS = (
     Param('topics', list(TOPIC_TYPES), 'relative topic names to record (types from '
           'docs/topics.md, others discovered on the graph)', kind='str_list', nonempty=True),

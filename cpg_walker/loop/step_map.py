@@ -24,7 +24,7 @@ import math
 import numpy as np
 
 from cpg_controller.errors import CpgError
-from cpg_walker.closed_loop import ClosedLoop, LoopState, stamp_ns
+from cpg_walker.loop.closed_loop import ClosedLoop, LoopState, stamp_ns
 from walker_sim.dynamics import Model
 from walker_sim.errors import WalkerError
 from walker_sim.initial_states import _anchors

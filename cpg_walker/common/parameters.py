@@ -1,6 +1,6 @@
 """The nodes' ROS parameters: what each may hold, checked in one place (pure, no rclpy).
 
-Every node declares its parameters from a tuple of Param (cpg_walker.node_parameters does
+Every node declares its parameters from a tuple of Param (cpg_walker.ros.node_parameters does
 the rclpy part) and reads them through check_all, so that a bad value stops the node at
 start with one line naming the parameter, the value and what is allowed, and exit status 1.
 """
@@ -11,7 +11,7 @@ import dataclasses
 import math
 from typing import Any, Iterable, Mapping
 
-from cpg_walker.errors import NodeParameterError
+from cpg_walker.common.errors import NodeParameterError
 
 __all__ = ['NodeParameterError', 'Param', 'check_all']
 

@@ -8,18 +8,18 @@ import time
 from collections.abc import Callable, Iterable
 from pathlib import Path
 
-from rosbags.rosbag2 import Reader, ReaderError, StoragePlugin, Writer, WriterError
+from rosbags.rosbag2 import StoragePlugin, Writer, WriterError
 from rosbags.typesys import Stores, get_typestore
 
-from cpg_walker.errors import (
-    BagExistsError,
-    BagNotFoundError,
+from cpg_walker.common.errors import (
     BagPathError,
     BagWriteError,
     EmptyBagError,
-    ForeignBagError,
 )
-from cpg_walker.wire import stamp_from_cdr  # noqa: F401 - part of this module's API
+from cpg_walker.bags.storage import check_output_path, find_storage_file, is_complete
+from cpg_walker.bags.storage import metadata_problem
+from cpg_walker.bags.recovery import recover
+from cpg_walker.ros.wire import stamp_from_cdr  # noqa: F401 - part of this module's API
 
 __all__ = [
     'FLUSH_PERIOD_S',
@@ -66,37 +66,6 @@ STORAGES = {'mcap': StoragePlugin.MCAP, 'sqlite3': StoragePlugin.SQLITE3}
 
 #: Wall-clock period (s) between flushes of the bag to disk; at most this much is lost on a kill.
 FLUSH_PERIOD_S = 0.5
-
-_MCAP_MAGIC = b'\x89MCAP0\r\n'
-
-
-def check_output_path(path: Path | str) -> Path:
-    """Check that a new bag directory can be created at path, without creating it.
-
-    Args:
-        path: Bag directory to be created.
-
-    Returns:
-        The path as an absolute Path.
-
-    Raises:
-        BagExistsError: Something exists at path already.
-        BagPathError: The parent directory is missing, not a directory, or not writable.
-    """
-    path = Path(path).expanduser().absolute()
-    if path.exists() or path.is_symlink():
-        raise BagExistsError(f'output {str(path)!r} exists already; bags are never overwritten')
-    parent = path.parent
-    if parent.exists() and not parent.is_dir():
-        raise BagPathError(f'output {str(path)!r}: {str(parent)!r} is not a directory')
-    if not parent.is_dir():
-        raise BagPathError(
-            f'output {str(path)!r}: parent directory {str(parent)!r} does not exist')
-    if not os.access(parent, os.W_OK | os.X_OK):
-        raise BagPathError(
-            f'output {str(path)!r}: parent directory {str(parent)!r} is not writable')
-    return path
-
 
 class BagRecorder:
     """A rosbag2 writer (version 9) that keeps everything older than FLUSH_PERIOD_S on disk.
@@ -236,54 +205,6 @@ class BagRecorder:
             return False
 
 
-def find_storage_file(path: Path) -> Path | None:
-    """Return the single .mcap or .db3 file of a bag directory, or None."""
-    files = sorted([*path.glob('*.mcap'), *path.glob('*.db3')])
-    return files[0] if files else None
-
-
-def _mcap_has_footer(file: Path) -> bool:
-    size = file.stat().st_size
-    if size < 8 + 37:
-        return False
-    with file.open('rb') as bio:
-        bio.seek(-8, os.SEEK_END)
-        return bio.read(8) == _MCAP_MAGIC
-
-
-def is_complete(path: Path | str) -> bool:
-    """Whether a bag directory was closed properly (metadata.yaml and, for MCAP, a footer).
-
-    Raises:
-        BagNotFoundError: path does not exist.
-        ForeignBagError: path holds no .mcap or .db3 file.
-    """
-    path = Path(path)
-    if not path.exists():
-        raise BagNotFoundError(f'bag {str(path)!r} does not exist')
-    if not path.is_dir():
-        raise ForeignBagError(f'bag {str(path)!r} is not a rosbag2 bag directory')
-    file = find_storage_file(path)
-    if file is None:
-        raise ForeignBagError(
-            f'bag {str(path)!r} is not a rosbag2 bag: it has no .mcap or .db3 file')
-    if not (path / 'metadata.yaml').is_file():
-        return False
-    return file.suffix != '.mcap' or _mcap_has_footer(file)
-
-
-def metadata_problem(path: Path | str) -> str:
-    """Why rosbags cannot open a bag whose metadata.yaml exists ('' when it can): a
-    metadata.yaml that is not YAML, lacks keys or names files that are not there."""
-    reader = Reader(Path(path))
-    try:
-        reader.open()
-    except (ReaderError, OSError, KeyError, TypeError, ValueError) as err:
-        return ' '.join(str(err).split()) or type(err).__name__
-    reader.close()
-    return ''
-
-
 def open_for_reading(path: Path | str, workdir: Path, log: Callable[[str], None]) -> Path:
     """Return a readable bag directory for path, recovering a truncated bag into workdir.
 
@@ -294,8 +215,6 @@ def open_for_reading(path: Path | str, workdir: Path, log: Callable[[str], None]
         RecoveryError: A truncated bag could not be rebuilt.
         EmptyBagError: The bag (or what could be recovered of it) holds no messages.
     """
-    from cpg_walker.bag_recovery import recover
-
     path = Path(path)
     if is_complete(path):
         problem = metadata_problem(path)

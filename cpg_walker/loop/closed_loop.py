@@ -13,7 +13,7 @@ Each control period goes as in a lockstep run over DDS (docs/topics.md):
    the gait_supervisor node's order: gait_events, then odom (the supervisor polls here),
    then foot_contacts. A drive the supervisor produces is used from the next CPG step on.
 
-Steps 1 and 3 run as two compiled kernels (cpg_walker.loop_kernels) that compute the same
+Steps 1 and 3 run as two compiled kernels (cpg_walker.loop.kernels) that compute the same
 values as those functions, straight into the assembler's raw array and out of the CPG's
 command, with no intermediate objects (test/test_loop_fast_path.py).
 
@@ -36,7 +36,7 @@ from cpg_controller.kinematics import pitch_from_quaternion
 from cpg_controller.network import Cpg, CpgState
 from cpg_controller.params import CpgParams
 from cpg_controller.signals import JOINT_NAMES
-from cpg_walker.loop_kernels import clamped_commands, topic_values
+from cpg_walker.loop.kernels import clamped_commands, topic_values
 from walker_sim import messages
 from walker_sim.kernels import NF_SIZE, THB as _THB
 from walker_sim.errors import WalkerError

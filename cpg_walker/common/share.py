@@ -31,7 +31,7 @@ class PackageDataError(FileNotFoundError):
 
 
 def _source_tree() -> Path | None:
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[2]   # cpg_walker/common/share.py -> the checkout
     if (root / 'package.xml').is_file() and (root / 'setup.py').is_file():
         return root
     return None

@@ -19,19 +19,19 @@ from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 
-from cpg_walker import node_main
-from cpg_walker.info_subscription import destroy_info_subscriptions, InfoSubscription
-from cpg_walker.node_main import make_executor
-from cpg_walker.node_parameters import declare_checked
-from cpg_walker.parameters import NodeParameterError, Param
-from cpg_walker.pairing import gid_text, Pairing
-from cpg_walker.share import data_file
-from cpg_walker.wire import JointStateReader, WireError
+from cpg_walker.ros import node_main
+from cpg_walker.ros.info_subscription import destroy_info_subscriptions, InfoSubscription
+from cpg_walker.ros.node_main import make_executor
+from cpg_walker.ros.node_parameters import declare_checked
+from cpg_walker.common.parameters import NodeParameterError, Param
+from cpg_walker.ros.pairing import gid_text, Pairing
+from cpg_walker.common.share import data_file
+from cpg_walker.ros.wire import JointStateReader, WireError
 from walker_sim import messages as mg
 from walker_sim.errors import CommandError, ParameterError, WalkerError
 from walker_sim.initial_states import INITIAL_STATES, initial_state, shifted_along_ground
 from walker_sim.initial_states import starts_at_heel_strike
-from walker_sim.outputs_node import Outputs, stamp_of
+from cpg_walker.nodes.walker_outputs import Outputs, stamp_of
 from walker_sim.params import load_walker_config
 from walker_sim.simulator import Event, JointCommands, Walker
 
@@ -57,7 +57,7 @@ GRAPH_PERIOD_S = 0.25
 
 
 def default_params_file() -> Path:
-    """The package's config/walker.yaml (cpg_walker.share: source tree, ament, prefix)."""
+    """The package's config/walker.yaml (cpg_walker.common.share: source tree, ament, prefix)."""
     return data_file('config', 'walker.yaml')
 
 
@@ -79,7 +79,7 @@ class Counters:
     lag_hist: dict = dataclasses.field(default_factory=dict)
 
 
-#: The node's parameters (cpg_walker.parameters checks them all at start).
+#: The node's parameters (cpg_walker.common.parameters checks them all at start).
 PARAMS = (
     Param('params_file', '', "walker YAML (sections walker:, simulation:); '' = the "
           "package's config/walker.yaml", kind='str'),
@@ -139,10 +139,10 @@ class WalkerSim(Node):
         # only, so a queue of one keeps a busy walker from working through stale ones.
         # (and best effort: a lost command is replaced by the next, not repaired late).
         lockstep = self.settings['mode'] == 'lockstep'
-        # Raw bytes, read in place (cpg_walker.wire): no message object per period.
+        # Raw bytes, read in place (cpg_walker.ros.wire): no message object per period.
         self._command_reader = JointStateReader()
         # With each sample's publisher GID: walker_sim steps only on the controller it is
-        # paired with (cpg_walker.pairing).
+        # paired with (cpg_walker.ros.pairing).
         self.pairing = Pairing('joint_commands')
         self._graph_at = 0.0
         self._commands_topic = self.resolve_topic_name('joint_commands')
@@ -471,7 +471,7 @@ def main(args=None) -> int:
     executor = make_executor(node.settings['executor'])
     executor.add_node(node)
     gc.collect()
-    gc.freeze()   # as cpg_walker.node_main: no full collections over the startup objects
+    gc.freeze()   # as cpg_walker.ros.node_main: no full collections over the startup objects
     try:
         while node_main.running() and not node.finished:
             executor.spin_once(timeout_sec=0.1)

@@ -17,8 +17,8 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
-from cpg_walker.wire import OdometryReader, WireError
-from gait_supervisor.messages import ns_to_seconds
+from cpg_walker.ros.wire import OdometryReader, WireError
+from cpg_walker.ros.supervisor_messages import ns_to_seconds
 
 __all__ = ['Progress', 'RunMonitor']
 

@@ -1,4 +1,4 @@
-"""Declare and read a node's parameters from cpg_walker.parameters specs (the rclpy part).
+"""Declare and read a node's parameters from cpg_walker.common.parameters specs (the rclpy part).
 
 Parameters are declared with dynamic typing, so that a value of the wrong type reaches the
 check (and its one-line message) instead of failing inside rclpy with a traceback.
@@ -10,7 +10,7 @@ from typing import Iterable
 
 from rcl_interfaces.msg import ParameterDescriptor
 
-from cpg_walker.parameters import check_all, Param
+from cpg_walker.common.parameters import check_all, Param
 
 __all__ = ['declare_checked']
 

@@ -11,35 +11,22 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
-from cpg_walker.bringup_processes import NodeProcess, child_environment
-from cpg_walker.errors import CpgWalkerError
-from cpg_walker.share import data_file, PackageDataError, share_directories
+from cpg_walker.bringup.processes import NodeProcess, child_environment
+from cpg_walker.bringup.settings import (
+    BringupError,
+    CONTROLLER,
+    DEFAULT_SCENARIO,
+    EXIT_CUT_SHORT,
+    MAX_SIM_TIME_MARGIN_S,
+    ON_FALL,
+    RECORDER,
+    SIMULATOR,
+    STALL_TIMEOUT_S,
+)
+from cpg_walker.common.share import data_file, PackageDataError, share_directories
 
 __all__ = ['BringupError', 'NodeSpec', 'command_line', 'node_specs', 'register',
            'ros_environment']
-
-DEFAULT_SCENARIO = 'transition_method2'
-FALL_GRACE_S = 1.0         # wall s between a fall event and the end of the run
-MAX_SIM_TIME_MARGIN_S = 1.0   # walker_sim's own limit lies this far past the run's end
-#: Wall s from the last node's start until sim time first advances (every node up; a
-#: loaded machine compiling the kernels for the first time can take minutes).
-START_TIMEOUT_S = 300.0
-STALL_TIMEOUT_S = 10.0     # wall s without sim time advancing before the run is abandoned
-DISCOVERY_TIMEOUT_S = 15.0   # wall s to see the other nodes before the controller starts
-STOP_TIMEOUT_S = 5.0       # wall s after SIGINT before SIGKILL, per stage
-DRAIN_S = 0.5              # wall s the recorder gets for its queue once the others ended
-PROGRESS_PERIOD_S = 1.0    # wall s between progress lines
-ON_FALL = ('stop', 'reset')   # walker_sim's on_fall choices
-RECORDER = 'bag_recorder'
-SIMULATOR = 'walker_sim'
-CONTROLLER = 'cpg_controller'
-EXIT_ON_SIGNAL = {2: 130, 15: 143}   # SIGINT, SIGTERM: the shells' convention
-EXIT_CUT_SHORT = 3   # the wall-time limit ended the run before its sim time was done
-
-
-class BringupError(CpgWalkerError):
-    """The run cannot start or a node failed while it ran."""
-
 
 @dataclass(frozen=True)
 class NodeSpec:
@@ -88,14 +75,14 @@ def node_specs(scenario: Path, duration_s: float, bag: Path,
         raise BringupError(str(err)) from None
     cpg.append(('wait_for_drive', True))   # the supervisor's first drive, before stepping
     return [
-        NodeSpec(RECORDER, 'cpg_walker.bag_recorder_node', (('output', str(bag)),)),
-        NodeSpec('gait_supervisor', 'gait_supervisor.gait_supervisor_node'),
-        NodeSpec('scenario_player', 'gait_supervisor.scenario_player_node',
+        NodeSpec(RECORDER, 'cpg_walker.nodes.bag_recorder_node', (('output', str(bag)),)),
+        NodeSpec('gait_supervisor', 'cpg_walker.nodes.gait_supervisor_node'),
+        NodeSpec('scenario_player', 'cpg_walker.nodes.scenario_player_node',
                  (('scenario', str(scenario)), ('on_end', 'idle'))),
-        NodeSpec(SIMULATOR, 'walker_sim.walker_sim_node',
+        NodeSpec(SIMULATOR, 'cpg_walker.nodes.walker_sim_node',
                  (('max_sim_time', duration_s + MAX_SIM_TIME_MARGIN_S), ('on_fall', on_fall)),
                  sim_time=False),
-        NodeSpec(CONTROLLER, 'cpg_controller.cpg_controller_node', tuple(cpg),
+        NodeSpec(CONTROLLER, 'cpg_walker.nodes.cpg_controller_node', tuple(cpg),
                  sim_time=False),   # timed by the stamps of the states it answers
     ]
 
@@ -181,7 +168,7 @@ def _positive(text: str) -> float:
 
 
 def _handler(args: argparse.Namespace) -> int:
-    from cpg_walker.bringup_run import execute, Limits
+    from cpg_walker.bringup.run import execute, Limits
 
     path, scenario = load_scenario(args.scenario)
     duration = args.duration if args.duration is not None else scenario.end_time

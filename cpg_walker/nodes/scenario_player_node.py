@@ -7,18 +7,18 @@ from rclpy.parameter import Parameter
 from rclpy.task import Future
 from std_msgs.msg import Float64
 
-from cpg_walker.node_main import ClockJumps, run_node, spin_events
-from cpg_walker.node_parameters import declare_checked
-from cpg_walker.parameters import NodeParameterError, Param
-from cpg_walker.share import share_directories
-from gait_supervisor import messages
+from cpg_walker.ros.node_main import ClockJumps, run_node, spin_events
+from cpg_walker.ros.node_parameters import declare_checked
+from cpg_walker.common.parameters import NodeParameterError, Param
+from cpg_walker.common.share import share_directories
+from cpg_walker.ros import supervisor_messages as messages
 from gait_supervisor.errors import ConfigError
 from gait_supervisor.scenarios import load_scenario, resolve_scenario_path, ScenarioPlayer
 
 ON_END = ('idle', 'exit')
 
 
-#: The node's parameters (cpg_walker.parameters checks them all at start).
+#: The node's parameters (cpg_walker.common.parameters checks them all at start).
 PARAMS = (
     Param('scenario', '', 'scenario file path, or a name in share/cpg_walker/config/scenarios',
           kind='str'),

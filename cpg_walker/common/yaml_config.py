@@ -15,7 +15,7 @@ from typing import Any
 
 import yaml
 
-from cpg_walker.errors import CpgWalkerError
+from cpg_walker.common.errors import CpgWalkerError
 
 __all__ = ['ConfigFileError', 'Loader', 'read_yaml']
 

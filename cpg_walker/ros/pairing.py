@@ -2,7 +2,7 @@
 
 walker_sim steps only on the joint_commands of one controller, and cpg_controller applies
 only the cpg/drive of one supervisor. Each sample comes with its publisher's GID
-(`cpg_walker.info_subscription`); the node pairs with the publisher of the first sample it
+(`cpg_walker.ros.info_subscription`); the node pairs with the publisher of the first sample it
 accepts (for walker_sim a valid command with the awaited stamp), refuses and counts the
 samples of every other publisher, and gives the pairing up when the paired publisher leaves
 the graph or stays silent for longer than the node's timeout; the next accepted sample pairs

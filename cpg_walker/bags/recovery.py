@@ -15,8 +15,9 @@ from rosbags.rosbag2 import StoragePlugin, Writer
 from rosbags.rosbag2.metadata import parse_qos
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
-from cpg_walker.bags import check_output_path, find_storage_file
-from cpg_walker.errors import BagNotFoundError, EmptyBagError, ForeignBagError, RecoveryError
+from cpg_walker.bags.storage import check_output_path, find_storage_file
+from cpg_walker.common.errors import (BagNotFoundError, EmptyBagError, ForeignBagError,
+                                      RecoveryError)
 
 if sys.version_info >= (3, 14):
     from compression import zstd

@@ -11,12 +11,12 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Float64
 
-from cpg_walker.node_main import ClockJumps, run_node
-from cpg_walker.node_parameters import declare_checked
-from cpg_walker.parameters import NodeParameterError, Param
-from cpg_walker.share import data_file, PackageDataError
-from cpg_walker.wire import JointStateReader, OdometryReader, WireError
-from gait_supervisor import messages
+from cpg_walker.ros.node_main import ClockJumps, run_node
+from cpg_walker.ros.node_parameters import declare_checked
+from cpg_walker.common.parameters import NodeParameterError, Param
+from cpg_walker.common.share import data_file, PackageDataError
+from cpg_walker.ros.wire import JointStateReader, OdometryReader, WireError
+from cpg_walker.ros import supervisor_messages as messages
 from gait_supervisor.config import load_supervisor_params
 from gait_supervisor.errors import ConfigError, SupervisorError, TargetError
 from gait_supervisor.steps import parse_foot
@@ -41,14 +41,15 @@ EVENT_SIDES = ('left', 'right')   # of fall and reset (heel strikes: the core ch
 
 
 def default_config_path():
-    """The package's config/supervisor.yaml (cpg_walker.share: source tree, ament, prefix)."""
+    """The package's config/supervisor.yaml (cpg_walker.common.share: source tree, ament,
+    prefix)."""
     try:
         return data_file('config', 'supervisor.yaml')
     except PackageDataError as error:
         raise ConfigError(f'{error}; or set the config parameter') from None
 
 
-#: The node's parameters (cpg_walker.parameters checks them all at start).
+#: The node's parameters (cpg_walker.common.parameters checks them all at start).
 PARAMS = (
     Param('config', '', "supervisor YAML file ('' = config/supervisor.yaml of the package)",
           kind='str'),
@@ -86,7 +87,7 @@ class GaitSupervisorNode(Node):
         self.create_subscription(Float64, 'gait/desired_step_frequency', self._on_frequency,
                                  10)
         self.create_subscription(DiagnosticArray, 'gait_events', self._on_events, 50)
-        # 500 Hz streams as raw bytes, read in place (cpg_walker.wire).
+        # 500 Hz streams as raw bytes, read in place (cpg_walker.ros.wire).
         self._odom_reader, self._contacts_reader = OdometryReader(), JointStateReader()
         self._contacts_wall = None   # wall s of the last foot_contacts sample taken
         self.create_subscription(Odometry, 'odom', self._on_odom, SENSOR_DEPTH, raw=True)

@@ -17,13 +17,13 @@ from cpg_controller.errors import CpgError, CpgInputError, CpgParamError
 from cpg_controller.network import Cpg
 from cpg_controller.params import load_cpg_params
 from cpg_controller.signals import JOINT_NAMES, LEGS, Sensors, UNIT_NAMES
-from cpg_walker.info_subscription import destroy_info_subscriptions, InfoSubscription
-from cpg_walker.node_main import run_node
-from cpg_walker.node_parameters import declare_checked
-from cpg_walker.parameters import NodeParameterError, Param
-from cpg_walker.pairing import gid_text, Pairing
-from cpg_walker.share import data_file, PackageDataError
-from cpg_walker.wire import JointStateReader, JointStateWire, OdometryReader, WireError
+from cpg_walker.ros.info_subscription import destroy_info_subscriptions, InfoSubscription
+from cpg_walker.ros.node_main import run_node
+from cpg_walker.ros.node_parameters import declare_checked
+from cpg_walker.common.parameters import NodeParameterError, Param
+from cpg_walker.ros.pairing import gid_text, Pairing
+from cpg_walker.common.share import data_file, PackageDataError
+from cpg_walker.ros.wire import JointStateReader, JointStateWire, OdometryReader, WireError
 
 
 #: Sim s a state, sensor or heel strike may lie ahead of the last step (further: rejected).
@@ -52,7 +52,7 @@ REANSWER_S = 0.25
 
 
 def default_config_path():
-    """The package's config/cpg.yaml (cpg_walker.share: source tree, ament, prefix)."""
+    """The package's config/cpg.yaml (cpg_walker.common.share: source tree, ament, prefix)."""
     try:
         return data_file('config', 'cpg.yaml')
     except PackageDataError as error:
@@ -80,7 +80,7 @@ def published_stance(msg) -> str | None:
     return rigid[0] if len(rigid) == 1 else None
 
 
-#: The node's parameters (cpg_walker.parameters checks them all at start).
+#: The node's parameters (cpg_walker.common.parameters checks them all at start).
 PARAMS = (
     Param('config', '', "CPG YAML file ('' = config/cpg.yaml of the package)",
           kind='str'),
@@ -168,7 +168,7 @@ class CpgController(Node):
         # supervisor latched before this node started. Drives are kept by stamp, so a drive
         # received by both counts once.
         # Both with each sample's publisher GID: only the drives of the supervisor this node
-        # is paired with count; another's are refused and reported (cpg_walker.pairing).
+        # is paired with count; another's are refused and reported (cpg_walker.ros.pairing).
         self.drive_pairing = Pairing('cpg/drive')
         self.strikes_without_drive = 0
         self.graph_wall = 0.0
@@ -179,7 +179,7 @@ class CpgController(Node):
         # later by the next, where a reliable reader would wait for its repair).
         state_qos = QoSProfile(depth=1, reliability=ReliabilityPolicy.BEST_EFFORT) \
             if self.latest_only else DEPTH
-        # The walker's state as raw bytes, read in place (cpg_walker.wire), and the commands
+        # The walker's state as raw bytes, read in place (cpg_walker.ros.wire), and the commands
         # written as bytes: no message objects built per period.
         self.readers = {'joint_states': JointStateReader(), 'foot_contacts': JointStateReader(),
                         'odom': OdometryReader()}

@@ -18,7 +18,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
-from cpg_walker.wire import ClockWire, JointStateWire, OdometryWire, WrenchWire
+from cpg_walker.ros.wire import ClockWire, JointStateWire, OdometryWire, WrenchWire
 from walker_sim import messages as mg
 from walker_sim.simulator import JOINT_NAMES
 
@@ -83,7 +83,7 @@ class Outputs:
         self.marker_pub = node.create_publisher(MarkerArray, 'markers', 10)
         self.diag_pub = node.create_publisher(DiagnosticArray, 'diagnostics', 10)
         self.last_ns = 0   # stamp of the last state published, ns
-        # The 500 Hz messages go out as prebuilt CDR bytes (cpg_walker.wire): the same bytes
+        # The 500 Hz messages go out as prebuilt CDR bytes (cpg_walker.ros.wire): the same bytes
         # as rclpy's messages, without building and converting message objects each period.
         self.joints = JointStateWire(JOINT_NAMES, (6, 6, 6))
         self.contacts = JointStateWire(mg.CONTACT_NAMES, (4, 4, 4))
