@@ -111,7 +111,7 @@ def test_killed_nodes_restart_and_the_walk_resynchronises(start_process, ros_env
     kinds = [kind for _, kind, _, _ in observer.events]
     fell = 'fall' in kinds
     recorder.stop()
-    events, bad, counts, commands = bag_contents(bag)
+    events, bad, counts, command_stamps = bag_contents(bag)
     assert not bad, f'non-finite numbers on {bad}'
     assert not observer.non_finite
     names = [name for name, _ in events]
@@ -124,7 +124,7 @@ def test_killed_nodes_restart_and_the_walk_resynchronises(start_process, ros_env
     # From the first command of the restarted controller it holds, every one: a command for
     # each 2 ms state up to the last (the states of the gap have none), and the drives.
     assert int(final['commands_received']) - commands >= 100 and counts['/cpg/drive'] >= 1
-    stamps = sorted(set(commands))
+    stamps = sorted(set(command_stamps))
     gaps = [i for i in range(1, len(stamps)) if stamps[i] - stamps[i - 1] > 3_000_000]
     tail = stamps[gaps[-1]:] if gaps else stamps
     assert tail[0] > killed_at and max(stamps) == tail[-1]

@@ -174,3 +174,29 @@ class Outputs:
                     message=record.message,
                     values=[KeyValue(key=k, value=v) for k, v in record.values]))
             self.event_pub.publish(msg)
+
+
+class PacerSink:
+    """walker_sim.pacing's Sink: a node's Outputs and logger."""
+
+    def __init__(self, node: Node, outputs: Outputs, sim) -> None:
+        self._node, self._out, self._sim = node, outputs, sim
+
+    def publish_state(self, state, forces, command) -> None:
+        self._out.publish_state(state, forces, self._sim, command)
+
+    def publish_markers(self, state) -> None:
+        self._out.publish_markers(state)
+
+    def publish_events(self, events, step_before: int) -> None:
+        self._out.publish_events(events, step_before)
+
+    def log(self, level: str, text: str) -> None:
+        # One call site per severity: rclpy refuses a call site whose severity changes.
+        logger = self._node.get_logger()
+        if level == 'error':
+            logger.error(text)
+        elif level == 'warning':
+            logger.warning(text)
+        else:
+            logger.info(text)

@@ -1,15 +1,17 @@
-"""walker_sim node: steps the walker in lockstep with its controller and publishes sim time."""
+"""walker_sim node: steps the walker in lockstep with its controller and publishes sim time.
+
+The wiring only: walker_sim.pacing decides when the walker steps and what a fall does; this
+node reads the commands of the controller it is paired with (cpg_walker.ros.pairing),
+publishes through cpg_walker.nodes.walker_outputs and reports diagnostics.
+"""
 
 from __future__ import annotations
 
-import dataclasses
 import gc
-import math
 from pathlib import Path
 import time
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-import numpy as np
 from rcl_interfaces.msg import SetParametersResult
 import rclpy
 from rclpy.clock import Clock, ClockType
@@ -19,34 +21,27 @@ from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
 
+from cpg_walker.common.parameters import NodeParameterError, Param
+from cpg_walker.common.share import data_file
+from cpg_walker.nodes.walker_outputs import Outputs, PacerSink, stamp_of
 from cpg_walker.ros import node_main
 from cpg_walker.ros.info_subscription import destroy_info_subscriptions, InfoSubscription
 from cpg_walker.ros.node_main import make_executor
 from cpg_walker.ros.node_parameters import declare_checked
-from cpg_walker.common.parameters import NodeParameterError, Param
 from cpg_walker.ros.pairing import gid_text, Pairing
-from cpg_walker.common.share import data_file
 from cpg_walker.ros.wire import JointStateReader, WireError
 from walker_sim import messages as mg
 from walker_sim.errors import CommandError, ParameterError, WalkerError
-from walker_sim.initial_states import INITIAL_STATES, initial_state, shifted_along_ground
-from walker_sim.initial_states import starts_at_heel_strike
-from cpg_walker.nodes.walker_outputs import Outputs, stamp_of
+from walker_sim.initial_states import INITIAL_STATES
+from walker_sim.pacing import hold_command, MODES, ON_FALL, Pacer, PacingSettings
 from walker_sim.params import load_walker_config
-from walker_sim.simulator import Event, JointCommands, Walker
+from walker_sim.dynamics import Model
+from walker_sim.simulator import Walker
 
 __all__ = ['WalkerSim', 'default_params_file', 'main']
 
-MODES = ('lockstep', 'free')
-ON_FALL = ('stop', 'reset')
 EXECUTORS = ('events', 'single_threaded')
-REPUBLISH_PERIOD_S = 0.5     # wall s between repeats of the first state while waiting
 POLL_PERIOD_S = 0.01         # wall s: lockstep timeouts, waiting, free running
-MARKER_PERIOD_S = 1.0 / 30.0  # sim s
-#: Free mode: periods stepped in one wall tick at most. Behind by more, the walker drops
-#: the lost wall time (its real-time factor dips) rather than catching up in a burst, in
-#: which no command could arrive and every step would run on an older one.
-MAX_FREE_STEPS_PER_TICK = 2
 UNTHROTTLED_REJECTIONS = 10  # then at most one log line per second
 LINGER_S = 0.3               # wall s of spinning after the last step, to deliver it
 #: Wall s, at most, that walker_sim waits at max_sim_time for its readers to acknowledge
@@ -54,29 +49,15 @@ LINGER_S = 0.3               # wall s of spinning after the last step, to delive
 ACK_WAIT_S = 5.0
 #: Wall s between looks at the graph for the publishers of joint_commands.
 GRAPH_PERIOD_S = 0.25
+LEVELS = {'ok': DiagnosticStatus.OK, 'warn': DiagnosticStatus.WARN,
+          'error': DiagnosticStatus.ERROR}
+PACING = tuple(field for field in PacingSettings.__dataclass_fields__)
 
 
 def default_params_file() -> Path:
-    """The package's config/walker.yaml (cpg_walker.common.share: source tree, ament, prefix)."""
+    """The package's config/walker.yaml (cpg_walker.common.share: source tree, ament,
+    prefix)."""
     return data_file('config', 'walker.yaml')
-
-
-@dataclasses.dataclass
-class Counters:
-    """What the diagnostics report (totals since start, wait time per interval)."""
-
-    steps: int = 0
-    commands: int = 0
-    rejected: int = 0
-    stale: int = 0
-    timeouts: int = 0
-    falls: int = 0
-    resets: int = 0
-    wait_s: float = 0.0
-    #: Free mode: the age of the command each step ran with (its state's stamp behind the
-    #: step's start), in control periods: the largest of the interval, and all since start.
-    lag_max: int = 0
-    lag_hist: dict = dataclasses.field(default_factory=dict)
 
 
 #: The node's parameters (cpg_walker.common.parameters checks them all at start).
@@ -106,7 +87,7 @@ PARAM_BY_NAME = {p.name: p for p in PARAMS}
 
 
 class WalkerSim(Node):
-    """ROS wrapper of walker_sim.simulator.Walker (docs/topics.md, docs/walker_sim_node.md)."""
+    """ROS wrapper of walker_sim.pacing.Pacer (docs/topics.md, docs/walker_sim_node.md)."""
 
     def destroy_node(self) -> None:
         """Destroy the publisher-GID subscriptions first (Node.destroy_node skips them)."""
@@ -118,27 +99,16 @@ class WalkerSim(Node):
         self.settings = self._settings()
         path = Path(self.settings['params_file'] or default_params_file())
         self.params, self.sim = load_walker_config(path)
-        self.walker = Walker(self.params, self.sim,
-                             initial_state(self.settings['initial_state'], self.params))
+        pacing = PacingSettings(**{name: self.settings[name] for name in PACING})
+        self.out = Outputs(self, Model(self.params))
+        self.pacer = Pacer(self.params, self.sim, pacing, PacerSink(self, self.out, self.sim))
         # Compile the kernels now (numba, cached after the first run), not on the first step.
-        Walker(self.params, self.sim, self.walker.state).step(self.command_hold())
-        self.out = Outputs(self, self.walker.model)
-        self.command = JointCommands(np.zeros(6), np.zeros(6))
-        self.count = Counters()
-        self.phase = 'waiting'  # waiting, running, fallen, finished
-        self._published_at = self._last_log = time.monotonic()
-        self._expected_ns = -1
-        self._timed_out_at = None   # wall s of the first timeout of a gap in the commands
-        self._next_marker = 0.0
-        self._free_origin = (0.0, 0.0)
-        self._command_ns = None   # free mode: stamp of the state the held command answers
-        # Free mode: sim s from which the walker runs free (lockstep before, see parameter).
-        self._free_from = self.walker.t + self.settings['free_start_lockstep']
-        self._diag_mark = (time.monotonic(), 0.0, 0)
+        Walker(self.params, self.sim, self.pacer.walker.state).step(hold_command())
+        self._reported_end = False
         # Lockstep answers every state, in order; free mode runs with the newest command
-        # only, so a queue of one keeps a busy walker from working through stale ones.
+        # only, so a queue of one keeps a busy walker from working through stale ones
         # (and best effort: a lost command is replaced by the next, not repaired late).
-        lockstep = self.settings['mode'] == 'lockstep'
+        lockstep = pacing.mode == 'lockstep'
         # Raw bytes, read in place (cpg_walker.ros.wire): no message object per period.
         self._command_reader = JointStateReader()
         # With each sample's publisher GID: walker_sim steps only on the controller it is
@@ -153,10 +123,19 @@ class WalkerSim(Node):
         self.create_timer(self._poll_period(), self._poll, clock=steady)
         self.create_timer(1.0, self._publish_diagnostics, clock=steady)
         self.add_on_set_parameters_callback(self._on_set_parameters)
-        self._publish_start()
+        self.pacer.start()
         self.get_logger().info(
-            f"{self.settings['mode']} mode, initial state {self.settings['initial_state']!r}, "
-            f'parameters from {path}; waiting for the first joint_commands')
+            f"{pacing.mode} mode, initial state {pacing.initial_state!r}, parameters from "
+            f'{path}; waiting for the first joint_commands')
+
+    @property
+    def walker(self):
+        return self.pacer.walker
+
+    @property
+    def finished(self) -> bool:
+        """True once max_sim_time is reached."""
+        return self.pacer.finished
 
     def _settings(self) -> dict:
         """The node parameters, declared and checked; ParameterError names the bad one."""
@@ -173,11 +152,10 @@ class WalkerSim(Node):
                     checked[param.name] = PARAM_BY_NAME[param.name].check(param.value)
                 except NodeParameterError as err:
                     return SetParametersResult(successful=False, reason=str(err))
-        for name, value in checked.items():
-            if name in self.settings:
-                self.settings[name] = value
-                if name == 'real_time_factor':
-                    self._free_origin = (time.monotonic(), self.walker.t)
+        self.settings.update((k, v) for k, v in checked.items() if k in self.settings)
+        changes = {k: v for k, v in checked.items() if k in PACING}
+        if changes and hasattr(self, 'pacer'):
+            self.pacer.update(**changes)
         return SetParametersResult(successful=True)
 
     def _poll_period(self) -> float:
@@ -186,39 +164,16 @@ class WalkerSim(Node):
         return min(POLL_PERIOD_S, max(0.001, self.sim.control_period
                                       / self.settings['real_time_factor']))
 
-    @property
-    def finished(self) -> bool:
-        """True once max_sim_time is reached."""
-        return self.phase == 'finished'
-
-    def _publish(self, state, forces) -> None:
-        self.out.publish_state(state, forces, self.sim, self.command)
-        if state.t >= self._next_marker - 1e-9:
-            self.out.publish_markers(state)
-            self._next_marker = max(self._next_marker + MARKER_PERIOD_S, state.t)
-        self._expected_ns = self.out.last_ns
-        self._published_at = time.monotonic()
-
     def command_publishers(self) -> list[str]:
         """GIDs (hex) of the publishers of joint_commands on the graph now."""
         return [gid_text(info.endpoint_gid)
                 for info in self.get_publishers_info_by_topic(self._commands_topic)]
 
-    def _foreign_command(self, gid: str) -> None:
-        """A command from a publisher other than the paired controller: counted, reported."""
-        self.get_logger().warning(
-            f'joint_commands from a second publisher ({gid}) ignored: walker_sim steps only on '
-            f'the controller it is paired with ({self.pairing.gid}); '
-            f'{self.pairing.foreign} ignored so far', throttle_duration_sec=1.0)
-        if self.pairing.new_sender(gid):
-            self._announce_foreign(f'publisher {gid} sent joint_commands')
-
     def _announce_foreign(self, text: str) -> None:
         """A `foreign_publisher` event on gait_events (recorded); value = publishers seen."""
-        state = self.walker.state
         count = len(self.command_publishers())
-        self.out.publish_events([Event(state.t, 'foreign_publisher', state.stance_side, (
-            f'{text}; its commands are ignored', float(count)))], state.step_index)
+        self.pacer.event('foreign_publisher', (f'{text}; its commands are ignored',
+                                               float(count)))
 
     def _check_publishers(self, now: float) -> None:
         """Report new publishers of joint_commands; give the pairing up when the paired
@@ -227,8 +182,7 @@ class WalkerSim(Node):
             return
         self._graph_at = now
         publishers = self.command_publishers()
-        fresh = self.pairing.new_on_graph(publishers)
-        if fresh:
+        if self.pairing.new_on_graph(publishers):
             nodes = ', '.join(sorted({f'{i.node_namespace.rstrip("/")}/{i.node_name}'
                                       for i in self.get_publishers_info_by_topic(
                                           self._commands_topic)}))
@@ -236,7 +190,8 @@ class WalkerSim(Node):
                 f'{len(publishers)} publishers on joint_commands ({nodes}): walker_sim steps '
                 f'only on the one it is paired with ({self.pairing.gid or "none yet"})')
             self._announce_foreign(f'{len(publishers)} publishers on joint_commands')
-        timeout = self.settings['lockstep_timeout'] if self.phase == 'running' else 1e9
+        running = self.pacer.phase == 'running'
+        timeout = self.settings['lockstep_timeout'] if running else 1e9
         reason = self.pairing.check(now, timeout, publishers)
         if reason is not None:
             self.get_logger().warning(f'pairing with the controller given up ({reason}); the '
@@ -245,212 +200,51 @@ class WalkerSim(Node):
     def _on_command(self, data: bytes, info: dict) -> None:
         gid, now = info['publisher_gid'].hex(), time.monotonic()
         if not self.pairing.own(gid, now):
-            self._foreign_command(gid)
+            self.pacer.throttled('warning', 'foreign', (
+                f'joint_commands from a second publisher ({gid}) ignored: walker_sim steps '
+                f'only on the controller it is paired with ({self.pairing.gid}); '
+                f'{self.pairing.foreign} ignored so far'))
+            if self.pairing.new_sender(gid):
+                self._announce_foreign(f'publisher {gid} sent joint_commands')
             return
         try:
             msg = self._command_reader.read(data)
             command = mg.command_from_joint_state(msg.name, msg.position, msg.effort, self.sim)
         except (CommandError, WireError) as err:
-            self.count.rejected += 1
+            count = self.pacer.count
+            count.rejected += 1
             text = f'joint_commands rejected (keeping the last valid command): {err}'
-            if self.count.rejected <= UNTHROTTLED_REJECTIONS:
+            if count.rejected <= UNTHROTTLED_REJECTIONS:
                 self.get_logger().error(text)
             else:
-                self.get_logger().error(text, throttle_duration_sec=1.0)
+                self.pacer.throttled('error', 'rejected', text)
             return
-        self.count.commands += 1
-        if self._free():
-            self._pair(gid, now)
-            self.command = command
-            self._command_ns = msg.stamp_ns
-            if self.phase == 'waiting':
-                self.phase = 'running'
-                self._free_origin = (time.monotonic(), self.walker.t)
-            return
-        if self.phase not in ('waiting', 'running'):
-            return
-        if msg.stamp_ns != self._expected_ns:
-            self.count.stale += 1   # not the awaited answer: neither held nor stepped
-            return
-        self._pair(gid, now)
-        self.command = command
-        self._command_ns = self._expected_ns
-        self.phase = 'running'
-        if self._timed_out_at is not None:
-            self.get_logger().info(
-                f'joint_commands again after {time.monotonic() - self._timed_out_at:.2f} s '
-                f'wall without them (at {self.walker.t:.4f} s sim time)')
-            self._timed_out_at = None
-        self._advance()
-
-    def _pair(self, gid: str, now: float) -> None:
-        if self.pairing.pair(gid, now):
+        if self.pacer.on_command(msg.stamp_ns, command) and self.pairing.pair(gid, now):
             self.get_logger().info(f'paired with the controller publishing joint_commands as '
                                    f'{gid}')
-
-    def _free(self) -> bool:
-        """Whether the walker runs free now (free mode, past its lockstep start)."""
-        return self.settings['mode'] == 'free' and self.walker.t >= self._free_from - 1e-9
-
-    def _advance(self) -> None:
-        """One control period with the held command; publish events, then the state."""
-        self.count.wait_s += time.monotonic() - self._published_at
-        step_before = self.walker.step_index
-        was_free = self._free()
-        if self.settings['mode'] == 'free' and self._command_ns is not None:
-            lag = round((self.walker.t * 1e9 - self._command_ns)
-                        / (self.sim.control_period * 1e9))
-            self.count.lag_max = max(self.count.lag_max, lag)
-            self.count.lag_hist[lag] = self.count.lag_hist.get(lag, 0) + 1
-        try:
-            result = self.walker.step(self.command)
-            # A sum is finite only when every term is.
-            total = float(np.sum(result.state.q) + np.sum(result.state.qd)
-                          + np.sum(result.forces))
-            if not math.isfinite(total):
-                raise WalkerError(f'non-finite state at t = {result.state.t} s')
-        except (WalkerError, np.linalg.LinAlgError, FloatingPointError) as err:
-            self._failed(f'simulation error: {err}')
-            return
-        self.count.steps += 1
-        self.out.publish_events(result.events, step_before)
-        self._publish(result.state, result.forces)
-        if not was_free and self._free():   # the lockstep start is over: the clock runs
-            self._free_origin = (time.monotonic(), self.walker.t)
-        if result.fallen:
-            self._fallen(self.walker.fallen)
-        elif 0.0 < self.settings['max_sim_time'] <= result.state.t + 1e-9:
-            self.phase = 'finished'
-            self.get_logger().info(f'max_sim_time {self.settings["max_sim_time"]} s reached '
-                                   f'after {self.count.steps} steps; stopping')
-            self._publish_diagnostics()
-
-    def _failed(self, reason: str) -> None:
-        """The core failed: report it as a fall at the last valid state, which is kept."""
-        self.get_logger().error(f'{reason}; keeping the last valid state')
-        state = self.walker.state
-        self.out.publish_events([Event(state.t, 'fall', state.stance_side, (reason,))],
-                                state.step_index)
-        self._fallen(reason)
-
-    def _fallen(self, reason: str) -> None:
-        self.count.falls += 1
-        if self.settings['on_fall'] == 'stop':
-            self.phase = 'fallen'
-            self.get_logger().error(f'the walker fell at t = {self.walker.t:.4f} s ({reason}); '
-                                    'stopped')
-            return
-        old = self.walker.state
-        period = self.sim.control_period
-        t = (math.floor(old.t / period + 1e-6) + 1) * period
-        fresh = initial_state(self.settings['initial_state'], self.params, t,
-                              old.step_index + 1)
-        model = self.walker.model
-        distance = model.along_ground(old.q[:2]) - model.along_ground(fresh.q[:2])
-        self.walker = Walker(self.params, self.sim, shifted_along_ground(fresh, self.params,
-                                                                         distance))
-        self.count.resets += 1
-        self._free_from = t + self.settings['free_start_lockstep']
-        self.get_logger().warning(f'the walker fell at t = {old.t:.4f} s ({reason}); reset '
-                                  f'at t = {t:.4f} s')
-        state = self.walker.state
-        at_strike = float(starts_at_heel_strike(self.settings['initial_state']))
-        self.out.publish_events([Event(t, 'reset', state.stance_side, (reason, at_strike))],
-                                state.step_index)
-        self._publish(state, self.walker.forces())
-        if self._free():
-            self._free_origin = (time.monotonic(), t)
-
-    @staticmethod
-    def command_hold() -> JointCommands:
-        """All springs slack: the command before any controller has answered."""
-        return JointCommands(np.zeros(6), np.zeros(6))
-
-    def _publish_start(self) -> None:
-        """The initial state, preceded by a `start` event (repeated while waiting, so a
-        controller that starts late still learns the stance side and the step clock)."""
-        state = self.walker.state
-        at_strike = float(starts_at_heel_strike(self.settings['initial_state']))
-        self.out.publish_events([Event(state.t, 'start', state.stance_side, (at_strike,))],
-                                state.step_index)
-        self._publish(state, self.walker.forces())
+        self._report_end()
 
     def _poll(self) -> None:
-        now = time.monotonic()
-        self._check_publishers(now)
-        if self.phase == 'waiting':
-            if now - self._published_at >= REPUBLISH_PERIOD_S:
-                self._publish_start()
-            if now - self._last_log >= 5.0:
-                self._last_log = now
-                self.get_logger().info(f'waiting for the first joint_commands (stamped '
-                                       f'{self._expected_ns * 1e-9:.3f} s in lockstep)')
-        elif self.phase == 'running' and not self._free():
-            if now - self._published_at > self.settings['lockstep_timeout']:
-                self.count.timeouts += 1
-                if self._timed_out_at is None:
-                    self._announce_timeout(now)
-                self.get_logger().warning(
-                    f'no joint_commands stamped {self._expected_ns * 1e-9:.4f} s within '
-                    f"{self.settings['lockstep_timeout']} s; holding the last command",
-                    throttle_duration_sec=1.0)
-                self._advance()
-        elif self.phase == 'running':
-            self._run_free(now)
+        self._check_publishers(time.monotonic())
+        self.pacer.poll()
+        self._report_end()
 
-    def _announce_timeout(self, now: float) -> None:
-        """First timeout of a gap in the commands: a `command_timeout` event (recorded)."""
-        self._timed_out_at = now
-        state, timeout = self.walker.state, self.settings['lockstep_timeout']
-        self.out.publish_events([Event(state.t, 'command_timeout', state.stance_side, (
-            f'no joint_commands within {timeout} s; holding the last command', timeout))],
-            state.step_index)
-
-    def _run_free(self, now: float) -> None:
-        wall0, sim0 = self._free_origin
-        target = sim0 + self.settings['real_time_factor'] * (now - wall0)
-        due = int((target - self.walker.t) / self.sim.control_period + 1e-9)
-        if due > MAX_FREE_STEPS_PER_TICK:  # behind: step the most, drop the rest
-            due = MAX_FREE_STEPS_PER_TICK
-            self._free_origin = (now, self.walker.t + due * self.sim.control_period)
-        for _ in range(due):
-            if self.phase != 'running':
-                break
-            self._published_at = now
-            self._advance()
+    def _report_end(self) -> None:
+        """Diagnostics at once when max_sim_time is reached (the last ones recorded)."""
+        if self.pacer.finished and not self._reported_end:
+            self._reported_end = True
+            self._publish_diagnostics()
 
     def _publish_diagnostics(self) -> None:
-        now, c = time.monotonic(), self.count
-        wall0, sim0, steps0 = self._diag_mark
-        elapsed = max(now - wall0, 1e-9)
-        rate = (self.walker.t - sim0) / elapsed
-        self._diag_mark = (now, self.walker.t, c.steps)
-        level = {'fallen': DiagnosticStatus.ERROR, 'waiting': DiagnosticStatus.WARN}.get(
-            self.phase, DiagnosticStatus.OK)
-        values = {
-            'mode': self.settings['mode'], 'state': self.phase,
-            'sim_time': f'{self.walker.t:.6f}', 'steps': c.steps,
-            'real_time_factor': f'{rate:.3f}',
-            'step_rate_hz': f'{(c.steps - steps0) / elapsed:.1f}',
-            'lockstep_wait_fraction': f'{min(c.wait_s / elapsed, 1.0):.3f}',
-            'lockstep_timeouts': c.timeouts, 'commands_received': c.commands,
-            'commands_rejected': c.rejected, 'commands_stale': c.stale, 'falls': c.falls,
-            'resets': c.resets, 'step_index': self.walker.step_index,
-            'command_publishers': len(self.command_publishers()),
-            'commands_foreign': self.pairing.foreign,
-            'paired_controller': self.pairing.gid or 'none',
-        }
-        if self.settings['mode'] == 'free':
-            values['command_age_max_periods'] = c.lag_max
-            values['command_age_histogram'] = ' '.join(
-                f'{age}:{count}' for age, count in sorted(c.lag_hist.items()))
-            c.lag_max = 0
-        c.wait_s = 0.0
+        pacer, now = self.pacer, time.monotonic()
+        level, text, values = pacer.diagnostics(now)
+        values.update({'command_publishers': len(self.command_publishers()),
+                       'commands_foreign': self.pairing.foreign,
+                       'paired_controller': self.pairing.gid or 'none'})
         msg = DiagnosticArray()
-        msg.header.stamp = stamp_of(self.walker.t)
+        msg.header.stamp = stamp_of(pacer.walker.t)
         msg.status.append(DiagnosticStatus(
-            level=level, name='walker_sim', hardware_id='walker',
-            message=f'{self.phase}, {rate:.2f}x real time',
+            level=LEVELS[level], name='walker_sim', hardware_id='walker', message=text,
             values=[KeyValue(key=k, value=str(v)) for k, v in values.items()]))
         self.out.diag_pub.publish(msg)
 
