@@ -58,7 +58,7 @@ def main() -> None:
     args = ap.parse_args()
     from dask.distributed import Client, LocalCluster
 
-    # Drives inside the built-in defaults' stable region (docs/gait_map.md): every point
+    # Drives inside the built-in defaults' stable region (research/notes/gait_map.md): every point
     # walks the whole duration, so the points cost alike.
     half = (args.points + 1) // 2
     u_e = [round(0.40 + 0.10 * k / max(1, half - 1), 6) for k in range(half)]

@@ -6,10 +6,10 @@
 # stand-in did not have start at 0 there (clearance, stance-ankle stiffening, co-activation)
 # with the starting-point value named in the comment. This file departs from them by the
 # ankle drive gains and set G below (test_cpg_params.py lists every departure).
-# The two ankle drive gains (docs/speed_envelope.md, "One set") make u_e move the stance and
+# The two ankle drive gains (research/notes/speed_envelope.md, "One set") make u_e move the stance and
 # trailing ankle offsets, so that u_e sets speed through step length (0.47-0.63 m/s) and u_s
 # sets cadence; at u_e = u_e_nominal the offsets are unchanged.
-# "Set G" (docs/gait_map.md, "Searching for stable faster gaits"; data/stability/
+# "Set G" (research/notes/gait_map.md, "Searching for stable faster gaits"; research/data/stability/
 # opt_robust_g.json): stronger hip and a little ankle derivative feedback, the paper's
 # stance-ankle stiffening in dorsiflexion (angle and rate), knee extension damping and a weak
 # hip washout make the gaits stable limit cycles (largest step-to-step multiplier 0.72-0.87
@@ -26,7 +26,7 @@ hip:
   tonic_weight: 1.0                     # -, [0.01, 10], c_hip, SP
   output_gain: 0.8945                   # rad, [0, 5], A_h = 0.2156 rad at u_e = 0.5 (SI)
   offset: 0.0                           # rad, [-0.6, 0.6], symmetric gait
-  rate_to_equilibrium: 0.059984         # s, [0, 0.5], g_d; set G (docs/gait_map.md), SI 0.0204
+  rate_to_equilibrium: 0.059984         # s, [0, 0.5], g_d; set G (research/notes/gait_map.md), SI 0.0204
   rate_to_neuron: 0.0                   # s/rad, [0, 5], derivative feedback on neurons
   stiffness: 195.83                     # N m/rad, [0, 1000], SI
   reset_strength: 1.0                   # -, [0, 1], Taga-style phase reset, 1 = full

@@ -1,7 +1,7 @@
 # Gait supervisor (neural signal controller, DESIGN.md section 5).
 # Every value is validated at load; an error names this file, the key, the value and the
 # allowed range. Absent keys keep the defaults of gait_supervisor/params.py.
-# Region, drive limits and feed-forward are written by `scripts/experiments.py configure`
+# Region, drive limits and feed-forward are written by `python -m cpg_walker.experiments configure`
 # from the gait map data/experiments/gait_map (config/cpg.yaml); docs/experiments.md.
 
 leg_length: 0.8          # m, l in V/sqrt(g l); paper section 3.1

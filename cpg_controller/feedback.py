@@ -22,7 +22,7 @@ Outputs (rad for equilibria, N m/rad for stiffnesses), then clipped to the joint
             swing role: base + lambda (delta_f - theta_shank - base)
             phi_eq = base - g_rate phi_dot_ankle
             offset[role] = offset_role + drive_gain_role (u_e - u_e_nominal) for the stance
-            and trailing roles (a descending drive of ankle push, docs/speed_envelope.md)
+            and trailing roles (a descending drive of ankle push, research/notes/speed_envelope.md)
     k_j = kappa_j[role] u_s^q (1 + rho_j s_j)
           + stance ankle on the ground: K_phi max(0, phi_a) + K_rate max(0, phi_dot_a)
     push-off burst (push_off_active): stance ankle phi_eq + a_push, k + k_push

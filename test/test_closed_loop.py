@@ -12,7 +12,6 @@ from cpg_walker.loop.step_map import mirror, section_vector, SECTION_NAMES, Step
 from cpg_walker.loop.step_map import next_section, with_section
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'benchmarks'))
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'scripts'))
 
 
 @pytest.fixture(scope='module')
@@ -109,7 +108,7 @@ def test_next_section_is_one_step_later(short_run):
 
 
 def test_nominal_map_point_walks_steadily():
-    from gait_map import walk_point
+    from cpg_walker.experiments.gait_map import walk_point
     metrics, final = walk_point((0.5, 1.0, None, 24.0))
     assert metrics['stable'] and not metrics['fell']
     assert final is not None

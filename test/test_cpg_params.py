@@ -14,7 +14,7 @@ CONFIG = Path(__file__).resolve().parents[1] / 'config' / 'cpg.yaml'
 
 
 #: Every value the shipped file sets differently from the built-in defaults: the one-set
-#: ankle drive gains (docs/speed_envelope.md) and set G (docs/gait_map.md).
+#: ankle drive gains (research/notes/speed_envelope.md) and set G (research/notes/gait_map.md).
 SHIPPED_DEPARTURES = {
     ('ankle', 'drive_gain_stance'): 0.424,
     ('ankle', 'drive_gain_trailing'): -0.168,

@@ -1,15 +1,14 @@
-"""scripts/experiments.py: results table, transition metrics, analogues, the drive rate limit."""
+"""cpg_walker.experiments: results table, transition metrics, analogues, the drive rate
+limit."""
 
 import math
 from pathlib import Path
-import sys
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'scripts'))
 
-import experiment_tables as tables  # noqa: E402
+from cpg_walker.experiments import tables
 from gait_supervisor.control_law import NeuralSignalController  # noqa: E402
 from gait_supervisor.errors import ConfigError  # noqa: E402
 from gait_supervisor.params import DriveLimits, SupervisorParams  # noqa: E402

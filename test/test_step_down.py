@@ -239,7 +239,7 @@ def _cpg_run(walker_params, duration):
 
 
 def test_the_cpg_gait_walks_off_a_step_down_and_keeps_walking_20_s():
-    # 2.5 mm: the largest of scripts/robustness.py --step-down's heights that this gait
+    # 2.5 mm: the largest of research/scripts/robustness.py --step-down's heights that this gait
     # survives (5 mm falls at a bent-knee landing three steps later; docs/walker_sim.md).
     height = 0.0025
     flat = _cpg_run(WalkerParams(), 9.6)

@@ -38,7 +38,7 @@ def _gait_map():
 
 
 def test_shipped_drive_region_holds_only_stable_gait_map_points():
-    # scripts/experiments.py configure writes it from data/experiments/gait_map.
+    # `python -m cpg_walker.experiments configure` writes it from data/experiments/gait_map.
     params = load_supervisor_params(CONFIG)
     limits, region = params.drive_limits, RegionClipper(params.drive_region.vertices)
     points = _gait_map()

@@ -1,17 +1,15 @@
 """Three (u_e, u_s) settings of the shipped CPG walk 60 s as stable period-1 gaits.
 
-The settings of scripts/three_gaits.py: the walk from the orbit state, the steady speed,
+The settings of cpg_walker/experiments/three_gaits.py: the walk from the orbit state, the
+steady speed,
 the largest step-to-step multiplier and ±5 % kicks of every walker rate at the section.
 """
 
-from pathlib import Path
-import sys
 
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'scripts'))
 
-import three_gaits  # noqa: E402
+from cpg_walker.experiments import three_gaits
 
 
 @pytest.fixture(scope='module')

@@ -2,7 +2,7 @@
 # Paper: 0.56 -> 1.0 m/s, 1.06 -> 1.26 Hz: step frequency carries 29.8% of ln(V1/V0).
 # Here the same share over the largest speed ratio from 0.56 m/s whose four
 # targets lie in the reachable region of config/supervisor.yaml
-# (scripts/experiments.py configure).
+# (`python -m cpg_walker.experiments configure`).
 name: transition_analogue_method3
 description: 0.560 m/s at 1.232 Hz, at 20 s to 0.663 m/s at 1.296 Hz (paper method 3, scaled)
 end_time: 40.0        # s, sim time

@@ -3,7 +3,7 @@
 Each point walks the closed loop from the stand-in orbit state at a fixed drive to the
 `after_strike` s after its `strike`-th heel strike, applies a horizontal impulse at the
 upper body's centre of mass (dq = M^-1 J_b' P, then the inelastic projection onto the
-contacts, as scripts/robustness.py), and walks `duration` s more. Survived: no fall.
+contacts, as research/scripts/robustness.py), and walks `duration` s more. Survived: no fall.
 """
 
 from __future__ import annotations

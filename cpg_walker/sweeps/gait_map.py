@@ -4,8 +4,9 @@ Every point is a pure function of its inputs (drive, duration, start, parameter 
 points run in any order on any worker. Start 'orbit' walks from the stand-in orbit state at
 the point's drive; 'ramp' walks RAMP_S s at the nominal drive and then moves the drive to
 the point in legs of at most MOVE (LEG_S s each) before the measured `duration` s, a
-continuation of its own that needs no neighbour's result (scripts/gait_map.py continues
-from neighbours instead, ring by ring, and so is serial).
+continuation of its own that needs no neighbour's result
+(cpg_walker/experiments/gait_map.py continues from neighbours instead, ring by ring, and
+so is serial).
 """
 
 from __future__ import annotations

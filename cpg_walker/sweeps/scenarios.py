@@ -3,8 +3,8 @@
 Each point walks cpg_walker.loop.closed_loop with the gait supervisor and a scenario (its speed and
 step-frequency targets at their times) to the scenario's end and reports the steady gait of
 its last 10 steps against the target the supervisor chased (the last waypoint, clipped to
-the reachable region). scripts/experiments.py in-process adds the transition metrics (rise
-time, overshoot, steps to target) of the results table.
+the reachable region). `python -m cpg_walker.experiments in-process` adds the transition
+metrics (rise time, overshoot, steps to target) of the results table.
 """
 
 from __future__ import annotations

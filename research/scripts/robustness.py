@@ -12,8 +12,8 @@ edge positions inside the swing of step 10 (distances before the heel strike tha
 upper level with the forefoot over the edge) and reports the largest height survived, i.e.
 still walking `duration` s after that heel strike's level-ground time.
 
-    python scripts/robustness.py [--duration 20] [--set group.field=value,...]
-    python scripts/robustness.py --step-down [--set ankle.offset_stance=0,...]
+    python research/scripts/robustness.py [--duration 20] [--set group.field=value,...]
+    python research/scripts/robustness.py --step-down [--set ankle.offset_stance=0,...]
 
 The same push over a grid of impulses and push times, on Dask and resumable:
 `cpg-walker sweep basin` (cpg_walker.sweeps.basin, docs/sweeps.md).
@@ -24,7 +24,7 @@ import dataclasses
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
 from cpg_controller.params import load_cpg_params  # noqa: E402
 from cpg_walker.loop.closed_loop import ClosedLoop, run  # noqa: E402
@@ -32,7 +32,7 @@ from cpg_walker.sweeps.basin import push  # noqa: E402 (shared with the sweep)
 from walker_sim.params import load_walker_config  # noqa: E402
 from walker_sim.standin import orbit_state  # noqa: E402
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 STEP_HEIGHTS = (0.0025, 0.005, 0.01, 0.02, 0.03, 0.04, 0.05)  # m

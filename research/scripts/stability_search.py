@@ -8,10 +8,10 @@ differences, h = 1e-6), and reports the speed, step frequency and step length ov
 10 steps, the step-period range there, and the largest multiplier modulus rho. rho < 1 is
 an asymptotically stable period-1 gait.
 
-    python scripts/stability_search.py eval --set hip.washout_gain=2,u_e=0.5
-    python scripts/stability_search.py scan --key hip.washout_gain --values 0,1,2,3,4
-    python scripts/stability_search.py optimize --keys K1,K2 [--set START] [--target V]
-        [--budget 40] [--drives U1,U2] [--out data/stability/NAME.json]
+    python research/scripts/stability_search.py eval --set hip.washout_gain=2,u_e=0.5
+    python research/scripts/stability_search.py scan --key hip.washout_gain --values 0,1,2,3,4
+    python research/scripts/stability_search.py optimize --keys K1,K2 [--set START] [--target V]
+        [--budget 40] [--drives U1,U2] [--out research/data/stability/NAME.json]
 
 `optimize` is scipy's Nelder-Mead on steps of 20 % of each start value (0.1 where it is 0),
 cost rho + 10 (s^-1) x the step-period range over the last 10 steps (a gait that has
@@ -32,7 +32,7 @@ import time
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from cpg_controller.errors import CpgParamError  # noqa: E402
@@ -40,7 +40,7 @@ from cpg_controller.params import load_cpg_params  # noqa: E402
 from cpg_walker.loop.step_map import jacobian, StepMapError  # noqa: E402
 import floquet  # noqa: E402
 
-CONFIG = Path(__file__).resolve().parents[1] / 'config' / 'cpg.yaml'
+CONFIG = Path(__file__).resolve().parents[2] / 'config' / 'cpg.yaml'
 
 
 def parse_set(text: str) -> dict:
@@ -69,7 +69,7 @@ def evaluate(values: dict, settle: float = 40.0, config: Path = CONFIG, legs: in
 
     from_config: the legs of the continuation start from `config`'s parameters instead of
     the defaults (for sets far from the defaults that config's gait reaches, e.g. those of
-    scripts/speed_search.py, which ramps from config/cpg.yaml).
+    research/scripts/speed_search.py, which ramps from config/cpg.yaml).
     """
     wall = time.perf_counter()
     try:

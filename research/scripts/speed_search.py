@@ -1,4 +1,5 @@
-"""Search CPG parameter sets for steady walking at target speeds (docs/speed_envelope.md).
+"""Search CPG parameter sets for steady walking at target speeds
+(research/notes/speed_envelope.md).
 
 Every evaluation is one closed-loop run of walker_sim under the CPG in this process, from the
 stand-in gait's orbit state (walker_sim.standin), through the message conversions the nodes
@@ -7,11 +8,11 @@ use. A candidate differs from a base set by a few 'section.key' values and its d
 drive (config/cpg.yaml, u_e 0.5, u_s 1.0, which walk from that state) to the candidate, so
 gaits far from the start are reached by continuation inside one run.
 
-    python scripts/speed_search.py eval [--set hip.output_gain=0.95 ...] [--u-e 0.5]
+    python research/scripts/speed_search.py eval [--set hip.output_gain=0.95 ...] [--u-e 0.5]
         [--u-s 1.0] [--duration 60] [--ramp 8]
-    python scripts/speed_search.py scan --key ankle.offset_stance --values 0.02,0.03,0.04
-    python scripts/speed_search.py optimize --target 0.83 --keys hip.output_gain,u_e,...
-        [--budget 40] [--start k=v,...] [--out data/speed_search/v083.json]
+    python research/scripts/speed_search.py scan --key ankle.offset_stance --values 0.02,0.03,0.04
+    python research/scripts/speed_search.py optimize --target 0.83 --keys hip.output_gain,u_e,...
+        [--budget 40] [--start k=v,...] [--out research/data/speed_search/v083.json]
 
 Options common to all: --base FILE (a JSON result file whose 'set' is applied first; --set
 values go over it). Runs always ramp from the default set and drive.
@@ -30,7 +31,7 @@ import time
 import numpy as np
 from scipy.optimize import minimize
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
 from cpg_controller.assembly import CONTACT_NAMES, parse_contacts  # noqa: E402

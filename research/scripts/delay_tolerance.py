@@ -2,7 +2,7 @@
 with each command reaching the simulator `d` control periods after the state it answers
 (what free-running over a slow network does), for increasing d.
 
-    python scripts/delay_tolerance.py [--duration 20] [--max-delay 10]
+    python research/scripts/delay_tolerance.py [--duration 20] [--max-delay 10]
 """
 
 import argparse
@@ -10,13 +10,13 @@ import collections
 import sys
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
 from cpg_controller.params import load_cpg_params  # noqa: E402
 from cpg_walker.loop.closed_loop import ClosedLoop, stamp_ns  # noqa: E402
 from walker_sim.params import load_walker_config  # noqa: E402
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def walk_with_delay(delay, duration):

@@ -15,9 +15,10 @@ section state after the last heel strike (cpg_walker.loop.step_map). Then:
 - kicks: every walker rate at the section scaled by 0.95, 0.97, 1.03, 1.05, and the steps
   until the speed is back inside the band the unkicked walk wanders in.
 
-    python scripts/floquet.py [--drives 0.5,1.0 0.4,0.9 0.45,1.05] [--control-period 0.002]
-        [--set ankle.touchdown_match_gain=0 ...] [--base data/speed_search/v046.json]
-        [--legs N] [--secant] [--out data/gait_map/floquet.json]
+    python research/scripts/floquet.py [--drives 0.5,1.0 0.4,0.9 0.45,1.05]
+        [--control-period 0.002]
+        [--set ankle.touchdown_match_gain=0 ...] [--base research/data/speed_search/v046.json]
+        [--legs N] [--secant] [--out research/data/gait_map/floquet.json]
 
 --base takes a speed_search result's CPG set and drive; the continuation then moves the CPG
 parameters from the defaults along with the drive, over --legs legs (20 s each).
@@ -34,7 +35,7 @@ import time
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
 from cpg_controller.params import CpgParams  # noqa: E402
 from cpg_walker.loop.closed_loop import rebased, run  # noqa: E402
@@ -216,7 +217,7 @@ def analyse(drive, loop_args, h, secant=False, legs=0):
 
 def provenance():
     """The commit the numbers come from, and whether the cores differ from it."""
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[2]
 
     def git(*cmd):
         try:
@@ -248,7 +249,7 @@ def main():
     ap.add_argument('--legs', type=int, default=0,
                     help='continuation legs from the nominal gait (at least one per 0.05 '
                     'of drive)')
-    ap.add_argument('--out', default='data/gait_map/floquet.json')
+    ap.add_argument('--out', default='research/data/gait_map/floquet.json')
     args = ap.parse_args()
     cp = args.control_period
     params = CpgParams()

@@ -8,9 +8,9 @@ has; each command is stamped with the sim time of the state it answers, so walke
 counts, for every step, the age of the command it runs with (in control periods) and
 reports the histogram in its diagnostics. Prints whether it walked, the steps and speed,
 and the command age (median, p99, max, in ms and control periods); compare with the largest
-delay the gait tolerates (scripts/delay_tolerance.py).
+delay the gait tolerates (research/scripts/delay_tolerance.py).
 
-    python scripts/free_run.py [--sim-time 30] [--rtf 1.0] [--drive-wait 0]
+    python research/scripts/free_run.py [--sim-time 30] [--rtf 1.0] [--drive-wait 0]
 
 cpg_controller runs with drive_wait 0 (a heel strike's state does not wait for the
 supervisor's drive, the setting for free-running; lockstep's default is 0.3 s) and
@@ -28,7 +28,7 @@ import time
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
 from cpg_walker.bringup.processes import child_environment  # noqa: E402

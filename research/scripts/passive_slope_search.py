@@ -5,7 +5,7 @@ perturbation of the reference orbit state (scaled velocities), then lets the wal
 those commands held for up to `--duration` s and counts heel strikes. Prints the best trials
 and a histogram of how the runs ended.
 
-    python scripts/passive_slope_search.py --trials 300 --seed 1
+    python research/scripts/passive_slope_search.py --trials 300 --seed 1
 """
 
 import argparse
@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
 from walker_sim.params import SimParams, WalkerParams  # noqa: E402
 from walker_sim.simulator import JointCommands, Walker, WalkerState  # noqa: E402

@@ -1,6 +1,6 @@
 """What the stance foot does around the swing knee strike, step by step (speed_envelope.md).
 
-Runs one closed loop as scripts/speed_search.py does (same ramp, same base and --set) and
+Runs one closed loop as research/scripts/speed_search.py does (same ramp, same base and --set) and
 prints, for each of the last --steps steps: the time of the swing knee strike after heel
 strike (s), the swing knee rate just before it (rad/s), the stance foot's load just after
 it (N), the periods in which the stance heel was off the ground before the next heel
@@ -9,7 +9,7 @@ ankle's dorsiflexion (rad) and spring torque k (phi_eq - phi) (N m, negative =
 plantarflexing) at the end of the step, the heel-off burst level then, and the walker's
 events of the step.
 
-    python scripts/stance_probe.py --base data/speed_search/v083_preG.json \
+    python research/scripts/stance_probe.py --base research/data/speed_search/v083_preG.json \
         [--set ankle.offset_stance=0.17] [--duration 20] [--ramp 16] [--steps 4]
 """
 

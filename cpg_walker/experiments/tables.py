@@ -1,4 +1,5 @@
-"""Pure helpers of scripts/experiments.py: gait-map inversion, analogues, metrics, tables."""
+"""Pure helpers of cpg_walker/experiments/cli.py: gait-map inversion, analogues, metrics,
+tables."""
 
 import math
 

@@ -9,7 +9,8 @@ than 0.02 m/s and step period by less than 0.02 s from step to step, and the mea
 of the last 5 steps is within 0.01 m/s of the 5 before. Then the Jacobian of (V, f) with
 respect to (u_e, u_s) at the nominal drive by central differences.
 
-    python scripts/gait_map.py [--workers 1] [--duration 40] [--out data/gait_map]
+    python -m cpg_walker.experiments.gait_map [--workers 1] [--duration 40]
+        [--out research/data/gait_map]
 
 The continuation makes the points depend on each other; `cpg-walker sweep gait-map`
 (cpg_walker.sweeps, docs/sweeps.md) walks each point on its own, on Dask, resumably.
@@ -23,12 +24,10 @@ import json
 import subprocess
 import multiprocessing
 from pathlib import Path
-import sys
 import time
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from cpg_walker.loop.closed_loop import rebased, run, steady_metrics  # noqa: E402
 from cpg_walker.sweeps.gait_map import judge  # noqa: E402 (the criteria, shared)
@@ -236,7 +235,7 @@ def figure(path, u_e, u_s, results):
 
 def provenance():
     """The commit the numbers come from, and whether the cores differ from it."""
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[2]
 
     def git(*cmd):
         try:
@@ -262,7 +261,7 @@ def main():
     ap.add_argument('--u-s', type=float, nargs=3, default=(0.80, 1.30, 11),
                     metavar=('FIRST', 'LAST', 'N'))
     ap.add_argument('--step', type=float, default=0.02, help='central-difference step')
-    ap.add_argument('--out', default='data/gait_map')
+    ap.add_argument('--out', default='research/data/gait_map')
     ap.add_argument('--plot-only', action='store_true',
                     help='redraw gait_map.png from the gait_map.csv in --out')
     args = ap.parse_args()

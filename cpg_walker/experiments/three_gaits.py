@@ -2,7 +2,8 @@
 
 For each setting: walk `--duration` s of sim time (walker_sim and the CPG in one process,
 config/cpg.yaml, the drive fixed) from the stand-in gait's orbit state, the only start this
-CPG walks from (it does not initiate gait from standing, docs/gait_map.md). Then report the
+CPG walks from (it does not initiate gait from standing, research/notes/gait_map.md). Then
+report the
 steps walked, whether any fall or scuff happened, the means of the last 10 steps (speed,
 step length, step frequency, V/sqrt(g l) with l = 0.8 m the leg length), the largest
 |V(n) - V(n-1)| over them (how close to period-1 the gait has settled), the largest
@@ -10,7 +11,8 @@ step-to-step multiplier at the section after the last heel strike (cpg_walker.lo
 central differences, h = 1e-6) and which of the kicks (every walker rate at that section
 scaled by 0.95 and 1.05) fall within 10 s.
 
-    python scripts/three_gaits.py [--duration 60] [--out data/experiments/three_gaits.json]
+    python -m cpg_walker.experiments.three_gaits [--duration 60]
+        [--out data/experiments/three_gaits.json]
 
 The settings span the stable part of the gait map (docs/experiments.md §2): the slowest
 point that reaches the paper's 0.46 m/s, the nominal one, and the fastest point whose largest
@@ -21,13 +23,11 @@ import argparse
 import json
 import math
 from pathlib import Path
-import sys
 import time
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
+ROOT = Path(__file__).resolve().parents[2]   # the checkout
 
 from cpg_controller.params import load_cpg_params  # noqa: E402
 from cpg_walker.loop.closed_loop import rebased, run, steady_metrics  # noqa: E402

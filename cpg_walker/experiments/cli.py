@@ -2,19 +2,19 @@
 
 Subcommands (each reproducible; numbers land in data/experiments/):
 
-    python scripts/experiments.py gait-map [gait_map.py options]
-        scripts/gait_map.py with the CPG of config/cpg.yaml (gait_map.py walks the built-in
-        defaults); writes into data/experiments/gait_map unless --out says otherwise.
-    python scripts/experiments.py configure [--map DIR]
+    python -m cpg_walker.experiments gait-map [gait_map.py options]
+        cpg_walker/experiments/gait_map.py with the CPG of config/cpg.yaml (gait_map.py walks
+        the built-in defaults); writes into data/experiments/gait_map unless --out says otherwise.
+    python -m cpg_walker.experiments configure [--map DIR]
         reachable region, drive limits and feed-forward grid of config/supervisor.yaml from
         a gait map; the analogue scenarios in config/scenarios/.
-    python scripts/experiments.py in-process [NAME...]
+    python -m cpg_walker.experiments in-process [NAME...]
         each scenario through cpg_walker.loop.closed_loop with the supervisor, one process.
-    python scripts/experiments.py dds [NAME...]
+    python -m cpg_walker.experiments dds [NAME...]
         each scenario as `cpg-walker run NAME --output-dir runs/experiments` over DDS.
-    python scripts/experiments.py figures
+    python -m cpg_walker.experiments figures
         `cpg-walker figures` from the latest DDS bags (Figs. 3, 5-8).
-    python scripts/experiments.py table
+    python -m cpg_walker.experiments table
         the README's results block from data/experiments/*.json.
 """
 
@@ -30,11 +30,9 @@ import time
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / 'scripts'))
+ROOT = Path(__file__).resolve().parents[2]   # the checkout
 
-import experiment_tables as tables  # noqa: E402
+from cpg_walker.experiments import tables  # noqa: E402
 
 CPG_CONFIG = ROOT / 'config' / 'cpg.yaml'
 SUPERVISOR_CONFIG = ROOT / 'config' / 'supervisor.yaml'
@@ -55,8 +53,8 @@ def cpg_params():
 
 
 def gait_map(argv):
-    """Run scripts/gait_map.py's sweep with the CPG of config/cpg.yaml."""
-    import gait_map as gm
+    """Run cpg_walker/experiments/gait_map.py's sweep with the CPG of config/cpg.yaml."""
+    from cpg_walker.experiments import gait_map as gm
     from cpg_walker.loop import closed_loop
 
     gm.run = functools.partial(closed_loop.run, cpg_params=cpg_params())
@@ -154,7 +152,7 @@ def supervisor_yaml(region, table, gains, washout, rates, initial, source):
     return f"""# Gait supervisor (neural signal controller, DESIGN.md section 5).
 # Every value is validated at load; an error names this file, the key, the value and the
 # allowed range. Absent keys keep the defaults of gait_supervisor/params.py.
-# Region, drive limits and feed-forward are written by `scripts/experiments.py configure`
+# Region, drive limits and feed-forward are written by `python -m cpg_walker.experiments configure`
 # from the gait map {source} (config/cpg.yaml); docs/experiments.md.
 
 leg_length: 0.8          # m, l in V/sqrt(g l); paper section 3.1
@@ -252,7 +250,7 @@ def analogue_scenarios(region):
             f'frequency carries {share:.1%} of ln(V1/V0).',
             f'Here the same share over the largest speed ratio from {v0:.2f} m/s whose four',
             'targets lie in the reachable region of config/supervisor.yaml',
-            '(scripts/experiments.py configure).']
+            '(`python -m cpg_walker.experiments configure`).']
         desc = (f'{v0:.3f} m/s at {f0:.3f} Hz, at 20 s to {v1:.3f} m/s at {f1:.3f} Hz '
                 f'(paper method {m}, scaled)')
         out[f'transition_analogue_method{m}'] = scenario_yaml(
