@@ -14,9 +14,9 @@ __all__ = [
     'stick_points',
 ]
 
-#: Joint order on every topic (docs/topics.md).
+#: Joint order on every topic (the README's topic table).
 JOINT_NAMES = ('left_hip', 'left_knee', 'left_ankle', 'right_hip', 'right_knee', 'right_ankle')
-#: Contact point order on foot_contacts (docs/topics.md).
+#: Contact point order on foot_contacts (the README's topic table).
 FOOT_POINT_NAMES = ('left_heel', 'left_toe', 'right_heel', 'right_toe')
 SIDES = ('left', 'right')
 

@@ -131,7 +131,7 @@ def write_synthetic_bag(
     with_contacts: bool = True,
     with_events: bool = True,
 ) -> int:
-    """Write gait as a bag with the topics of docs/topics.md the analysis reads.
+    """Write gait as a bag with the topics of the README's topic table the analysis reads.
 
     A tuple of gaits is written one after the other into the one bag, each walk starting
     with a `start` event at its first sample, as a walker restarted during a recording

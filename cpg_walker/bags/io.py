@@ -33,7 +33,7 @@ __all__ = [
     'stamp_from_cdr',
 ]
 
-#: Topics of docs/topics.md (relative names) and their message types.
+#: Topics of the README's topic table (relative names) and their message types.
 TOPIC_TYPES: dict[str, str] = {
     'clock': 'rosgraph_msgs/msg/Clock',
     'joint_states': 'sensor_msgs/msg/JointState',

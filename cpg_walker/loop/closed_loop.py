@@ -1,6 +1,6 @@
 """The walker core and the CPG core in one process, exchanging what the ROS nodes exchange.
 
-Each control period goes as in a lockstep run over DDS (docs/topics.md):
+Each control period goes as in a lockstep run over DDS (the README's topic table):
 
 1. walker_sim's state at t_k becomes the plain values of joint_states, odom and
    foot_contacts (walker_sim.messages), stamped with t_k rounded to integer nanoseconds;

@@ -40,8 +40,9 @@ def message_class(msgtype: str):
 
 #: The node's parameters (cpg_walker.common.parameters checks them all at start).
 PARAMS = (
-    Param('topics', list(TOPIC_TYPES), 'relative topic names to record (types from '
-          'docs/topics.md, others discovered on the graph)', kind='str_list', nonempty=True),
+    Param('topics', list(TOPIC_TYPES), 'relative topic names to record (types from the '
+          "README's topic table, others discovered on the graph)", kind='str_list',
+          nonempty=True),
     Param('output', '', "new bag directory (default 'bag_<date>_<time>'); never overwritten",
           kind='str'),
     Param('storage', 'mcap', "'mcap' or 'sqlite3'", kind='str', choices=('mcap', 'sqlite3')),
@@ -54,7 +55,7 @@ class BagRecorderNode(Node):
     """Subscribes raw to each configured topic and writes what arrives into one bag.
 
     Bag time stamps are sim time: the message's own stamp (header.stamp, or clock.clock) for
-    the stamped types of docs/topics.md, else the node's sim clock at reception.
+    the stamped types of the README's topic table, else the node's sim clock at reception.
     """
 
     def __init__(self) -> None:

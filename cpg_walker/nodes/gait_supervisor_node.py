@@ -57,7 +57,7 @@ PARAMS = (
 
 
 class GaitSupervisorNode(Node):
-    """ROS wrapper of GaitSupervisor (docs/topics.md, docs/supervisor.md)."""
+    """ROS wrapper of GaitSupervisor (the README's topic table, docs/supervisor.md)."""
 
     def __init__(self):
         super().__init__('gait_supervisor',

@@ -87,7 +87,8 @@ PARAM_BY_NAME = {p.name: p for p in PARAMS}
 
 
 class WalkerSim(Node):
-    """ROS wrapper of walker_sim.pacing.Pacer (docs/topics.md, docs/walker_sim_node.md)."""
+    """ROS wrapper of walker_sim.pacing.Pacer (the README's topic table,
+    docs/walker_sim_node.md)."""
 
     def destroy_node(self) -> None:
         """Destroy the publisher-GID subscriptions first (Node.destroy_node skips them)."""

@@ -1,4 +1,4 @@
-"""Conversions between the supervisor's values and its ROS messages (docs/topics.md)."""
+"""Conversions between the supervisor's values and its ROS messages (the README's topic table)."""
 
 import math
 
