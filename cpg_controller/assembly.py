@@ -23,8 +23,8 @@ from cpg_controller.compiled import unpack_sensors
 from cpg_controller.errors import CpgInputError
 from cpg_controller.kinematics import leg_pose, LegGeometry, pitch_from_quaternion
 from cpg_controller.signals import JOINT_NAMES, leg_index, LEGS, LegSensors, Sensors
+from cpg_walker.common.names import CONTACT_NAMES
 
-CONTACT_NAMES = ('left_heel', 'left_toe', 'right_heel', 'right_toe')
 DRIVE_NAMES = ('u_e', 'u_s')
 
 

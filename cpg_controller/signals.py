@@ -15,10 +15,9 @@ import operator
 import numpy as np
 
 from cpg_controller.errors import CpgInputError
+from cpg_walker.common.names import JOINT_NAMES, SIDES
 
-LEGS = ('left', 'right')
-JOINTS = ('hip', 'knee', 'ankle')
-JOINT_NAMES = tuple(f'{leg}_{joint}' for leg in LEGS for joint in JOINTS)
+LEGS = SIDES
 UNIT_NAMES = tuple(f'{name}/{kind}' for kind in ('equilibrium', 'stiffness')
                    for name in JOINT_NAMES)
 LEFT, RIGHT = 0, 1

@@ -8,6 +8,7 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
+from cpg_walker.common.names import CONTACT_NAMES
 from walker_sim import kernels as kn
 from walker_sim.dynamics import Foot, Mode, Model
 from walker_sim.errors import CommandError
@@ -19,7 +20,6 @@ __all__ = ['CONTACT_NAMES', 'SEGMENT_NAMES', 'EventRecord', 'Odometry', 'Wrench'
            'event_records', 'foot_wrenches', 'ground_segment', 'joint_state_values',
            'leg_arrays', 'leg_to_sides', 'odometry_values', 'stick_segments']
 
-CONTACT_NAMES = ('left_heel', 'left_toe', 'right_heel', 'right_toe')
 
 # Line segments of the stick figure.  The rigid stance leg is one body, drawn as its thigh
 # and shank (collinear), so that each side always has a thigh and a shank.

@@ -11,12 +11,11 @@ import numpy as np
 
 from walker_sim import kernels as kn
 from walker_sim.dynamics import Foot, Mode, Model
+from cpg_walker.common.names import JOINT_NAMES, SIDES
 from walker_sim.errors import CommandError, SimulationEnded, StateError
 from walker_sim.params import SimParams, WalkerParams
 
-SIDES = ('left', 'right')
 CONTACT_POINTS = ('heel1', 'toe1', 'heel2', 'toe2')  # leg 1 = stance leg
-JOINT_NAMES = ('left_hip', 'left_knee', 'left_ankle', 'right_hip', 'right_knee', 'right_ankle')
 
 
 @dataclasses.dataclass(frozen=True)

@@ -6,6 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cpg_walker.common.names import CONTACT_NAMES, JOINT_NAMES, SIDES
+
 __all__ = [
     'FOOT_POINT_NAMES',
     'JOINT_NAMES',
@@ -14,11 +16,8 @@ __all__ = [
     'stick_points',
 ]
 
-#: Joint order on every topic (the README's topic table).
-JOINT_NAMES = ('left_hip', 'left_knee', 'left_ankle', 'right_hip', 'right_knee', 'right_ankle')
 #: Contact point order on foot_contacts (the README's topic table).
-FOOT_POINT_NAMES = ('left_heel', 'left_toe', 'right_heel', 'right_toe')
-SIDES = ('left', 'right')
+FOOT_POINT_NAMES = CONTACT_NAMES
 
 
 @dataclass(frozen=True)

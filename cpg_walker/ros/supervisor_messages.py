@@ -6,13 +6,13 @@ from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticStatus, KeyValue
 from sensor_msgs.msg import JointState
 
+from cpg_walker.common.names import CONTACT_NAMES
 from gait_supervisor.errors import MeasurementError
 
 DRIVE_NAMES = ('u_e', 'u_s')
 STEP_METRICS_NAMES = (
     'step_index', 'foot', 'step_length', 'step_period', 'step_frequency', 'speed', 'froude',
     'double_support_fraction', 'u_e', 'u_s', 'stance_fraction', 'swing_fraction')
-CONTACT_NAMES = ('left_heel', 'left_toe', 'right_heel', 'right_toe')
 EVENT_KINDS = ('heel_strike', 'fall', 'reset')   # the kinds the supervisor acts on
 
 
