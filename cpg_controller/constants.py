@@ -4,9 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from cpg_controller import feedback as fb
 from cpg_controller.params import CpgParams
-from cpg_controller.signals import ANKLE, FLEXOR, HIP, KNEE
+from cpg_controller.signals import ANKLE, FLEXOR, HIP, KNEE, neuron
 
 N_NEURONS, N_JOINTS = 12, 6
 U, S = slice(0, 12), slice(24, 30)
@@ -81,13 +80,13 @@ class NetworkConstants:
         per_type = (p.hip, p.knee, p.ankle)
         for leg in (0, 1):
             for joint in (HIP, KNEE, ANKLE):
-                f = fb.neuron(leg, joint, FLEXOR)
+                f = neuron(leg, joint, FLEXOR)
                 c[f, f + 1] = c[f + 1, f] = -per_type[joint].mutual_inhibition
             for kind in (0, 1):
-                hip = fb.neuron(leg, HIP, kind)
-                c[fb.neuron(leg, KNEE, kind), hip] = p.knee.hip_coupling
-                c[fb.neuron(leg, ANKLE, kind), hip] = p.ankle.hip_coupling
-                c[hip, fb.neuron(1 - leg, HIP, kind)] = -p.hip.left_right_inhibition
+                hip = neuron(leg, HIP, kind)
+                c[neuron(leg, KNEE, kind), hip] = p.knee.hip_coupling
+                c[neuron(leg, ANKLE, kind), hip] = p.ankle.hip_coupling
+                c[hip, neuron(1 - leg, HIP, kind)] = -p.hip.left_right_inhibition
         return c
 
     @staticmethod

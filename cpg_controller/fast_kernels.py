@@ -1,6 +1,6 @@
 """Compiled per-period arithmetic of the CPG controller on flat float arrays (numba, cached).
 
-The same equations as kinematics.leg_pose, assembly.SensorAssembler, feedback.py and
+The same equations as kinematics.leg_pose, assembly.SensorAssembler, reference.py and
 network.Cpg (which stay the reference, pure Python), in the same order of operations, on
 three flat arrays whose layouts are the named offsets below:
 

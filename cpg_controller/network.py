@@ -14,7 +14,7 @@ ipsilateral hip -> knee and hip -> ankle excitation (flexor to flexor, extensor 
 extensor). C_s holds the positive hip left-right coupling and the ipsilateral hip -> knee,
 hip -> ankle couplings, so stiffnesses of a limb rise and fall in proportion. S units are
 driven by co-activation (y_f + y_e), which is in phase for anti-phase hips. Inputs and
-outputs: feedback.py.
+outputs: reference.py.
 
 u_e multiplies every tonic and programmed drive, so with feedback off the E states, and so
 the equilibrium amplitudes, scale with u_e exactly (the equations are positively
@@ -27,7 +27,7 @@ fraction reset_strength towards its isolated limit cycle at phase reset_phase fo
 swing leg (the stance hip gets the mirrored half); the knee gates close; the new stance
 ankle's equilibrium offset is set so that it matches the sensed ankle angle, then decays
 through two cascaded lags (S-shaped, like the stand-in's smoothstep); the heel-off push-off
-burst's latch and level return to 0 (feedback.py); and the hip washout
+burst's latch and level return to 0 (reference.py); and the hip washout
 factor becomes 1 - washout_gain (w_k - r_k), w the stance thigh's rate just after impact and
 r its remembered reference, which then moves a fraction a = washout_reference_rate towards
 w_k: with a = 1, r_k = w_{k-1} (a step-to-step difference, a discrete derivative); with
@@ -45,7 +45,7 @@ RK4 sub-steps.
 
 Two code paths give the same numbers (test_cpg_fast_path.py): by default a step is one call
 of fast_kernels.cpg_step on flat arrays (packed sensors, constants, memory; compiled.py packs
-them); Cpg(reference=True) runs the pure-Python step below (feedback.py, _on_heel_strike,
+them); Cpg(reference=True) runs the pure-Python step below (reference.py, _on_heel_strike,
 _integrate), which defines the equations. step_packed and output_packed take packed sensors
 (SensorAssembler.pack) and skip the Sensors objects.
 """
@@ -59,7 +59,7 @@ import math
 import numpy as np
 
 from cpg_controller import fast_kernels as fk
-from cpg_controller import feedback as fb
+from cpg_controller import reference as fb
 from cpg_controller.compiled import check_packed_shape, CompiledCore, pack_constants
 from cpg_controller.compiled import pack_sensors, raise_for_status
 from cpg_controller.constants import NetworkConstants
@@ -68,11 +68,11 @@ from cpg_controller.kernels import new_work, rk4_substeps
 from cpg_controller.oscillators import hip_cycle, HipCycle
 from cpg_controller.params import CpgParams
 from cpg_controller.signals import ANKLE, HIP, JointCommands, KNEE, LEFT, leg_index
-from cpg_controller.signals import Sensors, STANCE, UNIT_NAMES
+from cpg_controller.signals import leg_roles, neuron, Sensors, STANCE, UNIT_NAMES
 
 N_NEURONS, N_JOINTS = 12, 6
 U, V, S = slice(0, 12), slice(12, 24), slice(24, 30)
-HIP_PAIR = np.array([fb.neuron(leg, HIP, kind) for leg in (0, 1) for kind in (0, 1)])
+HIP_PAIR = np.array([neuron(leg, HIP, kind) for leg in (0, 1) for kind in (0, 1)])
 
 
 @functools.lru_cache(maxsize=32)
@@ -94,7 +94,7 @@ class CpgState:
         last_stance_rate: the washout's reference stance thigh rate (rad/s): the rate just
             after the previous heel strike, or their running mean; NaN before the first.
         push_off_latched: whether the stance heel has come off since the latest heel strike
-            (the heel-off burst's trigger, feedback.py).
+            (the heel-off burst's trigger, reference.py).
         push_off_level: the heel-off burst's level r (0 to 1, first-order towards the latch).
     """
 
@@ -187,7 +187,7 @@ class Cpg:
         u_e = self.params.drive.u_e_nominal if u_e is None else u_e
         self.state = CpgState(x=np.zeros(30), stance_leg=leg_index(stance_leg))
         self.state.knee_extending[1 - self.state.stance_leg] = False  # as after heel strike
-        self.state.x[fb.neuron(0, KNEE, 0):N_NEURONS:2] += 1e-3  # break the symmetry
+        self.state.x[neuron(0, KNEE, 0):N_NEURONS:2] += 1e-3  # break the symmetry
         self._reset_hips(1.0, u_e)
         self.unit_outputs = [0.0] * 12
 
@@ -295,7 +295,7 @@ class Cpg:
         if sensors.heel_strike:
             self._on_heel_strike(sensors, u_e)
         st.stance_leg = leg_index(sensors.stance_leg)
-        roles = fb.leg_roles(sensors, st.stance_leg)
+        roles = leg_roles(sensors, st.stance_leg)
         fb.update_knee_gates(self.constants, sensors, st.stance_leg, st.knee_extending)
         inputs = fb.neuron_inputs(self.constants, sensors, roles, st.knee_extending, u_e,
                                   self._inputs)
@@ -312,7 +312,7 @@ class Cpg:
         """Commands of the current state for these sensors, without advancing time."""
         sensors.check()
         if self.reference:
-            roles = fb.leg_roles(sensors, leg_index(sensors.stance_leg))
+            roles = leg_roles(sensors, leg_index(sensors.stance_leg))
             return self._commands(sensors, roles, u_s)
         return self._output_compiled(pack_sensors(sensors, self._core.sensors), u_s)
 

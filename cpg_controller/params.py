@@ -151,7 +151,7 @@ class AnkleParams:
     push_off_height: float = _field(0.02, 'm', 0.0, 0.3, 'swing heel below this: burst on')
     push_off_knee_angle: float = _field(0.01, 'rad', 0.0, 0.5, 'swing knee this straight')
     heel_off_push_offset: float = _field(
-        0.0, 'rad', -1.0, 0.0, 'burst from the stance heel lift off; 0 = off (feedback.py)')
+        0.0, 'rad', -1.0, 0.0, 'burst from the stance heel lift off; 0 = off (reference.py)')
     heel_off_push_stiffness: float = _field(0.0, 'N m/rad', 0.0, 1000.0,
                                             'added to the stance ankle at full burst')
     heel_off_push_rise_tau: float = _field(0.0, 's', 0.0, 1.0,

@@ -135,3 +135,19 @@ class JointCommands:
         """{joint name: (equilibrium rad, stiffness N m/rad)}."""
         return {name: (float(e), float(k))
                 for name, e, k in zip(JOINT_NAMES, self.equilibrium, self.stiffness)}
+
+
+def neuron(leg: int, joint: int, kind: int) -> int:
+    """Index of a neuron in the network's 12 (two per joint, JOINT_NAMES order)."""
+    return 2 * (3 * leg + joint) + kind
+
+
+def leg_roles(sensors: Sensors, stance: int) -> tuple[int, int]:
+    """Roles (STANCE, TRAILING or SWING) of (left, right) given the stance leg index."""
+    roles = []
+    for leg, data in enumerate(sensors.legs()):
+        if leg == stance:
+            roles.append(STANCE)
+        else:
+            roles.append(TRAILING if data.in_contact else SWING)
+    return roles[LEFT], roles[RIGHT]

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from cpg_controller import fast_kernels as fk
-from cpg_controller import feedback as fb
+from cpg_controller import reference as fb
 from cpg_controller.assembly import CONTACT_NAMES, parse_contacts, parse_odometry
 from cpg_controller.assembly import SensorAssembler
 from cpg_controller.compiled import LEG_FIELDS, pack_sensors, unpack_sensors

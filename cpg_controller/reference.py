@@ -1,4 +1,7 @@
-"""Sensory feedback and output stage of the CPG: roles, neuron inputs, commands.
+"""The CPG's sensory feedback and output stage in plain Python: the reference (test oracle)
+of the compiled product, fast_kernels.py, which tests compare with it (Cpg(reference=True)).
+
+Roles, neuron inputs, commands.
 
 Inputs to the twelve neurons (dimensionless; leg roles from signals.py):
 
@@ -52,23 +55,7 @@ import math
 import numpy as np
 
 from cpg_controller.signals import ANKLE, FLEXOR, HIP, KNEE, STANCE, SWING
-from cpg_controller.signals import LEFT, RIGHT, Sensors, TRAILING
-
-
-def neuron(leg: int, joint: int, kind: int) -> int:
-    """Index of a neuron in the network's 12 (two per joint, JOINT_NAMES order)."""
-    return 2 * (3 * leg + joint) + kind
-
-
-def leg_roles(sensors: Sensors, stance: int) -> tuple[int, int]:
-    """Roles (STANCE, TRAILING or SWING) of (left, right) given the stance leg index."""
-    roles = []
-    for leg, data in enumerate(sensors.legs()):
-        if leg == stance:
-            roles.append(STANCE)
-        else:
-            roles.append(TRAILING if data.in_contact else SWING)
-    return roles[LEFT], roles[RIGHT]
+from cpg_controller.signals import leg_roles, neuron, Sensors, TRAILING  # noqa: F401
 
 
 def update_knee_gates(c, sensors: Sensors, stance: int, extending: list[bool]) -> None:
