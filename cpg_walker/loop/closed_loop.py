@@ -15,7 +15,7 @@ Each control period goes as in a lockstep run over DDS (the README's topic table
 
 Steps 1 and 3 run as two compiled kernels (cpg_walker.loop.kernels) that compute the same
 values as those functions, straight into the assembler's raw array and out of the CPG's
-command, with no intermediate objects (test/test_loop_fast_path.py).
+command, with no intermediate objects (test/cpg_walker/test_loop_fast_path.py).
 
 With a scenario, the scenario player's targets reach the supervisor at the player's ticks
 (every 10 ms of sim time by default). Nothing here imports rclpy.

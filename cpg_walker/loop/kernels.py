@@ -3,7 +3,7 @@
 Both kernels compute exactly what the plain-value functions the nodes use compute
 (walker_sim.messages.joint_state_values, contact_values and odometry_values into
 SensorAssembler.pack; messages.command_from_joint_state), with no intermediate lists or
-objects; test/test_loop_fast_path.py holds them equal, value for value.
+objects; test/cpg_walker/test_loop_fast_path.py holds them equal, value for value.
 """
 
 from __future__ import annotations

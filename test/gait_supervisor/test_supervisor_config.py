@@ -12,7 +12,7 @@ from gait_supervisor.errors import ConfigError
 from gait_supervisor.scenarios import load_scenario
 from gait_supervisor.targets import RegionClipper
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 CONFIG = REPO / 'config' / 'supervisor.yaml'
 SCENARIOS = REPO / 'config' / 'scenarios'
 GAIT_MAP = REPO / 'data' / 'experiments' / 'gait_map' / 'gait_map.csv'

@@ -8,7 +8,7 @@ import pytest
 from gait_supervisor.errors import ScenarioError
 from gait_supervisor.scenarios import load_scenario, resolve_scenario_path, ScenarioPlayer
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 SCENARIOS = REPO / 'config' / 'scenarios'
 
 

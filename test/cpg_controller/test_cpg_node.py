@@ -21,7 +21,7 @@ from cpg_controller.signals import JOINT_NAMES, UNIT_NAMES
 
 DT_NS = 2_000_000
 #: What the node with no config parameter runs: the package's config/cpg.yaml.
-PACKAGE_CPG = load_cpg_params(Path(__file__).resolve().parents[1] / 'config' / 'cpg.yaml')
+PACKAGE_CPG = load_cpg_params(Path(__file__).resolve().parents[2] / 'config' / 'cpg.yaml')
 
 
 def joint_values(k):

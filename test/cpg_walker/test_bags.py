@@ -104,7 +104,8 @@ KILLED_WRITER = textwrap.dedent('''
 @pytest.mark.parametrize('storage', ['mcap', 'sqlite3'])
 def test_killed_writer_keeps_everything_older_than_one_second(tmp_path, storage, source_env):
     env = {**source_env, 'PYTHONPATH': os.pathsep.join(
-        [os.path.dirname(__file__), source_env['PYTHONPATH']])}
+        [os.path.dirname(__file__), os.path.dirname(os.path.dirname(__file__)),
+         source_env['PYTHONPATH']])}
     done = subprocess.run([sys.executable, '-c', KILLED_WRITER, str(tmp_path / 'bag'), storage],
                           env=env, capture_output=True, text=True, timeout=30)
     assert done.returncode == -signal.SIGKILL, done.stderr

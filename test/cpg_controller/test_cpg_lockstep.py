@@ -16,7 +16,7 @@ from cpg_controller.params import load_cpg_params
 from cpg_controller.signals import JOINT_NAMES
 
 DT_NS = 2_000_000
-PARAMS = load_cpg_params(Path(__file__).resolve().parents[1] / 'config' / 'cpg.yaml')
+PARAMS = load_cpg_params(Path(__file__).resolve().parents[2] / 'config' / 'cpg.yaml')
 STANCE_LEFT = [1.0, 1.0, 0.0, 0.0]   # left heel and toe down, right foot in the air
 BOTH_DOWN = [1.0, 1.0, 1.0, 0.0]   # the right heel has landed
 FORCES = [300.0, 290.0, 0.0, 0.0]

@@ -9,7 +9,7 @@ import pytest
 
 import cpg_walker.common.share as share
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 
 
 def installed_copy(prefix):

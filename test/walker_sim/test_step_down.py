@@ -18,7 +18,7 @@ from walker_sim.params import SimParams, WalkerParams, load_walker_config
 from walker_sim.simulator import Walker, WalkerState
 from walker_sim.standin import StandInController, orbit_state
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 def _standin_run(params):
     """sha256 of (q, qd, forces) after every 2 ms period of 3 s of the stand-in gait from the

@@ -42,7 +42,8 @@ def in_fresh_interpreter(body, tmp_path):
     """Run body(tmp_path) of this module in a child interpreter. A Dask cluster leaves
     threads and its event loop running in the process that made it; in the pytest process
     they slowed the system tests that came after them enough to fail them."""
-    code = (f'import sys, pathlib; sys.path.insert(0, {str(Path(__file__).parent)!r}); '
+    here = Path(__file__).parent   # this module, and the suite's helpers one folder up
+    code = (f'import sys, pathlib; sys.path[:0] = [{str(here)!r}, {str(here.parent)!r}]; '
             f'import test_sweeps; test_sweeps.{body.__name__}(pathlib.Path({str(tmp_path)!r}))')
     result = subprocess.run([sys.executable, '-c', code], env=source_environment(),
                             capture_output=True, text=True, timeout=600)

@@ -10,7 +10,7 @@ import pytest
 from cpg_controller.errors import CpgParamError
 from cpg_controller.params import CpgParams, load_cpg_params, SECTIONS
 
-CONFIG = Path(__file__).resolve().parents[1] / 'config' / 'cpg.yaml'
+CONFIG = Path(__file__).resolve().parents[2] / 'config' / 'cpg.yaml'
 
 
 #: Every value the shipped file sets differently from the built-in defaults: the one-set
@@ -118,7 +118,7 @@ def test_the_core_imports_without_rclpy():
             'import cpg_controller.network, cpg_controller.kinematics, cpg_controller.standin\n'
             'import cpg_controller.params\n'
             'assert "rclpy" not in sys.modules, "rclpy imported"\n')
-    root = str(Path(__file__).resolve().parents[1])
+    root = str(Path(__file__).resolve().parents[2])
     result = subprocess.run([sys.executable, '-c', code], cwd=root, capture_output=True,
                             text=True, timeout=60)
     assert result.returncode == 0, result.stderr

@@ -24,7 +24,7 @@ from cpg_walker.ros.supervisor_messages import STEP_METRICS_NAMES
 from gait_supervisor.steps import Foot, StepMeter
 from test_supervisor_steps import synthetic_gait
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 CONFIG = REPO / 'config' / 'supervisor.yaml'
 SAMPLE = 0.01   # s between fake samples (coarser than the walker's, to keep DDS unhurried)
 

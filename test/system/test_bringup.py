@@ -98,16 +98,23 @@ def test_duration_must_be_a_positive_number(value, capsys):
 
 def test_stop_all_interrupts_the_recorder_last_and_kills_what_ignores_sigint(tmp_path):
     stamp = tmp_path / 'interrupted_at'
-    stubborn = NodeProcess('stubborn', ['/bin/sh', '-c', 'trap "" INT; sleep 30'],
+    # Each shell says 'ready' once its trap is installed.
+    stubborn = NodeProcess('stubborn', ['/bin/sh', '-c', 'trap "" INT; echo ready; sleep 30'],
                            tmp_path / 'stubborn.log')
-    polite = NodeProcess('polite', ['/bin/sh', '-c', 'sleep 30'], tmp_path / 'polite.log')
+    polite = NodeProcess('polite', ['/bin/sh', '-c', 'echo ready; sleep 30'],
+                         tmp_path / 'polite.log')
     recorder = NodeProcess('bag_recorder', ['/bin/sh', '-c', f'trap "date +%s.%N > {stamp}; '
-                                            f'exit 3" INT; while :; do sleep 0.02; done'],
+                                            f'exit 3" INT; echo ready; '
+                                            f'while :; do sleep 0.02; done'],
                            tmp_path / 'recorder.log')
     processes = [stubborn, polite, recorder]
     for process in processes:
         process.start(dict(os.environ))
-    time.sleep(0.2)   # let the shells install their traps
+    deadline = time.monotonic() + 30.0
+    while not all(p.log_path.is_file() and 'ready' in p.log_path.read_text()
+                  for p in processes):
+        assert time.monotonic() < deadline, 'the shells did not start'
+        time.sleep(0.01)
     begin = time.time()
     codes, killed = stop_all(processes, timeout_s=0.5, last=('bag_recorder',))
     assert killed == ['stubborn']

@@ -11,7 +11,7 @@ from cpg_walker.loop.closed_loop import ClosedLoop, rebased, run
 from cpg_walker.loop.step_map import mirror, section_vector, SECTION_NAMES, StepMapError
 from cpg_walker.loop.step_map import next_section, with_section
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'benchmarks'))
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / 'benchmarks'))
 
 
 @pytest.fixture(scope='module')

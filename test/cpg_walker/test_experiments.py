@@ -161,7 +161,7 @@ def test_a_short_transition_analogue_in_process_reaches_its_target(tmp_path):
     from gait_supervisor.scenarios import load_scenario
     from gait_supervisor.supervisor import GaitSupervisor
 
-    repo = Path(__file__).resolve().parents[1]
+    repo = Path(__file__).resolve().parents[2]
     shipped = load_scenario(repo / 'config' / 'scenarios' / 'transition_analogue_method2.yaml')
     start, end = shipped.waypoints
     path = tmp_path / 'short.yaml'

@@ -12,7 +12,7 @@ from walker_sim.pacing import (hold_command, Pacer, PacingSettings, REPUBLISH_PE
 from walker_sim.params import load_walker_config
 from walker_sim.simulator import JointCommands
 
-CONFIG = Path(__file__).resolve().parents[1] / 'config' / 'walker.yaml'
+CONFIG = Path(__file__).resolve().parents[2] / 'config' / 'walker.yaml'
 PARAMS, SIM = load_walker_config(CONFIG)
 PERIOD_NS = int(round(SIM.control_period * 1e9))
 

@@ -12,7 +12,7 @@ import types
 
 import pytest
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 LAUNCH_FILE = REPO / 'launch' / 'cpg_walker.launch.py'
 
 
