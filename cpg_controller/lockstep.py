@@ -133,11 +133,10 @@ class LockstepSync:
         self.prev_contacts = None   # foot_contacts of the last state answered
         self.drives: dict[int, tuple[float, float]] = {}   # stamp ns -> (u_e, u_s)
         self.strikes_without_drive = 0
-        self.warned_no_drive = False
         # The start (or reset) event's stamp, and the wall s it was first heard.
         self.start_ns: int | None = None
         self.start_wall = 0.0
-        self.warned_no_start_answer = False
+        self._warned: set[str] = set()   # the first-step waits that have warned
         # Wall s at which gait_events first had a publisher: until then no start event can
         # have come, whatever the states say (topics are matched one by one in discovery).
         self.events_matched_wall: float | None = None
@@ -434,14 +433,9 @@ class LockstepSync:
             # still be on its way: the first step waits for it, at most FIRST_DRIVE_WAIT_S.
             if not (self.settings.wait_for_drive or self._supervisor_expected()):
                 return False
-            if now - self.first_state_wall < FIRST_DRIVE_WAIT_S:
-                return True
-            if not self.warned_no_drive:
-                self.warned_no_drive = True
-                self._log('warning', f'no cpg/drive within {FIRST_DRIVE_WAIT_S} s of the '
-                                     f'first state: starting with the nominal drive '
-                                     f'u_e={self.u_e}, u_s={self.u_s}')
-            return False
+            return self._first_wait(self.first_state_wall, now, 'drive', (
+                f'no cpg/drive within {FIRST_DRIVE_WAIT_S} s of the first state: starting '
+                f'with the nominal drive u_e={self.u_e}, u_s={self.u_s}'))
         if self.last_ns is None:
             return self.awaiting_start_answer(now)
         strikes = [t for t, _ in self.strike_sides if self.last_ns < t <= ns]
@@ -466,13 +460,17 @@ class LockstepSync:
         if self.start_ns is None or self.settings.drive_wait == 0.0 or \
                 self.start_ns in self.drives:
             return False
-        if now - self.start_wall < FIRST_DRIVE_WAIT_S:
+        return self._first_wait(self.start_wall, now, 'start answer', (
+            f'no cpg/drive answering the start event at {self.start_ns * 1e-9:.4f} s within '
+            f'{FIRST_DRIVE_WAIT_S} s: stepping with the last drive'))
+
+    def _first_wait(self, since: float, now: float, key: str, text: str) -> bool:
+        """True for FIRST_DRIVE_WAIT_S from since; then False, warned once per key."""
+        if now - since < FIRST_DRIVE_WAIT_S:
             return True
-        if not self.warned_no_start_answer:
-            self.warned_no_start_answer = True
-            self._log('warning', f'no cpg/drive answering the start event at '
-                                 f'{self.start_ns * 1e-9:.4f} s within {FIRST_DRIVE_WAIT_S} '
-                                 's: stepping with the last drive')
+        if key not in self._warned:
+            self._warned.add(key)
+            self._log('warning', text)
         return False
 
     # -- answers --------------------------------------------------------------------------

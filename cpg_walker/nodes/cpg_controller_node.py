@@ -25,7 +25,7 @@ from cpg_controller.signals import JOINT_NAMES, Sensors, UNIT_NAMES
 from cpg_walker.common.parameters import NodeParameterError, Param
 from cpg_walker.common.share import data_file, PackageDataError
 from cpg_walker.ros.info_subscription import destroy_info_subscriptions, InfoSubscription
-from cpg_walker.ros.node_main import run_node
+from cpg_walker.ros.node_main import log_at, run_node
 from cpg_walker.ros.node_parameters import declare_checked
 from cpg_walker.ros.pairing import gid_text, Pairing
 from cpg_walker.ros.wire import JointStateReader, JointStateWire, OdometryReader, WireError
@@ -137,14 +137,7 @@ class CpgController(Node):
         self.get_logger().info(f'cpg_controller ready (config {path})')
 
     def log(self, level: str, text: str) -> None:
-        # One call site per severity: rclpy refuses a call site whose severity changes.
-        logger = self.get_logger()
-        if level == 'error':
-            logger.error(text)
-        elif level == 'warning':
-            logger.warning(text)
-        else:
-            logger.info(text)
+        log_at(self, level, text)
 
     def read(self, topic: str, data: bytes):
         """The values of a raw message of topic, or None (logged, counted) if malformed."""

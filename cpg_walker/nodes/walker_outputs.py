@@ -18,6 +18,7 @@ from sensor_msgs.msg import JointState
 from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
+from cpg_walker.ros.node_main import log_at
 from cpg_walker.ros.wire import ClockWire, JointStateWire, OdometryWire, WrenchWire
 from walker_sim import messages as mg
 from walker_sim.simulator import JOINT_NAMES
@@ -192,11 +193,4 @@ class PacerSink:
         self._out.publish_events(events, step_before)
 
     def log(self, level: str, text: str) -> None:
-        # One call site per severity: rclpy refuses a call site whose severity changes.
-        logger = self._node.get_logger()
-        if level == 'error':
-            logger.error(text)
-        elif level == 'warning':
-            logger.warning(text)
-        else:
-            logger.info(text)
+        log_at(self._node, level, text)

@@ -175,3 +175,15 @@ def run_node(name: str, factory: Callable[[], Node], startup_errors: tuple,
         node.destroy_node()
         rclpy.try_shutdown()
     return 0
+
+
+def log_at(node: Node, level: str, text: str) -> None:
+    """Log text at level ('error', 'warning' or 'info') with the node's logger, one call site
+    per severity (rclpy refuses a call site whose severity changes between calls)."""
+    logger = node.get_logger()
+    if level == 'error':
+        logger.error(text)
+    elif level == 'warning':
+        logger.warning(text)
+    else:
+        logger.info(text)
