@@ -125,10 +125,11 @@ def test_killed_nodes_restart_and_the_walk_resynchronises(start_process, ros_env
     # each 2 ms state up to the last (the states of the gap have none), and the drives.
     assert int(final['commands_received']) - commands >= 100 and counts['/cpg/drive'] >= 1
     stamps = sorted(set(command_stamps))
-    gaps = [i for i in range(1, len(stamps)) if stamps[i] - stamps[i - 1] > 3_000_000]
-    tail = stamps[gaps[-1]:] if gaps else stamps
-    assert tail[0] > killed_at and max(stamps) == tail[-1]
-    assert len(tail) == round((tail[-1] - tail[0]) / 2e6) + 1
+    restart = next(i for i in range(1, len(stamps))
+                   if stamps[i] > killed_at and stamps[i] - stamps[i - 1] > 3_000_000)
+    tail = stamps[restart:]
+    # No command missing after that (the last state may be a fall's, inside its period).
+    assert max(b - a for a, b in zip(tail, tail[1:])) <= 2_000_001
     # Most of the walk after the restart (the recorder matches the new controller within
     # a fraction of it).
     assert len(tail) >= 0.5 * (tail[-1] - resumed) / 2e6, (len(tail), resumed, tail[-1])
