@@ -19,3 +19,13 @@ class StateError(WalkerError, ValueError):
 
 class SimulationEnded(WalkerError):
     """The walker has fallen (or the run was stopped); reset before stepping again."""
+
+
+class PhaseSpecError(WalkerError, ValueError):
+    """A prescribed phase sequence is malformed (a guard that cannot fire in its phase, an
+    unknown contact, consecutive phases that cannot follow each other)."""
+
+
+class PhaseSequenceError(WalkerError):
+    """A trajectory left its prescribed phase sequence: a phase-end map did not land in the
+    next phase's contact set, an impact was not admissible, or a guard was never reached."""
