@@ -22,6 +22,14 @@ def handle(w, gi: int) -> None:
 
 
 def _handle(w, gi: int) -> None:
+    act(w, gi)
+    if not w.fallen:
+        settle(w)
+
+
+def act(w, gi: int) -> None:
+    """The event table's action for guard `gi` alone, without settling the new phase (the
+    phase integrator, walker_sim.phases, prescribes what settling does)."""
     if gi == kn.G_KNEE_STRIKE:
         knee_strike(w)
     elif gi == kn.G_KNEE_UNLOCK:
@@ -40,8 +48,6 @@ def _handle(w, gi: int) -> None:
             foot_strike(w, foot)
         else:
             _unload(w, foot, 'heel' if which == 2 else 'toe')
-    if not w.fallen:
-        settle(w)
 
 
 def _apply_impact(w, mode, making, what: str, leg: int) -> bool:

@@ -138,7 +138,7 @@ class Phase:
     """One contact phase: the contact set held, the guard that ends it, the follow-ups.
 
     At the guard's zero crossing the event table's action for that guard in this contact set
-    is applied (``events._handle``, without its settle step), then `then` in order.
+    is applied (``events.act``: ``events.handle`` without its settle step), then `then` in order.
 
     Attributes:
         contacts: the contact set held during the phase.
@@ -376,7 +376,7 @@ class _Run:
         """The guard's event-table action, then the follow-ups; returns the emitted events."""
         w = self.w
         first = len(w._pending)
-        events._handle(w, int(phase.guard))
+        events.act(w, int(phase.guard))
         for f in phase.then:
             if w.fallen:
                 break
