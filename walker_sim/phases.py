@@ -40,7 +40,7 @@ from walker_sim.simulator import Event, JointCommands, Walker, WalkerState
 
 __all__ = ['Guard', 'Contacts', 'KneeStrike', 'Drop', 'Phase', 'PhaseSequence', 'Program',
            'PhaseResult', 'SequenceResult', 'integrate', 'active_guards', 'standin_phases',
-           'STANDIN_STEP_END']
+           'sequence_from_events', 'STANDIN_STEP_END']
 
 
 class Guard(enum.IntEnum):
@@ -468,3 +468,111 @@ def standin_phases() -> tuple[Phase, ...]:
 
 
 STANDIN_STEP_END = Contacts(True, Foot.HEEL, Foot.TOE)
+
+
+_WOULD_PULL, _AT_IMPACT = 'force would pull', 'at impact'
+_UNLOADED_POINT = {'heel_off': 'heel', 'rock_back': 'toe', 'toe_off': 'toe', 'lift_off': 'heel'}
+_AFTER_UNLOAD = {'heel_off': Foot.TOE, 'rock_back': Foot.HEEL, 'toe_off': Foot.AIR,
+                 'lift_off': Foot.AIR}
+_ENDS_A_RUN = ('scuff', 'bent_knee_landing', 'fall')
+
+
+def _foot_guard(leg: int, point: str, down: bool) -> Guard:
+    return Guard(2 + 4 * (leg - 1) + (0 if down else 2) + (0 if point == 'heel' else 1))
+
+
+def _impact_drops_last(events):
+    """The events with each run of 'at impact' drops moved after the event that follows
+    them: an impact reports the contacts it dropped before its own event (a knee strike, a
+    foot strike), so the drops belong after it."""
+    held: list[Event] = []
+    for e in events:
+        if e.data and e.data[-1] == _AT_IMPACT:
+            held.append(e)
+            continue
+        yield e
+        yield from held
+        held = []
+    yield from held
+
+
+def sequence_from_events(events, start: WalkerState) -> PhaseSequence:
+    """The phase sequence the event-driven simulator went through, read from its events.
+
+    Args:
+        events: the simulator's events (``StepResult.events``) from `start` on, in order,
+            ending with a complete event (all events of its instant included).
+        start: the state the events start from (its mode and stance side).
+
+    Each event that a guard's crossing causes ends a phase; events at the same instant that
+    settling caused ('force would pull' drops, the knee strike right after an event) become
+    the phase's follow-ups, and those an impact caused ('at impact') are part of its end map.
+    The contact sets are tracked through the events' meanings (the event table of
+    docs/walker_sim.md); ``integrate`` then checks each of them against the dynamics.
+
+    Raises:
+        PhaseSpecError: a scuff, a fall, a bent-knee landing, or a settling event with no
+            event before it at its instant.
+    """
+    knee, feet, stance = bool(start.mode.knee_locked), [start.mode.foot1,
+                                                         start.mode.foot2], start.stance_side
+    rows: list[list] = []  # [time, contacts, guard, follow-ups]
+    for e in _impact_drops_last(events):
+        if e.kind in _ENDS_A_RUN:
+            raise PhaseSpecError(f'{e.kind} at t = {e.time:.6f} s ends the sequence')
+        leg = 1 if e.side == stance else 2
+        cur = rows[-1] if rows and rows[-1][0] == e.time else None
+        why = e.data[-1] if e.data else None
+        here = Contacts(knee, Foot(feet[0]), Foot(feet[1]))
+        if why == _WOULD_PULL:
+            if cur is None:
+                raise PhaseSpecError(f'{e.kind} ({why}) at t = {e.time:.6f} s follows no '
+                                     'event')
+            point = e.data[0] if e.kind == 'slip' else _UNLOADED_POINT.get(e.kind)
+            cur[3].append(Drop('knee' if e.kind == 'knee_unlock' else f'{point}{leg}'))
+        elif why == _AT_IMPACT or e.kind == 'knee_release':
+            pass
+        elif e.kind == 'heel_strike':
+            if cur is not None and cur[2] == Guard.KNEE_STRIKE and not cur[3]:
+                cur[2] = Guard.HEEL2_DOWN  # heel_strike struck the straight knee first
+            else:
+                rows.append([e.time, here, Guard.HEEL2_DOWN, []])
+        elif e.kind == 'knee_strike' and cur is not None:
+            cur[3].append(KneeStrike())
+        elif e.kind == 'touchdown' and cur is not None and not cur[3]:
+            pass  # the other foot's heel, made in the same impact
+        elif e.kind == 'knee_strike':
+            rows.append([e.time, here, Guard.KNEE_STRIKE, []])
+        elif e.kind == 'knee_unlock':
+            rows.append([e.time, here, Guard.KNEE_UNLOCK, []])
+        elif e.kind == 'foot_strike':
+            on_heel = feet[leg - 1] in (Foot.HEEL, Foot.HEEL_SLIDE)
+            rows.append([e.time, here, _foot_guard(leg, 'toe' if on_heel else 'heel', True),
+                         []])
+        elif e.kind == 'touchdown':
+            rows.append([e.time, here, _foot_guard(leg, e.data[0], True), []])
+        elif e.kind == 'slip':
+            rows.append([e.time, here, _foot_guard(leg, e.data[0], False), []])
+        elif e.kind in _UNLOADED_POINT:
+            rows.append([e.time, here, _foot_guard(leg, _UNLOADED_POINT[e.kind], False), []])
+        else:
+            raise PhaseSpecError(f'event {e.kind!r} at t = {e.time:.6f} s is not a phase end')
+        # What the event did to the contact set.
+        if e.kind == 'heel_strike':
+            feet, knee, stance = [Foot.HEEL, feet[0]], True, e.side
+        elif e.kind == 'knee_strike':
+            knee = True
+        elif e.kind in ('knee_unlock', 'knee_release'):
+            knee = False
+        elif e.kind == 'foot_strike':
+            feet[leg - 1] = Foot.FLAT
+        elif e.kind in _AFTER_UNLOAD:
+            feet[leg - 1] = _AFTER_UNLOAD[e.kind]
+        elif e.kind == 'slip':
+            feet[leg - 1] = Foot.HEEL_SLIDE if e.data[0] == 'heel' else Foot.TOE_SLIDE
+        elif e.kind == 'touchdown':
+            feet[leg - 1] = Foot.HEEL if e.data[0] == 'heel' else Foot.TOE
+    if not rows:
+        raise PhaseSpecError('no events, no phases')
+    phases = tuple(Phase(c, g, tuple(then)) for _, c, g, then in rows)
+    return PhaseSequence(phases, Contacts(knee, Foot(feet[0]), Foot(feet[1])))

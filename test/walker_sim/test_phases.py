@@ -14,7 +14,7 @@ from walker_sim import phases as ph
 from walker_sim.dynamics import Foot
 from walker_sim.errors import PhaseSequenceError, PhaseSpecError
 from walker_sim.params import SimParams, WalkerParams
-from walker_sim.simulator import Walker
+from walker_sim.simulator import Event, Walker
 from walker_sim.standin import StandInController, orbit_state
 
 PARAMS, SIM = WalkerParams(), SimParams()  # control period 2 ms, one RK4 step per period
@@ -41,7 +41,7 @@ def _simulate(heel_strikes):
 
 @pytest.fixture(scope='module')
 def simulated():
-    return _simulate(3)
+    return _simulate(6)
 
 
 def _first_step():
@@ -53,24 +53,24 @@ def _first_step():
 
 
 def _case(simulated, which):
-    """(start state, program, phases, the simulator's events over the same span)."""
+    """(start state, program, hand-written phases, the simulator's events over the step).
+
+    Step 1 starts at the orbit state (t = 0), step n > 1 at the start of the control period
+    holding heel strike n - 1, so its sequence begins with the tail of the swing."""
     events, starts = simulated
     strikes = [e for e in events if e.kind == 'heel_strike']
-    if which == 'step 1':
-        start, program, phases, last = orbit_state(), StandInController(), _first_step(), 0
-    else:  # step 2: from the period holding heel strike 1, the swing's tail first
-        (start, program), last = starts[0], 1
+    n = int(which.split()[-1])
+    if n == 1:
+        start, program, phases = orbit_state(), StandInController(), _first_step()
+    else:
+        start, program = starts[n - 2]
         program = copy.deepcopy(program)  # integrate() uses it as a controller in the loop
         phases = (ph.standin_phases()[-1],) + ph.standin_phases()
-    span = [e for e in events if start.t <= e.time <= strikes[last].time]
+    span = [e for e in events if start.t <= e.time <= strikes[n - 1].time]
     return start, program, phases, span
 
 
-@pytest.mark.parametrize('which', ['step 1', 'step 2'])
-def test_the_prescribed_step_reproduces_the_simulators_events_and_speed(simulated, which):
-    start, program, phases, sim_events = _case(simulated, which)
-    res = ph.integrate(ph.PhaseSequence(phases, ph.STANDIN_STEP_END), start, program,
-                       PARAMS, SIM)
+def _check_against_the_simulator(res, sim_events):
     got = res.events
     assert [(e.kind, e.side) for e in got] == [(e.kind, e.side) for e in sim_events]
     for mine, theirs in zip(got, sim_events):
@@ -89,6 +89,35 @@ def test_the_prescribed_step_reproduces_the_simulators_events_and_speed(simulate
         v_sim = (sim_hs[-1][1] - sim_hs[0][1]) / (sim_hs[-1][0] - sim_hs[0][0])
         assert abs(res.speed() / v_sim - 1.0) < SPEED_TOL
         assert 0.40 < v_sim < 0.50  # the stand-in gait's speed, m/s
+
+
+@pytest.mark.parametrize('which', ['step 1', 'step 2'])
+def test_the_prescribed_step_reproduces_the_simulators_events_and_speed(simulated, which):
+    """The hand-written stand-in step (phases.standin_phases) against the simulator."""
+    start, program, phases, sim_events = _case(simulated, which)
+    res = ph.integrate(ph.PhaseSequence(phases, ph.STANDIN_STEP_END), start, program,
+                       PARAMS, SIM)
+    _check_against_the_simulator(res, sim_events)
+
+
+@pytest.mark.parametrize('which', ['step 1', 'step 2', 'step 3', 'step 5', 'step 6'])
+def test_the_sequence_read_from_the_simulators_events_reproduces_them(simulated, which):
+    """Whatever order the packed events of a step come in, the recorded phase sequence
+    integrates back to the same events; for steps 1 and 2 it is the hand-written one.  (At
+    the 2 ms hold the end of double support varies from step to step: in step 3 the sliding
+    toe leaves at the stance foot strike's instant, in step 6 it leaves ~0.4 ms before it,
+    in step 5 ~1 ms before it, touching down again 0.1 ms after it and leaving at once.)"""
+    start, program, phases, sim_events = _case(simulated, which)
+    seq = ph.sequence_from_events(sim_events, start)
+    if which in ('step 1', 'step 2'):
+        assert seq == ph.PhaseSequence(phases, ph.STANDIN_STEP_END)
+    _check_against_the_simulator(ph.integrate(seq, start, program, PARAMS, SIM), sim_events)
+
+
+def test_reading_a_fall_from_the_events_is_refused():
+    fall = Event(0.1, 'fall', 'left', ('scuff',))
+    with pytest.raises(PhaseSpecError, match='fall'):
+        ph.sequence_from_events([fall], orbit_state())
 
 
 def test_the_packed_events_of_the_stand_in_step_are_milliseconds_apart(simulated):
