@@ -236,10 +236,17 @@ class PhaseResult:
 
 @dataclasses.dataclass(frozen=True)
 class SequenceResult:
-    """All phases of one integration; `state` is the state after the last end map."""
+    """All phases of one integration; `state` is the state after the last end map.
+
+    `held` and `period_end` (s) are the commands of the control period still open at the
+    end and where it ends (None when the last end map fell on a period's end): pass them to
+    integrate() to continue from `state` exactly as the simulator would.
+    """
 
     phases: tuple[PhaseResult, ...]
     state: WalkerState
+    held: Optional[JointCommands] = None
+    period_end: Optional[float] = None
 
     @property
     def events(self) -> tuple[Event, ...]:
@@ -297,11 +304,20 @@ class _Run:
     """The scratch walker, the program and the control-period clock of one integration."""
 
     def __init__(self, start: WalkerState, program: Program, params: WalkerParams,
-                 sim: SimParams) -> None:
+                 sim: SimParams, held: Optional[JointCommands],
+                 period_end: Optional[float]) -> None:
         self.w = Walker(params, sim, start)  # projects the start state onto its mode
         self.program, self.sim = program, sim
         self.t_end: Optional[float] = None  # end of the open control period
         self.cmd: Optional[JointCommands] = None
+        if (held is None) != (period_end is None):
+            raise PhaseSpecError('held commands and period_end go together')
+        if held is not None:
+            if not start.t < period_end <= start.t + sim.control_period + 1e-12:
+                raise PhaseSpecError(f'period_end {period_end} s is not within one control '
+                                     f'period after the start at {start.t} s')
+            self.cmd, self.t_end = held, float(period_end)
+            self.w._cmd = held
 
     def open_period(self) -> None:
         """Commands for the period starting now, held to its end (as Walker.step)."""
@@ -318,10 +334,15 @@ class _Run:
         elif not w.fallen and not w.swing_started and w._foot2_was_down:
             heights = w.model.heights(w.q)
             w.swing_started = bool(min(heights[2], heights[3]) > self.sim.swing_clearance)
-        for e in w._pending:
+        self.tell_heel_strikes()
+        self.t_end = None
+
+    def tell_heel_strikes(self) -> None:
+        """The driver's resets: the program hears of the period's heel strikes."""
+        for e in self.w._pending:
             if e.kind == 'heel_strike':
                 self.program.heel_strike(e.time)
-        self.t_end = None
+        self.w._pending = []
 
     def phase(self, index: int, phase: Phase, trace: bool):
         """Integrate to the phase's guard; returns the pieces of a PhaseResult."""
@@ -397,19 +418,25 @@ class _Run:
 
 def integrate(sequence: PhaseSequence, start: WalkerState, program: Program,
               params: WalkerParams = WalkerParams(), sim: SimParams = SimParams(),
-              trace: bool = False) -> SequenceResult:
+              trace: bool = False, held: Optional[JointCommands] = None,
+              period_end: Optional[float] = None) -> SequenceResult:
     """Follow a prescribed phase sequence from `start` under a spring program.
 
     Args:
         sequence: the phases; the first one's contact set must be the start state's.
-        start: the start state, taken as the start of a control period (it is projected
-            onto its mode's constraints, as a Walker does with a new state).
+        start: the start state (projected onto its mode's constraints, as a Walker does
+            with a new state); the start of a control period unless `held` is given.  A
+            start in the air before the swing has cleared the ground loses the simulator's
+            note that the foot was down (WalkerState does not carry it): start such
+            segments after swing_started.
         program: commands for each control period (held for sim.control_period), told of
             each heel strike after the period it happened in, as the simulator's drivers do.
             It is used, and its internal state changed, as a controller in the loop is.
         params, sim: the walker and the simulator settings (sim.dt, sim.event_time_tol, the
             guard offsets and the joint damping are the simulator's).
         trace: keep every guard at every RK4 step (PhaseResult.trace_t, trace_g).
+        held, period_end: start inside a control period, holding these commands until
+            period_end (s), as SequenceResult.held and period_end give them.
 
     Returns:
         One PhaseResult per phase and the state after the last end map.
@@ -419,7 +446,7 @@ def integrate(sequence: PhaseSequence, start: WalkerState, program: Program,
         PhaseSequenceError: an end map left the sequence (see the module docstring), or a
             phase's guard was not reached within its max_duration.
     """
-    run = _Run(start, program, params, sim)
+    run = _Run(start, program, params, sim, held, period_end)
     first = sequence.phases[0].contacts
     if Contacts.of(run.w.mode) != first:
         raise PhaseSpecError(f'the start state is in {Contacts.of(run.w.mode)}, the first '
@@ -433,7 +460,14 @@ def integrate(sequence: PhaseSequence, start: WalkerState, program: Program,
         emitted = run.end_map(i, phase, expected)
         out.append(PhaseResult(phase, t0, t1, q_end, qd_end, run.w.state, emitted, gmin,
                                gmin_t, lowest, trace_t, trace_g))
-    return SequenceResult(tuple(out), run.w.state)
+    if run.t_end is not None and run.t_end - run.w.t <= 1e-12:
+        run.close_period()
+    elif run.t_end is not None:
+        # The period stays open for a continuation; the program is told of its heel strikes
+        # now (it is asked for commands only at the next period's start, so it cannot tell).
+        run.tell_heel_strikes()
+    return SequenceResult(tuple(out), run.w.state,
+                          run.cmd if run.t_end is not None else None, run.t_end)
 
 
 def standin_phases() -> tuple[Phase, ...]:

@@ -179,3 +179,19 @@ def test_active_guards_follow_the_kernels_guard_table():
     assert ph.Guard.KNEE_STRIKE in g and ph.Guard.KNEE_UNLOCK not in g
     assert ph.Guard.KNEE_UNLOCK in ph.active_guards(ph.Contacts(True, Foot.TOE, Foot.AIR))
     assert kn.G_HIP_LOW in g and kn.G_TILT in g
+
+
+@pytest.mark.parametrize('split', [3, 7])
+def test_a_step_integrated_in_two_segments_is_the_same_step(simulated, split):
+    """Multiple shooting's building block: stop after a phase (inside a control period) and
+    continue from the result's state with its held commands: the same events, bit for bit."""
+    start, program, phases, _ = _case(simulated, 'step 2')
+    whole = ph.integrate(ph.PhaseSequence(phases, ph.STANDIN_STEP_END), start,
+                         copy.deepcopy(program), PARAMS, SIM)
+    first = ph.integrate(ph.PhaseSequence(phases[:split], phases[split].contacts), start,
+                         program, PARAMS, SIM)
+    assert first.held is not None and first.state.t < first.period_end
+    second = ph.integrate(ph.PhaseSequence(phases[split:], ph.STANDIN_STEP_END), first.state,
+                          program, PARAMS, SIM, held=first.held, period_end=first.period_end)
+    assert first.events + second.events == whole.events
+    assert (second.state.q == whole.state.q).all() and (second.state.qd == whole.state.qd).all()
