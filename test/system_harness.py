@@ -32,9 +32,14 @@ MODULES = {
 }
 STALE_TIMEOUT_S = 5.0   # wall s, cpg_controller's wait for a state's odom and contacts
 #: Wall s cpg_controller waits for the supervisor's drive answering a heel strike: the 0.3 s
-#: default can pass on the loaded test machine (the run then differs from the in-process
-#: one); below walker_sim's default lockstep_timeout of 1 s.
-DRIVE_WAIT_S = 0.8
+#: default can pass on the loaded test machine (seen: 0.8 s with two cores shared by five
+#: busy processes; the run then differs from the in-process one). Below
+#: WALKER_LOCKSTEP_TIMEOUT_S (so the controller answers before the walker holds its last
+#: command) and STALE_TIMEOUT_S (so the state is not answered frozen first).
+DRIVE_WAIT_S = 3.0
+#: Wall s walker_sim waits for the command of a state before holding the last one (its
+#: default is 1 s); the tests that time out on purpose set their own.
+WALKER_LOCKSTEP_TIMEOUT_S = 4.0
 #: Wall s cpg_controller waits for walker_sim's start event (repeated every 0.5 s while the
 #: walker waits) before joining from the published state: on the loaded test machine the
 #: 1 s default can pass, and a joined walk differs from a started one.
@@ -61,6 +66,8 @@ def node_argv(name, namespace='', params=(), params_file=None):
         argv += ['-r', f'__ns:={namespace}']
     if name not in ('walker_sim', 'cpg_controller'):   # these two are timed by stamps
         argv += ['-p', 'use_sim_time:=true']
+    if name == 'walker_sim':
+        argv += ['-p', f'lockstep_timeout:={WALKER_LOCKSTEP_TIMEOUT_S}']
     if name == 'cpg_controller':
         # Up to six nodes share two cores here: 0.5 s (the default) without odom can happen
         # under load alone, and a frozen answer changes the walk.
