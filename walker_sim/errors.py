@@ -29,3 +29,8 @@ class PhaseSpecError(WalkerError, ValueError):
 class PhaseSequenceError(WalkerError):
     """A trajectory left its prescribed phase sequence: a phase-end map did not land in the
     next phase's contact set, an impact was not admissible, or a guard was never reached."""
+
+
+class OrbitError(WalkerError):
+    """A periodic-orbit problem is malformed, or its start is not a section state of the
+    step map (walker_sim.orbits)."""

@@ -1,0 +1,527 @@
+"""Period-one walking orbits over a prescribed phase sequence and open-loop spring programs.
+
+The step map runs from the Poincare section just after a heel strike (the new stance heel
+down, the trailing foot on its toe, the trailing knee struck straight: contact set
+``(knee locked, HEEL, TOE)``) to the same section one step later.  The simulator's heel
+strike relabels the legs (leg 1 is always the stance leg, ``stance_side`` flips), so a
+mirror-symmetric gait whose period is one step is a fixed point of this map, up to a shift
+along the ground.
+
+* The section state is written in independent coordinates ``z = (th1, th2, th1f, th1d,
+  th2d)`` (rad, rad/s): the hip is put at x = 0, the bisecting hip, the knee lock and the two
+  ground contacts fix the rest (``section_state``); anchors follow from the state.
+* The programs are the stand-in programs (``walker_sim.standin``), reset at the heel strike;
+  a few of their constants (`knobs`, fields of ``StandInParams``) are unknowns too.  The
+  commands are held for each 2 ms control period counted from the heel strike (the grid is
+  reset at each heel strike, so the map does not depend on where a heel strike falls on an
+  absolute clock and a period-one orbit can exist).
+* One step is integrated with ``walker_sim.phases.integrate`` over a fixed phase sequence:
+  the guards end the phases, so the phase durations are outputs, not unknowns.
+* Rows: ``z_end - z`` (periodicity after relabelling), and when a speed is set,
+  ``v - v_target`` (m/s, mean speed over the step: hip travel over step time) with a weight.
+* Solved by ``scipy.optimize.least_squares`` with a central-difference Jacobian (with the
+  sequence fixed, the map is smooth between switches of the zero-order hold, see
+  research/notes/orbits.md).
+
+``replay`` is the judge: it starts the event-driven simulator (``walker_sim.simulator``) at
+the solution and compares its state right after the next heel strike with the start.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Optional, Sequence
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from walker_sim import kernels as kn
+from walker_sim import phases as ph
+from walker_sim.dynamics import Foot, Mode, Model
+from walker_sim.errors import OrbitError, PhaseSequenceError, PhaseSpecError
+from walker_sim.initial_states import shifted_along_ground
+from walker_sim.params import SimParams, WalkerParams
+from walker_sim.simulator import Event, Walker, WalkerState
+from walker_sim.standin import StandInController, StandInParams, orbit_state
+
+__all__ = ['SECTION', 'Z_NAMES', 'section_state', 'section_coords', 'StepOutcome',
+           'OrbitProblem', 'OrbitSolution', 'Replay', 'step', 'solve', 'replay',
+           'seed_from_simulator', 'sequence_of', 'continue_in_speed', 'ContinuationPoint',
+           'standin_orbit_phases', 'find_orbit', 'map_jacobian']
+
+SECTION = ph.Contacts(True, Foot.HEEL, Foot.TOE)  # just after a heel strike
+_SECTION_MODE = Mode(True, Foot.HEEL, Foot.TOE)
+Z_NAMES = ('th1', 'th2', 'th1f', 'th1d', 'th2d')
+_ZQ = (kn.TH1, kn.TH2, kn.TH1F)  # independent positions (x_h = 0)
+_DQ = (kn.YH, kn.THB, kn.TH2S, kn.TH2F)  # fixed by the constraints
+_ZV = (kn.TH1, kn.TH2)  # independent velocities
+_DV = (kn.XH, kn.YH, kn.THB, kn.TH2S, kn.TH1F, kn.TH2F)
+_FAILED_ROW = 10.0  # residual of every row when a trial step leaves the sequence
+
+
+def standin_orbit_phases() -> ph.PhaseSequence:
+    """The stand-in programs' step on their period-one orbit (zero-order hold reset at heel
+    strike), from the section to the next heel strike, legs labelled as after the first:
+
+    0. the stance toe comes down (foot strike) and rocks back at once (Drop toe1);
+    1. knee locked until the trailing knee unlocks by itself;
+    2. the trailing toe's force reaches zero while it would accelerate into the ground: it
+       slides (TOE_SLIDE);
+    3. the sliding toe leaves (toe off, ~7.5 ms later), the stance foot still on its heel;
+    4. single support on the heel until the stance toe comes down (~0.6 ms later);
+    5-7. as phases.standin_phases() 5-7: swing knee strike (the stance heel hops off),
+       heel back down ~6.6 ms later, heel strike (relabel, knee release, knee strike).
+
+    (The event-driven simulator on its absolute 2 ms grid swaps 3 and 4 on some steps:
+    phases.standin_phases() is that order.)
+    """
+    base = ph.standin_phases()
+    return ph.PhaseSequence(base[:3] + (
+        ph.Phase(ph.Contacts(False, Foot.HEEL, Foot.TOE_SLIDE), ph.Guard.TOE2_UNLOAD),
+        ph.Phase(ph.Contacts(False, Foot.HEEL, Foot.AIR), ph.Guard.TOE1_DOWN),
+    ) + base[5:], SECTION)
+
+
+def _anchored(model: Model, q: np.ndarray) -> Mode:
+    """The section mode with heel 1 and toe 2 anchored where they are at q."""
+    pts = model.points(q)
+    return dataclasses.replace(_SECTION_MODE, anchors=(
+        model.along_ground(pts[kn.PT_HEEL1]), 0.0, 0.0, model.along_ground(pts[kn.PT_TOE2])))
+
+
+def section_state(z: np.ndarray, params: WalkerParams = WalkerParams(),
+                  guess: Optional[np.ndarray] = None, t: float = 0.0,
+                  stance_side: str = 'left') -> WalkerState:
+    """The section state of independent coordinates z (Z_NAMES: rad, rad/s).
+
+    The dependent positions (hip height, body angle, swing shank, swing foot) are solved by
+    Gauss-Newton on the mode's constraints from `guess` (a q near the answer, default the
+    reference orbit's), the dependent velocities from Phi qd = 0.
+
+    Raises:
+        OrbitError: the constraints cannot be met near the guess.
+    """
+    model = Model(params)
+    z = np.asarray(z, dtype=float)
+    q = np.array(orbit_state().q if guess is None else guess, dtype=float)
+    q[kn.XH] = 0.0
+    q[list(_ZQ)] = z[:3]
+    for _ in range(30):
+        mode = _anchored(model, q)
+        xi = model.residual(q, mode)
+        if np.max(np.abs(xi)) < 1e-14:
+            break
+        phi = model.constraint_jacobian(q, mode)
+        q[list(_DQ)] -= np.linalg.lstsq(phi[:, list(_DQ)], xi, rcond=None)[0]
+    mode = _anchored(model, q)
+    if np.max(np.abs(model.residual(q, mode))) > 1e-12:
+        raise OrbitError(f'no section state at z = {z.tolist()}: constraint residual '
+                         f'{np.max(np.abs(model.residual(q, mode))):.2e}')
+    phi = model.constraint_jacobian(q, mode)
+    qd = np.zeros(kn.NQ)
+    qd[list(_ZV)] = z[3:]
+    rhs = -phi[:, list(_ZV)] @ z[3:]
+    sol, *_ = np.linalg.lstsq(phi[:, list(_DV)], rhs, rcond=None)
+    qd[list(_DV)] = sol
+    if np.max(np.abs(phi @ qd)) > 1e-10:
+        raise OrbitError(f'the section velocities at z = {z.tolist()} do not meet Phi qd = 0')
+    return WalkerState(float(t), q, qd, mode, stance_side, 0, False)
+
+
+def section_coords(state: WalkerState) -> np.ndarray:
+    """Independent coordinates (Z_NAMES) of a state in the section's contact set."""
+    if ph.Contacts.of(state.mode) != SECTION:
+        raise OrbitError(f'state in {ph.Contacts.of(state.mode)}, not the section {SECTION}')
+    return np.concatenate([state.q[list(_ZQ)], state.qd[list(_ZV)]])
+
+
+@dataclasses.dataclass(frozen=True)
+class StepOutcome:
+    """One step of the map.
+
+    Attributes:
+        start: the section state the step started from (t = 0, hip at x = 0).
+        end: the state just after the next heel strike, relabelled by the simulator.
+        z_end: its independent coordinates (Z_NAMES).
+        duration: heel strike to heel strike, s.
+        length: hip travel over the step, m.
+        result: the phase integration (phases, events, watched guard minima).
+    """
+
+    start: WalkerState
+    end: WalkerState
+    z_end: np.ndarray
+    duration: float
+    length: float
+    result: ph.SequenceResult
+
+    @property
+    def speed(self) -> float:
+        """Mean speed over the step, m/s."""
+        return self.length / self.duration
+
+    def violations(self) -> list[tuple[int, ph.Guard, float, float]]:
+        """(phase index, guard, minimum, time s) of every watched guard that went below zero:
+        where the event-driven simulator would have left the prescribed sequence."""
+        return [(i, g, v, t) for i, p in enumerate(self.result.phases)
+                for g, v, t in p.violations()]
+
+
+@dataclasses.dataclass(frozen=True)
+class OrbitProblem:
+    """A fixed-point problem of the step map.
+
+    Attributes:
+        sequence: the phase sequence of one step, from the section to the next heel strike
+            (its first phase's contact set and its end must be SECTION).
+        knobs: names of StandInParams fields that are unknowns (units of each field).
+        base: the program constants the knobs modify.
+        v_target: mean speed to reach, m/s (None: no speed row).
+        speed_weight: weight of the speed row (rows are rad, rad/s and m/s).
+        params, sim: walker and simulator settings.
+    """
+
+    sequence: ph.PhaseSequence
+    knobs: tuple[str, ...] = ()
+    base: StandInParams = StandInParams()
+    v_target: Optional[float] = None
+    speed_weight: float = 10.0
+    params: WalkerParams = WalkerParams()
+    sim: SimParams = SimParams()
+
+    def __post_init__(self) -> None:
+        names = {f.name for f in dataclasses.fields(StandInParams)}
+        for k in self.knobs:
+            if k not in names:
+                raise OrbitError(f'knob {k!r} is not a StandInParams field')
+        if self.sequence.phases[0].contacts != SECTION or self.sequence.end != SECTION:
+            raise OrbitError(f'the sequence must start and end in {SECTION}')
+
+    def program(self, p: Sequence[float]) -> StandInParams:
+        """The program constants with the knob values p."""
+        return dataclasses.replace(self.base, **dict(zip(self.knobs, map(float, p))))
+
+    def split(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Unknowns -> (z, knob values)."""
+        return x[:len(Z_NAMES)], x[len(Z_NAMES):]
+
+
+def step(problem: OrbitProblem, z: np.ndarray, p: Sequence[float] = (),
+         guess: Optional[np.ndarray] = None) -> StepOutcome:
+    """One step of the map from section coordinates z with knob values p.
+
+    Raises:
+        PhaseSequenceError: the step left the prescribed sequence (an end map landed in
+            another contact set, an impact was not admissible, a guard was not reached).
+        OrbitError: z is not a section state.
+    """
+    start = section_state(z, problem.params, guess)
+    program = StandInController(problem.program(p))
+    res = ph.integrate(problem.sequence, start, program, problem.params, problem.sim)
+    end = res.state
+    hs = res.heel_strikes()
+    if len(hs) != 1:
+        raise PhaseSequenceError(f'a step needs one heel strike, the sequence had {len(hs)}')
+    return StepOutcome(start, end, section_coords(end), hs[0][0] - start.t,
+                       float(end.q[kn.XH] - start.q[kn.XH]), res)
+
+
+def _rows(problem: OrbitProblem, x: np.ndarray) -> np.ndarray:
+    z, p = problem.split(x)
+    out = step(problem, z, p)
+    rows = out.z_end - z
+    if problem.v_target is not None:
+        rows = np.append(rows, problem.speed_weight * (out.speed - problem.v_target))
+    return rows
+
+
+@dataclasses.dataclass(frozen=True)
+class OrbitSolution:
+    """A solved fixed point.
+
+    Attributes:
+        problem: what was solved.
+        x: the unknowns (z, then the knob values).
+        outcome: the step from the solution.
+        residual: the largest row of the final residual (rad, rad/s, weighted m/s).
+        periodicity: max |end - start| over the full state (q without x_h, qd) after the
+            shift along the ground, m, rad, m/s, rad/s.
+        multipliers: eigenvalues of d z_end / d z at the solution (knobs fixed), largest
+            modulus first.
+        nfev: step-map evaluations (the Jacobian's included).
+        message: the solver's message.
+    """
+
+    problem: OrbitProblem
+    x: np.ndarray
+    outcome: StepOutcome
+    residual: float
+    periodicity: float
+    multipliers: np.ndarray
+    nfev: int
+    message: str
+
+    @property
+    def z(self) -> np.ndarray:
+        """Section coordinates (Z_NAMES)."""
+        return self.problem.split(self.x)[0]
+
+    @property
+    def knobs(self) -> dict[str, float]:
+        """Knob values by name."""
+        return dict(zip(self.problem.knobs, map(float, self.problem.split(self.x)[1])))
+
+    @property
+    def program(self) -> StandInParams:
+        """The program constants of the orbit."""
+        return self.problem.program(self.problem.split(self.x)[1])
+
+
+def _periodicity(out: StepOutcome) -> float:
+    dq = out.end.q - out.start.q
+    dq[kn.XH] = 0.0
+    return float(max(np.max(np.abs(dq)), np.max(np.abs(out.end.qd - out.start.qd))))
+
+
+def map_jacobian(problem: OrbitProblem, z: np.ndarray, p: Sequence[float] = (),
+                 eps: float = 1e-6) -> np.ndarray:
+    """d z_end / d z by central differences (knobs fixed), 1/1."""
+    jac = np.empty((len(z), len(z)))
+    for j in range(len(z)):
+        e = np.zeros(len(z))
+        e[j] = eps
+        jac[:, j] = (step(problem, z + e, p).z_end - step(problem, z - e, p).z_end) / (2 * eps)
+    return jac
+
+
+def solve(problem: OrbitProblem, x0: np.ndarray, diff_step: float = 1e-6, tol: float = 1e-12,
+          max_nfev: int = 200, multipliers: bool = True) -> OrbitSolution:
+    """Solve for a fixed point from the unknowns x0 (z, then the knob values).
+
+    A trial step that leaves the sequence gets a large residual (the trust region then
+    shrinks); the Jacobian is taken by central differences with relative step `diff_step`.
+
+    Raises:
+        OrbitError: the start x0 itself leaves the sequence.
+    """
+    x0 = np.asarray(x0, dtype=float)
+    n_rows = len(Z_NAMES) + (problem.v_target is not None)
+    try:
+        _rows(problem, x0)
+    except (PhaseSequenceError, PhaseSpecError, OrbitError) as err:
+        raise OrbitError(f'the start leaves the sequence: {err}') from err
+
+    def fun(x):
+        try:
+            return _rows(problem, x)
+        except (PhaseSequenceError, PhaseSpecError, OrbitError):
+            return np.full(n_rows, _FAILED_ROW)
+
+    sol = least_squares(fun, x0, jac='3-point', diff_step=diff_step, method='trf',
+                        x_scale='jac', xtol=tol, ftol=tol, gtol=tol, max_nfev=max_nfev)
+    z, p = problem.split(sol.x)
+    out = step(problem, z, p)
+    mult = np.array([])
+    if multipliers:
+        mult = np.linalg.eigvals(map_jacobian(problem, z, p))
+        mult = mult[np.argsort(-np.abs(mult))]
+    return OrbitSolution(problem, sol.x, out, float(np.max(np.abs(sol.fun))),
+                         _periodicity(out), mult, int(sol.nfev), str(sol.message))
+
+
+class _Recorder(Walker):
+    """The event-driven simulator, noting its state right after its first heel strike (the
+    event table's handler with its settle step: the state the next period continues from)."""
+
+    def __init__(self, *args) -> None:
+        super().__init__(*args)
+        self.after_heel_strike: Optional[WalkerState] = None
+        self.events_to_heel_strike: tuple[Event, ...] = ()
+        self.events: list[Event] = []
+
+    def _handle(self, gi: int) -> None:
+        first = len(self._pending)
+        super()._handle(gi)
+        if self.after_heel_strike is None and any(
+                e.kind == 'heel_strike' for e in self._pending[first:]):
+            self.after_heel_strike = self.state
+            self.events_to_heel_strike = tuple(self.events + self._pending)
+
+
+@dataclasses.dataclass(frozen=True)
+class Replay:
+    """The event-driven simulator over one step from a section state.
+
+    Attributes:
+        start: the section state it started from.
+        end: its state right after the next heel strike (None if it fell before).
+        events: its events up to and including that heel strike's instant.
+        periodicity: max |end - start| over the full state after the shift (inf if it fell).
+        speed: mean speed over the step, m/s (nan if it fell).
+        fall: the fall reason, or None.
+    """
+
+    start: WalkerState
+    end: Optional[WalkerState]
+    events: tuple[Event, ...]
+    periodicity: float
+    speed: float
+    fall: Optional[str]
+
+    def sequence(self) -> ph.PhaseSequence:
+        """The phase sequence the simulator went through (phases.sequence_from_events)."""
+        return ph.sequence_from_events(self.events, self.start)
+
+
+def find_orbit(problem: OrbitProblem, x0: np.ndarray, rounds: int = 4,
+               **solve_args) -> tuple[OrbitSolution, Replay]:
+    """Solve, replay the solution in the event-driven simulator and, while the simulator
+    walks another phase sequence than the prescribed one, solve again over the simulator's
+    sequence from the last solution.
+
+    Returns:
+        The solution and its replay (whose sequence is the solution's).
+
+    Raises:
+        OrbitError: the sequences still differ after `rounds` solves, or the replay fell.
+    """
+    x = np.asarray(x0, dtype=float)
+    for _ in range(rounds):
+        sol = solve(problem, x, **solve_args)
+        rp = replay(sol.outcome.start, sol.program, problem.params, problem.sim)
+        if rp.end is None:
+            raise OrbitError(f'the replay of the solution fell: {rp.fall}')
+        seq = rp.sequence()
+        if seq == problem.sequence:
+            return sol, rp
+        problem, x = dataclasses.replace(problem, sequence=seq), sol.x
+    raise OrbitError(f'the simulator still left the prescribed sequence after {rounds} '
+                     'solves')
+
+
+def replay(start: WalkerState, program: StandInParams = StandInParams(),
+           params: WalkerParams = WalkerParams(), sim: SimParams = SimParams(),
+           max_time: float = 2.0) -> Replay:
+    """Walk the event-driven simulator from a section state (t = 0, the programs' clock at
+    0) to its next heel strike, with the stand-in programs of constants `program`."""
+    w, ctrl = _Recorder(params, sim, start), StandInController(program)
+    ctrl.heel_strike(start.t)
+    while w.after_heel_strike is None and not w.fallen and w.t - start.t < max_time:
+        res = w.step(ctrl.commands(w.state))
+        w.events.extend(res.events)
+        for e in res.events:
+            if e.kind == 'heel_strike':
+                ctrl.heel_strike(e.time)
+    end = w.after_heel_strike
+    if end is None:
+        return Replay(start, None, tuple(w.events), np.inf, np.nan,
+                      w.fallen or f'no heel strike within {max_time} s')
+    hs = next(e for e in w.events_to_heel_strike if e.kind == 'heel_strike')
+    dq = end.q - start.q
+    dq[kn.XH] = 0.0
+    per = float(max(np.max(np.abs(dq)), np.max(np.abs(end.qd - start.qd))))
+    speed = float((end.q[kn.XH] - start.q[kn.XH]) / (hs.time - start.t))
+    events = tuple(e for e in w.events_to_heel_strike if e.time <= hs.time)
+    return Replay(start, end, events, per, speed, None)
+
+
+def _at_origin(state: WalkerState, params: WalkerParams) -> WalkerState:
+    """A section state moved to t = 0, hip at x = 0, left stance, step 0."""
+    shift = -state.q[kn.XH] / np.cos(params.slope)
+    s = shifted_along_ground(state, params, shift)
+    return WalkerState(0.0, s.q, s.qd, s.mode, 'left', 0, False)
+
+
+def seed_from_simulator(steps: int = 4, program: StandInParams = StandInParams(),
+                        params: WalkerParams = WalkerParams(),
+                        sim: SimParams = SimParams()) -> WalkerState:
+    """A section state near the stand-in orbit: walk the simulator from the 'orbit' state
+    for `steps` steps (each restarted at its heel strike with the grid reset, as the step map
+    does), and return the last one moved to the origin."""
+    state = orbit_state()
+    r = replay(state, program, params, sim)
+    for _ in range(steps):
+        if r.end is None:
+            raise OrbitError(f'the seed walk fell: {r.fall}')
+        state = _at_origin(r.end, params)
+        r = replay(state, program, params, sim)
+    return state
+
+
+def sequence_of(start: WalkerState, program: StandInParams = StandInParams(),
+                params: WalkerParams = WalkerParams(),
+                sim: SimParams = SimParams()) -> ph.PhaseSequence:
+    """The phase sequence the simulator walks over one step from a section state."""
+    r = replay(start, program, params, sim)
+    if r.end is None:
+        raise OrbitError(f'the simulator fell over the step: {r.fall}')
+    seq = r.sequence()
+    if seq.end != SECTION:
+        raise OrbitError(f'the step ends in {seq.end}, not the section {SECTION}')
+    return seq
+
+
+@dataclasses.dataclass(frozen=True)
+class ContinuationPoint:
+    """One point of a continuation in speed.
+
+    Attributes:
+        v_target: the speed asked for, m/s.
+        solution: the solve (None when it raised).
+        replay_ok: the event-driven simulator repeated the step within 1e-6 over the same
+            phase sequence.
+        note: why the point is not accepted, or ''.
+    """
+
+    v_target: float
+    solution: Optional[OrbitSolution]
+    replay_ok: bool
+    note: str
+
+
+def continue_in_speed(first: OrbitSolution, dv: float = 0.01, max_points: int = 20,
+                      tol: float = 1e-8, log=None) -> list[ContinuationPoint]:
+    """Step the speed target by dv from a solution, each solve seeded by the last accepted
+    one (secant predictor), keeping the phase sequence; stop at the first point that does
+    not converge below tol, leaves the sequence, or whose replay in the event-driven
+    simulator does not repeat the step or follows another sequence."""
+    pr = first.problem
+    if not pr.knobs:
+        raise OrbitError('a speed family needs at least one knob')
+    points: list[ContinuationPoint] = []
+    prev, last = None, first
+    v = first.outcome.speed
+    for _ in range(max_points):
+        v = v + dv
+        problem = dataclasses.replace(pr, v_target=v)
+        x0 = last.x if prev is None else 2 * last.x - prev.x
+        try:
+            sol = solve(problem, x0)
+        except OrbitError as err:
+            try:
+                sol = solve(problem, last.x)
+            except OrbitError:
+                points.append(ContinuationPoint(v, None, False, str(err)))
+                break
+        rp = replay(sol.outcome.start, sol.program, pr.params, pr.sim)
+        note = ''
+        if sol.residual > tol:
+            note = f'not converged: residual {sol.residual:.2e} ({sol.message})'
+        elif sol.outcome.violations():
+            i, g, val, t = sol.outcome.violations()[0]
+            note = f'phase {i}: watched guard {g.name} went to {val:.3g} at t = {t:.4f} s'
+        elif rp.end is None:
+            note = f'replay fell: {rp.fall}'
+        elif rp.sequence() != pr.sequence:
+            note = 'replay followed another phase sequence'
+        elif rp.periodicity > 1e-6:
+            note = f'replay not periodic: {rp.periodicity:.2e}'
+        ok = note == ''
+        points.append(ContinuationPoint(v, sol, ok, note))
+        if log is not None:
+            log(points[-1])
+        if not ok:
+            break
+        prev, last = last, sol
+    return points
+
