@@ -47,7 +47,7 @@ from walker_sim.standin import StandInController, StandInParams, orbit_state
 __all__ = ['SECTION', 'Z_NAMES', 'section_state', 'section_coords', 'StepOutcome',
            'OrbitProblem', 'OrbitSolution', 'Replay', 'step', 'solve', 'replay',
            'seed_from_simulator', 'sequence_of', 'continue_in_speed', 'ContinuationPoint',
-           'standin_orbit_phases', 'find_orbit', 'map_jacobian']
+           'standin_orbit_phases', 'find_orbit', 'map_jacobian', 'smallest_margins']
 
 SECTION = ph.Contacts(True, Foot.HEEL, Foot.TOE)  # just after a heel strike
 _SECTION_MODE = Mode(True, Foot.HEEL, Foot.TOE)
@@ -461,6 +461,30 @@ def sequence_of(start: WalkerState, program: StandInParams = StandInParams(),
     return seq
 
 
+def _first_difference(want: ph.PhaseSequence, got: ph.PhaseSequence) -> str:
+    """Where two phase sequences first differ, in words."""
+    for i, (a, b) in enumerate(zip(want.phases, got.phases)):
+        if a != b:
+            return (f'phase {i} {a.contacts} ending at {a.guard.name} became {b.contacts} '
+                    f'ending at {b.guard.name}')
+    return f'{len(want.phases)} phases became {len(got.phases)}'
+
+
+def smallest_margins(outcome: StepOutcome, n: int = 3) -> list[tuple[int, ph.Guard, float]]:
+    """The n smallest watched-guard minima over the step (phase index, guard, minimum; m,
+    rad or N, see phases.PhaseResult.guard_min): what would bind first.  The fall guards
+    are left out, and so are minima taken at a phase's start (a contact just broken, a knee
+    just unlocked straight: the guard sits at its offset there and grows)."""
+    rows = []
+    for i, p in enumerate(outcome.result.phases):
+        for g in range(kn.NG):
+            if (g in (p.phase.guard, kn.G_HIP_LOW, kn.G_TILT) or p.guard_min[g] >= kn.INACTIVE
+                    or p.guard_min_time[g] == p.start):
+                continue
+            rows.append((i, ph.Guard(g), float(p.guard_min[g])))
+    return sorted(rows, key=lambda r: r[2])[:n]
+
+
 @dataclasses.dataclass(frozen=True)
 class ContinuationPoint:
     """One point of a continuation in speed.
@@ -480,7 +504,8 @@ class ContinuationPoint:
 
 
 def continue_in_speed(first: OrbitSolution, dv: float = 0.01, max_points: int = 20,
-                      tol: float = 1e-8, log=None) -> list[ContinuationPoint]:
+                      tol: float = 1e-8, log=None,
+                      multipliers: bool = False) -> list[ContinuationPoint]:
     """Step the speed target by dv from a solution, each solve seeded by the last accepted
     one (secant predictor), keeping the phase sequence; stop at the first point that does
     not converge below tol, leaves the sequence, or whose replay in the event-driven
@@ -496,10 +521,10 @@ def continue_in_speed(first: OrbitSolution, dv: float = 0.01, max_points: int = 
         problem = dataclasses.replace(pr, v_target=v)
         x0 = last.x if prev is None else 2 * last.x - prev.x
         try:
-            sol = solve(problem, x0)
+            sol = solve(problem, x0, multipliers=multipliers)
         except OrbitError as err:
             try:
-                sol = solve(problem, last.x)
+                sol = solve(problem, last.x, multipliers=multipliers)
             except OrbitError:
                 points.append(ContinuationPoint(v, None, False, str(err)))
                 break
@@ -513,7 +538,8 @@ def continue_in_speed(first: OrbitSolution, dv: float = 0.01, max_points: int = 
         elif rp.end is None:
             note = f'replay fell: {rp.fall}'
         elif rp.sequence() != pr.sequence:
-            note = 'replay followed another phase sequence'
+            note = 'replay followed another phase sequence: ' + _first_difference(
+                pr.sequence, rp.sequence())
         elif rp.periodicity > 1e-6:
             note = f'replay not periodic: {rp.periodicity:.2e}'
         ok = note == ''
