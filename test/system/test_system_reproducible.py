@@ -145,7 +145,10 @@ def assert_same_walk(reference, recording, from_first_recorded=False):
     the recording holds on (its subscriptions may have matched after the walk began)."""
     joints, odom, events = recording
     start = min(joints) if from_first_recorded else 0
-    assert start <= 500_000_000, f'recorded only from {start * 1e-9} s'
+    # The recorder's subscriptions can match walker_sim a little after the walk began when
+    # the walker starts last (seen: 0.586 s of sim time with the machine busy); from 1.5 s on
+    # three heel strikes remain to compare.
+    assert start <= 1_500_000_000, f'recorded only from {start * 1e-9} s'
     expected = sorted((int(round(t * 1e9)), kind, side) for t, kind, side in reference.events
                       if int(round(t * 1e9)) >= start)
     events = [e for e in events if e[0] >= start]
