@@ -42,12 +42,13 @@ from walker_sim.errors import OrbitError, PhaseSequenceError, PhaseSpecError
 from walker_sim.initial_states import shifted_along_ground
 from walker_sim.params import SimParams, WalkerParams
 from walker_sim.simulator import Event, Walker, WalkerState
-from walker_sim.standin import StandInController, StandInParams, orbit_state
+from walker_sim.standin import StandInParams, controller_for, orbit_state
 
 __all__ = ['SECTION', 'Z_NAMES', 'section_state', 'section_coords', 'StepOutcome',
            'OrbitProblem', 'OrbitSolution', 'Replay', 'step', 'solve', 'replay',
            'seed_from_simulator', 'sequence_of', 'continue_in_speed', 'ContinuationPoint',
-           'standin_orbit_phases', 'find_orbit', 'map_jacobian', 'smallest_margins']
+           'standin_orbit_phases', 'find_orbit', 'map_jacobian', 'smallest_margins',
+           'Margins', 'margin_table', 'MarginRow']
 
 SECTION = ph.Contacts(True, Foot.HEEL, Foot.TOE)  # just after a heel strike
 _SECTION_MODE = Mode(True, Foot.HEEL, Foot.TOE)
@@ -174,11 +175,13 @@ class OrbitProblem:
     Attributes:
         sequence: the phase sequence of one step, from the section to the next heel strike
             (its first phase's contact set and its end must be SECTION).
-        knobs: names of StandInParams fields that are unknowns (units of each field).
-        base: the program constants the knobs modify.
+        knobs: names of fields of `base` that are unknowns (units of each field).
+        base: the program constants the knobs modify (StandInParams or a subclass, such as
+            standin.PushOffParams; standin.controller_for picks the program).
         v_target: mean speed to reach, m/s (None: no speed row).
         speed_weight: weight of the speed row (rows are rad, rad/s and m/s).
         params, sim: walker and simulator settings.
+        margins: one-sided limits kept by penalty rows (None: only checked afterwards).
     """
 
     sequence: ph.PhaseSequence
@@ -188,12 +191,15 @@ class OrbitProblem:
     speed_weight: float = 10.0
     params: WalkerParams = WalkerParams()
     sim: SimParams = SimParams()
+    margins: Optional['Margins'] = None
 
     def __post_init__(self) -> None:
-        names = {f.name for f in dataclasses.fields(StandInParams)}
+        if not isinstance(self.base, StandInParams):
+            raise OrbitError(f'base must be StandInParams or a subclass, got {self.base!r}')
+        names = {f.name for f in dataclasses.fields(self.base)}
         for k in self.knobs:
             if k not in names:
-                raise OrbitError(f'knob {k!r} is not a StandInParams field')
+                raise OrbitError(f'knob {k!r} is not a {type(self.base).__name__} field')
         if self.sequence.phases[0].contacts != SECTION or self.sequence.end != SECTION:
             raise OrbitError(f'the sequence must start and end in {SECTION}')
 
@@ -207,8 +213,9 @@ class OrbitProblem:
 
 
 def step(problem: OrbitProblem, z: np.ndarray, p: Sequence[float] = (),
-         guess: Optional[np.ndarray] = None) -> StepOutcome:
-    """One step of the map from section coordinates z with knob values p.
+         guess: Optional[np.ndarray] = None, trace: bool = False) -> StepOutcome:
+    """One step of the map from section coordinates z with knob values p (`trace`: keep
+    every guard at every RK4 step, as the margin rows need).
 
     Raises:
         PhaseSequenceError: the step left the prescribed sequence (an end map landed in
@@ -216,8 +223,9 @@ def step(problem: OrbitProblem, z: np.ndarray, p: Sequence[float] = (),
         OrbitError: z is not a section state.
     """
     start = section_state(z, problem.params, guess)
-    program = StandInController(problem.program(p))
-    res = ph.integrate(problem.sequence, start, program, problem.params, problem.sim)
+    program = controller_for(problem.program(p))
+    res = ph.integrate(problem.sequence, start, program, problem.params, problem.sim,
+                       trace=trace)
     end = res.state
     hs = res.heel_strikes()
     if len(hs) != 1:
@@ -228,11 +236,20 @@ def step(problem: OrbitProblem, z: np.ndarray, p: Sequence[float] = (),
 
 def _rows(problem: OrbitProblem, x: np.ndarray) -> np.ndarray:
     z, p = problem.split(x)
-    out = step(problem, z, p)
+    out = step(problem, z, p, trace=problem.margins is not None)
     rows = out.z_end - z
     if problem.v_target is not None:
         rows = np.append(rows, problem.speed_weight * (out.speed - problem.v_target))
+    if problem.margins is not None:
+        rows = np.append(rows, [r.penalty for r in margin_table(problem, out)])
     return rows
+
+
+def _n_rows(problem: OrbitProblem) -> int:
+    n = len(Z_NAMES) + (problem.v_target is not None)
+    if problem.margins is not None:
+        n += len(_margin_slots(problem.sequence))
+    return n
 
 
 @dataclasses.dataclass(frozen=True)
@@ -305,7 +322,7 @@ def solve(problem: OrbitProblem, x0: np.ndarray, diff_step: float = 1e-6, tol: f
         OrbitError: the start x0 itself leaves the sequence.
     """
     x0 = np.asarray(x0, dtype=float)
-    n_rows = len(Z_NAMES) + (problem.v_target is not None)
+    n_rows = _n_rows(problem)
     try:
         _rows(problem, x0)
     except (PhaseSequenceError, PhaseSpecError, OrbitError) as err:
@@ -320,7 +337,7 @@ def solve(problem: OrbitProblem, x0: np.ndarray, diff_step: float = 1e-6, tol: f
     sol = least_squares(fun, x0, jac='3-point', diff_step=diff_step, method='trf',
                         x_scale='jac', xtol=tol, ftol=tol, gtol=tol, max_nfev=max_nfev)
     z, p = problem.split(sol.x)
-    out = step(problem, z, p)
+    out = step(problem, z, p, trace=problem.margins is not None)
     mult = np.array([])
     if multipliers:
         mult = np.linalg.eigvals(map_jacobian(problem, z, p))
@@ -404,7 +421,7 @@ def replay(start: WalkerState, program: StandInParams = StandInParams(),
            max_time: float = 2.0) -> Replay:
     """Walk the event-driven simulator from a section state (t = 0, the programs' clock at
     0) to its next heel strike, with the stand-in programs of constants `program`."""
-    w, ctrl = _Recorder(params, sim, start), StandInController(program)
+    w, ctrl = _Recorder(params, sim, start), controller_for(program)
     ctrl.heel_strike(start.t)
     while w.after_heel_strike is None and not w.fallen and w.t - start.t < max_time:
         res = w.step(ctrl.commands(w.state))
@@ -485,6 +502,104 @@ def smallest_margins(outcome: StepOutcome, n: int = 3) -> list[tuple[int, ph.Gua
     return sorted(rows, key=lambda r: r[2])[:n]
 
 
+_FORCE_GUARDS = (ph.Guard.KNEE_UNLOCK, ph.Guard.HEEL1_UNLOAD, ph.Guard.TOE1_UNLOAD,
+                 ph.Guard.HEEL2_UNLOAD, ph.Guard.TOE2_UNLOAD)
+
+
+@dataclasses.dataclass(frozen=True)
+class Margins:
+    """One-sided limits of a step, kept by the solve as penalty rows.
+
+    For every phase and every watched guard other than the phase's own (and the falls):
+
+    * a contact that must hold (an UNLOAD guard, or the knee stop's KNEE_UNLOCK): its normal
+      force stays >= `min_force` (N) over the whole phase;
+    * a heel or toe off the ground (a DOWN guard): its height stays >= `min_height` (m), and a
+      free knee (KNEE_STRIKE) stays flexed >= 0 rad, both after the phase's first instant (a
+      contact just broken, a knee just unlocked straight, sits at its offset there).
+
+    Each row is weight * max(0, limit - smallest value), so a solution of residual 0 meets
+    every limit, and a limit that cannot be met shows as the largest row.  Impact
+    admissibility is not a row: an inadmissible impact leaves the sequence (a failed trial).
+
+    Attributes:
+        min_force: N.  min_height: m.
+        force_weight: rows per N.  height_weight: rows per m.  angle_weight: rows per rad.
+    """
+
+    min_force: float = 5.0
+    min_height: float = 0.0
+    force_weight: float = 0.05
+    height_weight: float = 100.0
+    angle_weight: float = 10.0
+
+    def __post_init__(self) -> None:
+        for name in ('force_weight', 'height_weight', 'angle_weight'):
+            if not getattr(self, name) > 0.0:
+                raise OrbitError(f'Margins.{name} must be > 0, got {getattr(self, name)}')
+        if self.min_force < 0.0 or self.min_height < 0.0:
+            raise OrbitError('Margins limits must be >= 0')
+
+
+@dataclasses.dataclass(frozen=True)
+class MarginRow:
+    """One margin of a step.
+
+    Attributes:
+        phase: phase index.  guard: the watched guard.
+        smallest: its smallest value over the phase (N, m or rad), inf if never sampled.
+        limit: the limit it must stay above (same unit).
+        time: where the smallest value was taken, s.
+        penalty: the row the solve sees (weighted shortfall, >= 0).
+    """
+
+    phase: int
+    guard: ph.Guard
+    smallest: float
+    limit: float
+    time: float
+    penalty: float
+
+
+def _margin_slots(sequence: ph.PhaseSequence) -> list[tuple[int, ph.Guard]]:
+    """(phase index, guard) of every margin row of a sequence: a fixed list, so the number
+    of rows does not depend on the trajectory."""
+    return [(i, g) for i, p in enumerate(sequence.phases)
+            for g in ph.active_guards(p.contacts)
+            if g != p.guard and g not in (ph.Guard.HIP_LOW, ph.Guard.TILT)]
+
+
+def margin_table(problem: OrbitProblem, outcome: StepOutcome) -> list[MarginRow]:
+    """Every margin row of a step integrated with trace=True (step(..., trace=True)).
+
+    Raises:
+        OrbitError: the problem has no margins or the step has no trace.
+    """
+    m = problem.margins
+    if m is None:
+        raise OrbitError('the problem has no margins')
+    rows = []
+    for i, g in _margin_slots(problem.sequence):
+        pr = outcome.result.phases[i]
+        if pr.trace_g.shape[0] == 0:
+            raise OrbitError('margin_table needs a step integrated with trace=True')
+        vals, ts = pr.trace_g[:, int(g)], pr.trace_t
+        if g in _FORCE_GUARDS:
+            limit, w = m.min_force, m.force_weight
+        else:
+            limit = 0.0 if g == ph.Guard.KNEE_STRIKE else m.min_height
+            w = m.angle_weight if g == ph.Guard.KNEE_STRIKE else m.height_weight
+            keep = ts > pr.start
+            vals, ts = vals[keep], ts[keep]
+        if vals.size == 0:
+            rows.append(MarginRow(i, g, np.inf, limit, pr.start, 0.0))
+            continue
+        j = int(np.argmin(vals))
+        rows.append(MarginRow(i, g, float(vals[j]), limit, float(ts[j]),
+                              w * max(0.0, limit - float(vals[j]))))
+    return rows
+
+
 @dataclasses.dataclass(frozen=True)
 class ContinuationPoint:
     """One point of a continuation in speed.
@@ -532,6 +647,11 @@ def continue_in_speed(first: OrbitSolution, dv: float = 0.01, max_points: int = 
         note = ''
         if sol.residual > tol:
             note = f'not converged: residual {sol.residual:.2e} ({sol.message})'
+            if pr.margins is not None:
+                b = max(margin_table(problem, sol.outcome), key=lambda r: r.penalty)
+                if b.penalty > 0.0:
+                    note += (f'; binding margin: phase {b.phase} {b.guard.name} '
+                             f'{b.smallest:.4g} < {b.limit:.4g} at t = {b.time:.4f} s')
         elif sol.outcome.violations():
             i, g, val, t = sol.outcome.violations()[0]
             note = f'phase {i}: watched guard {g.name} went to {val:.3g} at t = {t:.4f} s'

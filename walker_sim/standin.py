@@ -100,3 +100,48 @@ class StandInController:
         if state.stance_side == 'right':
             return JointCommands(np.array(swing + stance), np.array(k_swing + k_stance))
         return JointCommands(np.array(stance + swing), np.array(k_stance + k_swing))
+
+
+@dataclasses.dataclass(frozen=True)
+class PushOffParams(StandInParams):
+    """The stand-in programs plus a stance-ankle push in late stance (rad, s, N m/rad).
+
+    From `push_time` after the heel strike the stance ankle's equilibrium ramps (smoothstep
+    over `push_ramp`) from the stand-in value to `push_ankle` (negative: plantarflexion,
+    which lifts the heel once the torque exceeds the weight's moment about the toe) and its
+    stiffness from `stance_ankle_stiffness` to `push_stiffness`.  Meant to start after the
+    swing knee's lock, so the stance foot goes onto its toe (heel-off) before the next heel
+    strike.  With `push_time` beyond the step, the programs are the stand-in's.
+    """
+
+    push_time: float = 0.66
+    push_ramp: float = 0.04
+    push_ankle: float = -0.35
+    push_stiffness: float = 600.0
+
+
+class PushOffController(StandInController):
+    """StandInController with the late-stance ankle push of PushOffParams."""
+
+    def __init__(self, params: PushOffParams = PushOffParams()) -> None:
+        super().__init__(params)
+
+    def commands(self, state: WalkerState) -> JointCommands:
+        """The stand-in commands, the stance ankle blended towards the push program."""
+        cmd = super().commands(state)
+        p = self.p
+        s = smoothstep((state.t - self.last_heel_strike - p.push_time) / p.push_ramp)
+        if s == 0.0:
+            return cmd
+        j = 2 if state.stance_side == 'left' else 5  # the stance ankle
+        eq, k = cmd.equilibrium.copy(), cmd.stiffness.copy()
+        eq[j] = eq[j] + (p.push_ankle - eq[j]) * s
+        k[j] = k[j] + (p.push_stiffness - k[j]) * s
+        return JointCommands(eq, k)
+
+
+def controller_for(params: StandInParams) -> StandInController:
+    """A fresh program for the constants: PushOffController for PushOffParams."""
+    if isinstance(params, PushOffParams):
+        return PushOffController(params)
+    return StandInController(params)

@@ -7,7 +7,11 @@ least_squares takes a small step from the previous point) over the orbit's phase
 printing each point and why the family stops.
 
     python research/scripts/orbit_continuation.py [--knobs hip_amplitude] [--dv 0.01]
-        [--points 20]
+        [--points 20] [--margins [--min-force 5] [--min-height 0]]
+
+With --margins the contact-force and clearance limits (orbits.Margins) are penalty rows of
+every solve of the family (the first orbit is found without them), and a point that cannot
+meet them reports the binding one.
 """
 
 import argparse
@@ -41,6 +45,9 @@ def main() -> None:
     ap.add_argument('--dv', type=float, default=0.01, help='speed increment, m/s')
     ap.add_argument('--points', type=int, default=20)
     ap.add_argument('--multipliers', action='store_true', help='at every point (slower)')
+    ap.add_argument('--margins', action='store_true', help='keep the limits as penalty rows')
+    ap.add_argument('--min-force', type=float, default=5.0, help='N, with --margins')
+    ap.add_argument('--min-height', type=float, default=0.0, help='m, with --margins')
     args = ap.parse_args()
     knobs = tuple(args.knobs.split(','))
     t0 = time.perf_counter()
@@ -53,7 +60,9 @@ def main() -> None:
     print(f'  multipliers {np.array2string(sol.multipliers, precision=4)}')
     print(f'  stand-in sequence: {sol.problem.sequence == ob.standin_orbit_phases()}; '
           f'{time.perf_counter() - t0:.1f} s')
-    problem = ob.OrbitProblem(sol.problem.sequence, knobs=knobs)
+    margins = (ob.Margins(min_force=args.min_force, min_height=args.min_height)
+               if args.margins else None)
+    problem = ob.OrbitProblem(sol.problem.sequence, knobs=knobs, margins=margins)
     x0 = np.concatenate([sol.z, [getattr(problem.base, k) for k in knobs]])
     first = ob.solve(problem, x0, multipliers=False)
 
@@ -70,6 +79,12 @@ def main() -> None:
     if good and not args.multipliers:
         last = ob.solve(last.problem, last.x)  # the multipliers at the last accepted point
     print(f'last accepted: {describe(last, knobs)}')
+    if margins is not None:
+        rows = sorted(ob.margin_table(last.problem, last.outcome),
+                      key=lambda r: r.smallest - r.limit)[:3]
+        print('  closest margins: ' + ', '.join(
+            f'phase {r.phase} {r.guard.name} {r.smallest:.4g} (limit {r.limit:.4g})'
+            for r in rows))
     print(f'  multipliers {np.array2string(last.multipliers, precision=4)}')
     print(f'{time.perf_counter() - t0:.1f} s')
 
