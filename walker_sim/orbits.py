@@ -33,7 +33,7 @@ import dataclasses
 from typing import Optional, Sequence
 
 import numpy as np
-from scipy.optimize import least_squares
+from scipy.optimize import least_squares, minimize
 
 from walker_sim import kernels as kn
 from walker_sim import phases as ph
@@ -42,13 +42,14 @@ from walker_sim.errors import OrbitError, PhaseSequenceError, PhaseSpecError
 from walker_sim.initial_states import shifted_along_ground
 from walker_sim.params import SimParams, WalkerParams
 from walker_sim.simulator import Event, Walker, WalkerState
-from walker_sim.standin import StandInParams, controller_for, orbit_state
+from walker_sim.standin import PushOffParams, StandInParams, controller_for, orbit_state
 
 __all__ = ['SECTION', 'Z_NAMES', 'section_state', 'section_coords', 'StepOutcome',
            'OrbitProblem', 'OrbitSolution', 'Replay', 'step', 'solve', 'replay',
            'seed_from_simulator', 'sequence_of', 'continue_in_speed', 'ContinuationPoint',
            'standin_orbit_phases', 'find_orbit', 'map_jacobian', 'smallest_margins',
-           'Margins', 'margin_table', 'MarginRow']
+           'Margins', 'margin_table', 'MarginRow', 'solve_constrained', 'pushoff_phases',
+           'PUSHOFF_SEED']
 
 SECTION = ph.Contacts(True, Foot.HEEL, Foot.TOE)  # just after a heel strike
 _SECTION_MODE = Mode(True, Foot.HEEL, Foot.TOE)
@@ -81,6 +82,33 @@ def standin_orbit_phases() -> ph.PhaseSequence:
         ph.Phase(ph.Contacts(False, Foot.HEEL, Foot.TOE_SLIDE), ph.Guard.TOE2_UNLOAD),
         ph.Phase(ph.Contacts(False, Foot.HEEL, Foot.AIR), ph.Guard.TOE1_DOWN),
     ) + base[5:], SECTION)
+
+
+# The stand-in programs with a mild late-stance ankle push (heel-off 0.756 s, heel strike
+# 0.882 s from the stand-in orbit's section state; research/notes/orbits.md).
+PUSHOFF_SEED = PushOffParams(push_time=0.72, push_ankle=-0.1, push_stiffness=300.0)
+
+
+def pushoff_phases(end: Optional[ph.Contacts] = SECTION) -> ph.PhaseSequence:
+    """A push-off step: the stand-in orbit's double support and swing (phases 0-6 of
+    standin_orbit_phases: foot flat, trailing toe off, swing knee strike, which lifts the
+    stance heel, heel back down), then
+
+    7. (knee locked, FLAT, AIR) until the stance heel's force reaches zero (heel-off, the
+       late-stance ankle push of PushOffParams);
+    8. (knee locked, TOE, AIR), the stance foot on its toe, until the heel strike (then the
+       trailing knee strikes).
+
+    `end`: the contact set the heel strike must land in.  SECTION keeps the trailing toe on
+    the ground through the heel strike; with the PUSHOFF_SEED programs the heel-strike
+    impulse pulls on it and it leaves (end (knee locked, HEEL, AIR)).
+    """
+    base = standin_orbit_phases().phases
+    return ph.PhaseSequence(base[:7] + (
+        ph.Phase(ph.Contacts(True, Foot.FLAT, Foot.AIR), ph.Guard.HEEL1_UNLOAD),
+        ph.Phase(ph.Contacts(True, Foot.TOE, Foot.AIR), ph.Guard.HEEL2_DOWN,
+                 (ph.KneeStrike(),)),
+    ), end)
 
 
 def _anchored(model: Model, q: np.ndarray) -> Mode:
@@ -346,6 +374,88 @@ def solve(problem: OrbitProblem, x0: np.ndarray, diff_step: float = 1e-6, tol: f
                          _periodicity(out), mult, int(sol.nfev), str(sol.message))
 
 
+def _constraint_rows(problem: OrbitProblem, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(equality rows: periodicity and speed; inequality rows: weighted margin - limit,
+    clipped at 1 and 1 where a guard was never sampled)."""
+    z, p = problem.split(x)
+    out = step(problem, z, p, trace=True)
+    eq = out.z_end - z
+    if problem.v_target is not None:
+        eq = np.append(eq, problem.speed_weight * (out.speed - problem.v_target))
+    m = problem.margins
+    ineq = []
+    for r in margin_table(problem, out):
+        w = (m.force_weight if r.guard in _FORCE_GUARDS else
+             m.angle_weight if r.guard == ph.Guard.KNEE_STRIKE else m.height_weight)
+        ineq.append(min(1.0, w * (r.smallest - r.limit)))
+    return eq, np.array(ineq)
+
+
+def solve_constrained(problem: OrbitProblem, x0: np.ndarray, diff_step: float = 1e-6,
+                      tol: float = 1e-12, max_iter: int = 60,
+                      multipliers: bool = False) -> OrbitSolution:
+    """Solve for a fixed point with the margins as inequalities (SLSQP).
+
+    Minimises the scaled distance from x0 subject to the periodicity and speed rows = 0 and
+    every margin row (problem.margins, weighted as in Margins) >= 0.  The rows and their
+    central-difference Jacobian (relative step `diff_step`) are evaluated together once per
+    iterate.  The reported residual is the largest equality row or margin shortfall.
+
+    Raises:
+        OrbitError: the problem has no margins, or the start leaves the sequence.
+    """
+    if problem.margins is None:
+        raise OrbitError('solve_constrained needs problem.margins')
+    x0 = np.asarray(x0, dtype=float)
+    scale = np.maximum(np.abs(x0), 1e-2)
+    cache: dict = {}
+    try:
+        _constraint_rows(problem, x0)
+    except (PhaseSequenceError, PhaseSpecError, OrbitError) as err:
+        raise OrbitError(f'the start leaves the sequence: {err}') from err
+
+    def rows(u):
+        key = u.tobytes()
+        if key not in cache:
+            x = x0 + u * scale
+            try:
+                eq, ineq = _constraint_rows(problem, x)
+                jeq = np.empty((len(eq), len(u)))
+                jin = np.empty((len(ineq), len(u)))
+                for j in range(len(u)):
+                    h = diff_step * max(1.0, abs(x[j])) / scale[j]
+                    e = np.zeros(len(u))
+                    e[j] = h
+                    ep, ip = _constraint_rows(problem, x0 + (u + e) * scale)
+                    em, im = _constraint_rows(problem, x0 + (u - e) * scale)
+                    jeq[:, j], jin[:, j] = (ep - em) / (2 * h), (ip - im) / (2 * h)
+            except (PhaseSequenceError, PhaseSpecError, OrbitError):
+                n_eq = len(Z_NAMES) + (problem.v_target is not None)
+                n_in = len(_margin_slots(problem.sequence))
+                eq, ineq = np.full(n_eq, _FAILED_ROW), np.full(n_in, -_FAILED_ROW)
+                jeq, jin = np.zeros((n_eq, len(u))), np.zeros((n_in, len(u)))
+            cache.clear()
+            cache[key] = (eq, ineq, jeq, jin)
+        return cache[key]
+
+    cons = [{'type': 'eq', 'fun': lambda u: rows(u)[0], 'jac': lambda u: rows(u)[2]},
+            {'type': 'ineq', 'fun': lambda u: rows(u)[1], 'jac': lambda u: rows(u)[3]}]
+    res = minimize(lambda u: 0.5 * float(u @ u), np.zeros(len(x0)), jac=lambda u: u,
+                   method='SLSQP', constraints=cons,
+                   options={'ftol': tol, 'maxiter': max_iter})
+    x = x0 + res.x * scale
+    z, p = problem.split(x)
+    out = step(problem, z, p, trace=True)
+    eq, ineq = _constraint_rows(problem, x)
+    residual = float(max(np.max(np.abs(eq)), -min(0.0, float(np.min(ineq, initial=0.0)))))
+    mult = np.array([])
+    if multipliers:
+        mult = np.linalg.eigvals(map_jacobian(problem, z, p))
+        mult = mult[np.argsort(-np.abs(mult))]
+    return OrbitSolution(problem, x, out, residual, _periodicity(out), mult, int(res.nfev),
+                         str(res.message))
+
+
 class _Recorder(Walker):
     """The event-driven simulator, noting its state right after its first heel strike (the
     event table's handler with its settle step: the state the next period continues from)."""
@@ -515,8 +625,9 @@ class Margins:
     * a contact that must hold (an UNLOAD guard, or the knee stop's KNEE_UNLOCK): its normal
       force stays >= `min_force` (N) over the whole phase;
     * a heel or toe off the ground (a DOWN guard): its height stays >= `min_height` (m), and a
-      free knee (KNEE_STRIKE) stays flexed >= 0 rad, both after the phase's first instant (a
-      contact just broken, a knee just unlocked straight, sits at its offset there).
+      free knee (KNEE_STRIKE) stays flexed >= 0 rad, both from the first sample where the
+      value falls (a contact just broken, a knee just unlocked straight, starts at its offset
+      and rises: that rise is not a margin, a later dip is).
 
     Each row is weight * max(0, limit - smallest value), so a solution of residual 0 meets
     every limit, and a limit that cannot be met shows as the largest row.  Impact
@@ -591,6 +702,9 @@ def margin_table(problem: OrbitProblem, outcome: StepOutcome) -> list[MarginRow]
             w = m.angle_weight if g == ph.Guard.KNEE_STRIKE else m.height_weight
             keep = ts > pr.start
             vals, ts = vals[keep], ts[keep]
+            falls = np.flatnonzero(np.diff(vals) < 0.0)  # skip the rise after lift-off
+            first = int(falls[0]) if falls.size else vals.size
+            vals, ts = vals[first:], ts[first:]
         if vals.size == 0:
             rows.append(MarginRow(i, g, np.inf, limit, pr.start, 0.0))
             continue
@@ -619,13 +733,15 @@ class ContinuationPoint:
 
 
 def continue_in_speed(first: OrbitSolution, dv: float = 0.01, max_points: int = 20,
-                      tol: float = 1e-8, log=None,
-                      multipliers: bool = False) -> list[ContinuationPoint]:
+                      tol: float = 1e-8, log=None, multipliers: bool = False,
+                      constrained: bool = False) -> list[ContinuationPoint]:
     """Step the speed target by dv from a solution, each solve seeded by the last accepted
     one (secant predictor), keeping the phase sequence; stop at the first point that does
     not converge below tol, leaves the sequence, or whose replay in the event-driven
-    simulator does not repeat the step or follows another sequence."""
+    simulator does not repeat the step or follows another sequence.  `constrained`: each
+    point by solve_constrained (SLSQP, margins as inequalities) instead of solve."""
     pr = first.problem
+    solver = solve_constrained if constrained else solve
     if not pr.knobs:
         raise OrbitError('a speed family needs at least one knob')
     points: list[ContinuationPoint] = []
@@ -636,10 +752,10 @@ def continue_in_speed(first: OrbitSolution, dv: float = 0.01, max_points: int = 
         problem = dataclasses.replace(pr, v_target=v)
         x0 = last.x if prev is None else 2 * last.x - prev.x
         try:
-            sol = solve(problem, x0, multipliers=multipliers)
+            sol = solver(problem, x0, multipliers=multipliers)
         except OrbitError as err:
             try:
-                sol = solve(problem, last.x, multipliers=multipliers)
+                sol = solver(problem, last.x, multipliers=multipliers)
             except OrbitError:
                 points.append(ContinuationPoint(v, None, False, str(err)))
                 break

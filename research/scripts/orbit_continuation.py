@@ -47,6 +47,8 @@ def main() -> None:
     ap.add_argument('--multipliers', action='store_true', help='at every point (slower)')
     ap.add_argument('--margins', action='store_true', help='keep the limits as penalty rows')
     ap.add_argument('--min-force', type=float, default=5.0, help='N, with --margins')
+    ap.add_argument('--slsqp', action='store_true',
+                    help='with --margins: SLSQP, margins as inequalities')
     ap.add_argument('--min-height', type=float, default=0.0, help='m, with --margins')
     args = ap.parse_args()
     knobs = tuple(args.knobs.split(','))
@@ -73,7 +75,7 @@ def main() -> None:
               + (f'\n    {pt.note}' if pt.note else ''), flush=True)
 
     pts = ob.continue_in_speed(first, dv=args.dv, max_points=args.points, log=log,
-                               multipliers=args.multipliers)
+                               multipliers=args.multipliers, constrained=args.slsqp)
     good = [p for p in pts if p.replay_ok]
     last = good[-1].solution if good else first
     if good and not args.multipliers:

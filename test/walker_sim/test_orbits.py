@@ -5,12 +5,16 @@ zero-order hold reset at each heel strike; its fixed point is solved over a pres
 phase sequence and judged by the event-driven simulator started at the solution.
 """
 
+import dataclasses
+
 import numpy as np
 import pytest
 
 from walker_sim import orbits as ob
-from walker_sim.errors import OrbitError
-from walker_sim.standin import orbit_state
+from walker_sim import phases as ph
+from walker_sim.dynamics import Foot
+from walker_sim.errors import OrbitError, PhaseSequenceError
+from walker_sim.standin import controller_for, orbit_state
 
 PERTURBATION = np.array([2e-3, -1e-3, 1.5e-3, 1e-2, -1e-2])  # rad, rad/s
 
@@ -83,3 +87,47 @@ def test_malformed_problems_are_refused(seed):
         ob.OrbitProblem(ob.standin_orbit_phases(), knobs=('hip_amplitudo',))
     with pytest.raises(OrbitError, match='section'):
         ob.section_coords(orbit_state())  # knee free: not the section
+
+
+def test_margin_rows_are_met_at_the_stand_in_orbit(solved):
+    """Every contact that must hold carries >= 5 N, no heel or toe dips below the ground."""
+    problem = dataclasses.replace(solved.problem, margins=ob.Margins())
+    rows = ob.margin_table(problem, ob.step(problem, solved.z, trace=True))
+    assert len(rows) == len(ob._margin_slots(problem.sequence))
+    assert all(r.penalty == 0.0 and r.smallest >= r.limit for r in rows)
+
+
+def test_a_solve_with_margin_rows_keeps_them(solved):
+    problem = ob.OrbitProblem(ob.standin_orbit_phases(), knobs=('trailing_ankle_stiffness',),
+                              v_target=solved.outcome.speed + 0.005, margins=ob.Margins())
+    x0 = np.append(solved.z, solved.program.trailing_ankle_stiffness)
+    sol = ob.solve(problem, x0, multipliers=False)
+    assert sol.residual < 1e-8
+    assert all(r.smallest >= r.limit for r in ob.margin_table(problem, sol.outcome))
+
+
+@pytest.mark.slow
+def test_the_constrained_solve_keeps_margins_at_its_solution(solved):
+    problem = ob.OrbitProblem(ob.standin_orbit_phases(),
+                              knobs=('trailing_ankle_stiffness', 'hip_amplitude'),
+                              v_target=solved.outcome.speed + 0.01, margins=ob.Margins())
+    x0 = np.concatenate([solved.z, [solved.program.trailing_ankle_stiffness,
+                                    solved.program.hip_amplitude]])
+    sol = ob.solve_constrained(problem, x0)
+    assert sol.residual < 1e-8
+    assert all(r.smallest >= r.limit - 1e-9 for r in ob.margin_table(problem, sol.outcome))
+
+
+def test_the_push_off_phase_list_integrates_from_its_seed(solved):
+    """The push-off order (heel-off in late stance, the stance foot on its toe at the heel
+    strike) from the stand-in orbit's section state with the seed's ankle push; the
+    heel-strike impulse then pulls on the trailing toe, so the step ends off the section."""
+    seq = ob.pushoff_phases(end=None)
+    res = ph.integrate(seq, solved.outcome.start, controller_for(ob.PUSHOFF_SEED))
+    heel_off, heel_strike = res.phases[7].end, res.heel_strikes()[0][0]
+    assert heel_strike - heel_off > 0.04  # s: on the toe for more than 40 ms
+    assert all(p.violations() == [] for p in res.phases)
+    assert ph.Contacts.of(res.state.mode) == ph.Contacts(True, Foot.HEEL, Foot.AIR)
+    with pytest.raises(PhaseSequenceError, match='toe_off'):
+        ph.integrate(ob.pushoff_phases(), solved.outcome.start,
+                     controller_for(ob.PUSHOFF_SEED))
