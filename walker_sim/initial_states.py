@@ -83,7 +83,7 @@ def shifted_along_ground(state: WalkerState, params: WalkerParams,
     anchors = tuple(a + distance for a in state.mode.anchors)
     mode = Mode(state.mode.knee_locked, state.mode.foot1, state.mode.foot2, anchors)
     return WalkerState(state.t, q, state.qd.copy(), mode, state.stance_side,
-                       state.step_index, state.swing_started)
+                       state.step_index, state.swing_started, state.foot2_was_down)
 
 
 def starts_at_heel_strike(name: str) -> bool:

@@ -44,20 +44,59 @@ from walker_sim.params import SimParams, WalkerParams
 from walker_sim.simulator import Event, Walker, WalkerState
 from walker_sim.standin import PushOffParams, StandInParams, controller_for, orbit_state
 
-__all__ = ['SECTION', 'Z_NAMES', 'section_state', 'section_coords', 'StepOutcome',
+__all__ = ['SECTION', 'AIR_SECTION', 'SECTIONS', 'Section', 'section_of', 'Z_NAMES',
+           'section_state', 'section_coords', 'StepOutcome',
            'OrbitProblem', 'OrbitSolution', 'Replay', 'step', 'solve', 'replay',
            'seed_from_simulator', 'sequence_of', 'continue_in_speed', 'ContinuationPoint',
            'standin_orbit_phases', 'find_orbit', 'map_jacobian', 'smallest_margins',
            'Margins', 'margin_table', 'MarginRow', 'solve_constrained', 'pushoff_phases',
-           'PUSHOFF_SEED']
+           'PUSHOFF_SEED', 'pushoff_air_phases']
 
 SECTION = ph.Contacts(True, Foot.HEEL, Foot.TOE)  # just after a heel strike
-_SECTION_MODE = Mode(True, Foot.HEEL, Foot.TOE)
+AIR_SECTION = ph.Contacts(True, Foot.HEEL, Foot.AIR)  # ... when the trailing toe left at it
 Z_NAMES = ('th1', 'th2', 'th1f', 'th1d', 'th2d')
-_ZQ = (kn.TH1, kn.TH2, kn.TH1F)  # independent positions (x_h = 0)
-_DQ = (kn.YH, kn.THB, kn.TH2S, kn.TH2F)  # fixed by the constraints
-_ZV = (kn.TH1, kn.TH2)  # independent velocities
-_DV = (kn.XH, kn.YH, kn.THB, kn.TH2S, kn.TH1F, kn.TH2F)
+
+
+@dataclasses.dataclass(frozen=True)
+class Section:
+    """A Poincare section just after a heel strike and its chart.
+
+    Attributes:
+        contacts: the contact set (the trailing knee locked, the new stance foot on its heel).
+        names: the independent coordinates z (positions, then velocities; rad, rad/s).
+        zq, dq: independent and dependent positions (kernels indices; x_h is put at 0).
+        zv, dv: independent and dependent velocities.
+    """
+
+    contacts: ph.Contacts
+    names: tuple[str, ...]
+    zq: tuple[int, ...]
+    dq: tuple[int, ...]
+    zv: tuple[int, ...]
+    dv: tuple[int, ...]
+
+
+# The trailing foot on its toe: heel 1 and toe 2 pinned, 3 + 2 independent coordinates.
+_HEEL_TOE = Section(SECTION, Z_NAMES, (kn.TH1, kn.TH2, kn.TH1F),
+                    (kn.YH, kn.THB, kn.TH2S, kn.TH2F), (kn.TH1, kn.TH2),
+                    (kn.XH, kn.YH, kn.THB, kn.TH2S, kn.TH1F, kn.TH2F))
+# The trailing foot in the air (its toe left at the heel strike): heel 1 pinned, the trailing
+# foot free, 4 + 4 independent coordinates.
+_HEEL_AIR = Section(AIR_SECTION, ('th1', 'th2', 'th1f', 'th2f', 'th1d', 'th2d', 'th1fd',
+                                  'th2fd'),
+                    (kn.TH1, kn.TH2, kn.TH1F, kn.TH2F), (kn.YH, kn.THB, kn.TH2S),
+                    (kn.TH1, kn.TH2, kn.TH1F, kn.TH2F), (kn.XH, kn.YH, kn.THB, kn.TH2S))
+SECTIONS = {s.contacts: s for s in (_HEEL_TOE, _HEEL_AIR)}
+
+
+def section_of(contacts: ph.Contacts) -> Section:
+    """The section chart of a contact set (SECTION or AIR_SECTION)."""
+    if contacts not in SECTIONS:
+        raise OrbitError(f'{contacts} is not a section (known: '
+                         f'{", ".join(str(c) for c in SECTIONS)})')
+    return SECTIONS[contacts]
+
+
 _FAILED_ROW = 10.0  # residual of every row when a trial step leaves the sequence
 
 
@@ -111,57 +150,93 @@ def pushoff_phases(end: Optional[ph.Contacts] = SECTION) -> ph.PhaseSequence:
     ), end)
 
 
-def _anchored(model: Model, q: np.ndarray) -> Mode:
-    """The section mode with heel 1 and toe 2 anchored where they are at q."""
+def pushoff_air_phases() -> ph.PhaseSequence:
+    """The push-off step from AIR_SECTION (the trailing toe left at the heel strike, the
+    trailing leg swinging from the start), to the next such heel strike:
+
+    0. (knee locked, HEEL, AIR) until the trailing knee unlocks (at once: its flexion
+       command, with no ground reaction to hold it straight);
+    1. (free, HEEL, AIR) until the stance toe comes down (foot flat);
+    2. (free, FLAT, AIR) until the swing knee strikes, which lifts the stance heel;
+    3. (locked, TOE, AIR) until the heel is back down;
+    4. (locked, FLAT, AIR) until heel-off (the late-stance ankle push of PushOffParams);
+    5. (locked, TOE, AIR) until the heel strike (then the trailing knee strikes), whose
+       impulse lifts the trailing toe.
+
+    From PUSHOFF_SEED's own end state this order is not walked: research/notes/orbits.md.
+    """
+    locked, free = True, False
+    return ph.PhaseSequence((
+        ph.Phase(ph.Contacts(locked, Foot.HEEL, Foot.AIR), ph.Guard.KNEE_UNLOCK),
+        ph.Phase(ph.Contacts(free, Foot.HEEL, Foot.AIR), ph.Guard.TOE1_DOWN),
+        ph.Phase(ph.Contacts(free, Foot.FLAT, Foot.AIR), ph.Guard.KNEE_STRIKE),
+        ph.Phase(ph.Contacts(locked, Foot.TOE, Foot.AIR), ph.Guard.HEEL1_DOWN),
+        ph.Phase(ph.Contacts(locked, Foot.FLAT, Foot.AIR), ph.Guard.HEEL1_UNLOAD),
+        ph.Phase(ph.Contacts(locked, Foot.TOE, Foot.AIR), ph.Guard.HEEL2_DOWN,
+                 (ph.KneeStrike(),)),
+    ), AIR_SECTION)
+
+
+def _anchored(model: Model, q: np.ndarray, contacts: ph.Contacts) -> Mode:
+    """The section mode with its contacts anchored where they are at q."""
     pts = model.points(q)
-    return dataclasses.replace(_SECTION_MODE, anchors=(
-        model.along_ground(pts[kn.PT_HEEL1]), 0.0, 0.0, model.along_ground(pts[kn.PT_TOE2])))
+    toe2 = model.along_ground(pts[kn.PT_TOE2]) if contacts.foot2 != Foot.AIR else 0.0
+    return Mode(contacts.knee_locked, contacts.foot1, contacts.foot2,
+                (model.along_ground(pts[kn.PT_HEEL1]), 0.0, 0.0, toe2))
 
 
 def section_state(z: np.ndarray, params: WalkerParams = WalkerParams(),
                   guess: Optional[np.ndarray] = None, t: float = 0.0,
-                  stance_side: str = 'left') -> WalkerState:
-    """The section state of independent coordinates z (Z_NAMES: rad, rad/s).
+                  stance_side: str = 'left', section: ph.Contacts = SECTION) -> WalkerState:
+    """The state of independent coordinates z on a section (its Section.names: rad, rad/s).
 
-    The dependent positions (hip height, body angle, swing shank, swing foot) are solved by
-    Gauss-Newton on the mode's constraints from `guess` (a q near the answer, default the
-    reference orbit's), the dependent velocities from Phi qd = 0.
+    The dependent positions (hip height, body angle, swing shank and, on SECTION, the swing
+    foot) are solved by Gauss-Newton on the mode's constraints from `guess` (a q near the
+    answer, default the reference orbit's), the dependent velocities from Phi qd = 0.  On
+    AIR_SECTION the state notes that the airborne trailing foot was on the ground (as the
+    simulator's heel strike does), so its next landing is a heel strike, not a touchdown.
 
     Raises:
-        OrbitError: the constraints cannot be met near the guess.
+        OrbitError: the constraints cannot be met near the guess, or z has the wrong size.
     """
+    sec = section_of(section)
     model = Model(params)
     z = np.asarray(z, dtype=float)
+    nq = len(sec.zq)
+    if z.shape != (nq + len(sec.zv),):
+        raise OrbitError(f'z must have {nq + len(sec.zv)} entries {sec.names}, got {z.shape}')
     q = np.array(orbit_state().q if guess is None else guess, dtype=float)
     q[kn.XH] = 0.0
-    q[list(_ZQ)] = z[:3]
+    q[list(sec.zq)] = z[:nq]
     for _ in range(30):
-        mode = _anchored(model, q)
+        mode = _anchored(model, q, section)
         xi = model.residual(q, mode)
         if np.max(np.abs(xi)) < 1e-14:
             break
         phi = model.constraint_jacobian(q, mode)
-        q[list(_DQ)] -= np.linalg.lstsq(phi[:, list(_DQ)], xi, rcond=None)[0]
-    mode = _anchored(model, q)
+        q[list(sec.dq)] -= np.linalg.lstsq(phi[:, list(sec.dq)], xi, rcond=None)[0]
+    mode = _anchored(model, q, section)
     if np.max(np.abs(model.residual(q, mode))) > 1e-12:
         raise OrbitError(f'no section state at z = {z.tolist()}: constraint residual '
                          f'{np.max(np.abs(model.residual(q, mode))):.2e}')
     phi = model.constraint_jacobian(q, mode)
     qd = np.zeros(kn.NQ)
-    qd[list(_ZV)] = z[3:]
-    rhs = -phi[:, list(_ZV)] @ z[3:]
-    sol, *_ = np.linalg.lstsq(phi[:, list(_DV)], rhs, rcond=None)
-    qd[list(_DV)] = sol
+    qd[list(sec.zv)] = z[nq:]
+    rhs = -phi[:, list(sec.zv)] @ z[nq:]
+    sol, *_ = np.linalg.lstsq(phi[:, list(sec.dv)], rhs, rcond=None)
+    qd[list(sec.dv)] = sol
     if np.max(np.abs(phi @ qd)) > 1e-10:
         raise OrbitError(f'the section velocities at z = {z.tolist()} do not meet Phi qd = 0')
-    return WalkerState(float(t), q, qd, mode, stance_side, 0, False)
+    return WalkerState(float(t), q, qd, mode, stance_side, 0, False,
+                       section.foot2 == Foot.AIR)
 
 
-def section_coords(state: WalkerState) -> np.ndarray:
-    """Independent coordinates (Z_NAMES) of a state in the section's contact set."""
-    if ph.Contacts.of(state.mode) != SECTION:
-        raise OrbitError(f'state in {ph.Contacts.of(state.mode)}, not the section {SECTION}')
-    return np.concatenate([state.q[list(_ZQ)], state.qd[list(_ZV)]])
+def section_coords(state: WalkerState, section: ph.Contacts = SECTION) -> np.ndarray:
+    """Independent coordinates (Section.names) of a state in the section's contact set."""
+    sec = section_of(section)
+    if ph.Contacts.of(state.mode) != section:
+        raise OrbitError(f'state in {ph.Contacts.of(state.mode)}, not the section {section}')
+    return np.concatenate([state.q[list(sec.zq)], state.qd[list(sec.zv)]])
 
 
 @dataclasses.dataclass(frozen=True)
@@ -171,7 +246,7 @@ class StepOutcome:
     Attributes:
         start: the section state the step started from (t = 0, hip at x = 0).
         end: the state just after the next heel strike, relabelled by the simulator.
-        z_end: its independent coordinates (Z_NAMES).
+        z_end: its independent coordinates (the section's names).
         duration: heel strike to heel strike, s.
         length: hip travel over the step, m.
         result: the phase integration (phases, events, watched guard minima).
@@ -228,8 +303,16 @@ class OrbitProblem:
         for k in self.knobs:
             if k not in names:
                 raise OrbitError(f'knob {k!r} is not a {type(self.base).__name__} field')
-        if self.sequence.phases[0].contacts != SECTION or self.sequence.end != SECTION:
-            raise OrbitError(f'the sequence must start and end in {SECTION}')
+        first = self.sequence.phases[0].contacts
+        if first != self.sequence.end or first not in SECTIONS:
+            raise OrbitError('the sequence must start and end in the same section '
+                             f'({" or ".join(str(c) for c in SECTIONS)}), not {first} and '
+                             f'{self.sequence.end}')
+
+    @property
+    def section(self) -> Section:
+        """The section the sequence starts and ends in."""
+        return SECTIONS[self.sequence.phases[0].contacts]
 
     def program(self, p: Sequence[float]) -> StandInParams:
         """The program constants with the knob values p."""
@@ -237,7 +320,8 @@ class OrbitProblem:
 
     def split(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Unknowns -> (z, knob values)."""
-        return x[:len(Z_NAMES)], x[len(Z_NAMES):]
+        n = len(self.section.names)
+        return x[:n], x[n:]
 
 
 def step(problem: OrbitProblem, z: np.ndarray, p: Sequence[float] = (),
@@ -250,7 +334,8 @@ def step(problem: OrbitProblem, z: np.ndarray, p: Sequence[float] = (),
             another contact set, an impact was not admissible, a guard was not reached).
         OrbitError: z is not a section state.
     """
-    start = section_state(z, problem.params, guess)
+    section = problem.section.contacts
+    start = section_state(z, problem.params, guess, section=section)
     program = controller_for(problem.program(p))
     res = ph.integrate(problem.sequence, start, program, problem.params, problem.sim,
                        trace=trace)
@@ -258,7 +343,7 @@ def step(problem: OrbitProblem, z: np.ndarray, p: Sequence[float] = (),
     hs = res.heel_strikes()
     if len(hs) != 1:
         raise PhaseSequenceError(f'a step needs one heel strike, the sequence had {len(hs)}')
-    return StepOutcome(start, end, section_coords(end), hs[0][0] - start.t,
+    return StepOutcome(start, end, section_coords(end, section), hs[0][0] - start.t,
                        float(end.q[kn.XH] - start.q[kn.XH]), res)
 
 
@@ -274,7 +359,7 @@ def _rows(problem: OrbitProblem, x: np.ndarray) -> np.ndarray:
 
 
 def _n_rows(problem: OrbitProblem) -> int:
-    n = len(Z_NAMES) + (problem.v_target is not None)
+    n = len(problem.section.names) + (problem.v_target is not None)
     if problem.margins is not None:
         n += len(_margin_slots(problem.sequence))
     return n
@@ -308,7 +393,7 @@ class OrbitSolution:
 
     @property
     def z(self) -> np.ndarray:
-        """Section coordinates (Z_NAMES)."""
+        """Section coordinates (the section's names)."""
         return self.problem.split(self.x)[0]
 
     @property
@@ -430,7 +515,7 @@ def solve_constrained(problem: OrbitProblem, x0: np.ndarray, diff_step: float = 
                     em, im = _constraint_rows(problem, x0 + (u - e) * scale)
                     jeq[:, j], jin[:, j] = (ep - em) / (2 * h), (ip - im) / (2 * h)
             except (PhaseSequenceError, PhaseSpecError, OrbitError):
-                n_eq = len(Z_NAMES) + (problem.v_target is not None)
+                n_eq = len(problem.section.names) + (problem.v_target is not None)
                 n_in = len(_margin_slots(problem.sequence))
                 eq, ineq = np.full(n_eq, _FAILED_ROW), np.full(n_in, -_FAILED_ROW)
                 jeq, jin = np.zeros((n_eq, len(u))), np.zeros((n_in, len(u)))
@@ -556,7 +641,7 @@ def _at_origin(state: WalkerState, params: WalkerParams) -> WalkerState:
     """A section state moved to t = 0, hip at x = 0, left stance, step 0."""
     shift = -state.q[kn.XH] / np.cos(params.slope)
     s = shifted_along_ground(state, params, shift)
-    return WalkerState(0.0, s.q, s.qd, s.mode, 'left', 0, False)
+    return WalkerState(0.0, s.q, s.qd, s.mode, 'left', 0, False, s.foot2_was_down)
 
 
 def seed_from_simulator(steps: int = 4, program: StandInParams = StandInParams(),
@@ -583,8 +668,9 @@ def sequence_of(start: WalkerState, program: StandInParams = StandInParams(),
     if r.end is None:
         raise OrbitError(f'the simulator fell over the step: {r.fall}')
     seq = r.sequence()
-    if seq.end != SECTION:
-        raise OrbitError(f'the step ends in {seq.end}, not the section {SECTION}')
+    if seq.end != seq.phases[0].contacts:
+        raise OrbitError(f'the step ends in {seq.end}, not in {seq.phases[0].contacts} where '
+                         'it started')
     return seq
 
 

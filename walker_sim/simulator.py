@@ -63,6 +63,10 @@ class WalkerState:
     stance_side: str = 'left'
     step_index: int = 0
     swing_started: bool = False
+    # The airborne swing foot has been on the ground since the last heel strike (the
+    # simulator's note that lets swing_started become true): an airborne foot 2 whose note is
+    # false is still on its way to its first contact, so its landing is a touchdown.
+    foot2_was_down: bool = False
 
 
 @dataclasses.dataclass(frozen=True)
@@ -109,13 +113,14 @@ class Walker:
                              '(redundant contacts)') from None
         self.mode, self.stance = state.mode, state.stance_side
         self.step_index, self.swing_started = state.step_index, state.swing_started
-        self._foot2_was_down = state.swing_started or state.mode.foot2 != Foot.AIR
+        self._foot2_was_down = (state.swing_started or state.foot2_was_down
+                                or state.mode.foot2 != Foot.AIR)
 
     @property
     def state(self) -> WalkerState:
         """The current state (a snapshot)."""
         return WalkerState(self.t, self.q.copy(), self.qd.copy(), self.mode, self.stance,
-                           self.step_index, self.swing_started)
+                           self.step_index, self.swing_started, self._foot2_was_down)
 
     def _leg_arrays(self, cmd: JointCommands, mode: Optional[Mode] = None):
         """Commands and damping in leg labels (hip1, knee1, ankle1, hip2, knee2, ankle2)."""
