@@ -3,6 +3,7 @@ recorded by bag_recorder; the bag holds the gap as an event and never a non-fini
 
 import math
 import os
+import re
 import signal
 import time
 
@@ -86,7 +87,9 @@ def test_killed_nodes_restart_and_the_walk_resynchronises(start_process, ros_env
         match = restarted.wait_for_output(r'joining the walk at [0-9.]+ s, stance leg (\w+)',
                                           30.0)
         assert match.group(1) in ('left', 'right')
-        assert 'rigid knee' in restarted.output()
+        # The stance leg from the rigid knee walker_sim publishes; around a heel strike no
+        # single knee is rigid (seen: joining at 1.738 s) and the controller says it guessed.
+        assert re.search(r'stance leg \w+ \((rigid knee|default)\)', restarted.output())
         resumed = observer.last_sim_ns
         before = observer.latest_diagnostics('walker_sim')
         timeouts, commands = int(before['lockstep_timeouts']), int(before['commands_received'])
