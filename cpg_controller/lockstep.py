@@ -128,6 +128,7 @@ class LockstepSync:
         self.started = False   # a start or reset event, or a resynchronisation, was seen
         self.strike_sides: list[tuple[int, str]] = []   # (stamp ns, leg) of known strikes
         self.stance = 'left'
+        self.stance_guessed = False   # joined a walk with no single rigid knee to read
         self.counts = dict.fromkeys(COUNTERS, 0)
         self.answered_wall = 0.0   # of the last answer
         self.prev_contacts = None   # foot_contacts of the last state answered
@@ -136,6 +137,9 @@ class LockstepSync:
         # The start (or reset) event's stamp, and the wall s it was first heard.
         self.start_ns: int | None = None
         self.start_wall = 0.0
+        # A drive stamped at the start came after the start event was heard: the answer (the
+        # supervisor's drive latched at its own start may carry the same stamp, 0).
+        self.start_answered = False
         self._warned: set[str] = set()   # the first-step waits that have warned
         # Wall s at which gait_events first had a publisher: until then no start event can
         # have come, whatever the states say (topics are matched one by one in discovery).
@@ -172,6 +176,8 @@ class LockstepSync:
                          f'u_s={self.u_s}: {err}')
             return False
         self.strikes_without_drive = 0
+        if stamp == self.start_ns:
+            self.start_answered = True
         self.u_e, self.u_s = u_e, u_s
         self.drives[stamp] = (u_e, u_s)
         for old in sorted(self.drives)[:-DRIVES_KEPT]:
@@ -231,12 +237,14 @@ class LockstepSync:
             self.restart(event.side)
         if stamp != self.start_ns:
             self.start_ns, self.start_wall = stamp, self._clock()
+            self.start_answered = False
         self.started = True
         if at_strike and self.assembler.last_strike_ns is None:
             self.assembler.last_strike_ns = stamp
 
     def restart(self, side: str) -> None:
         """Oscillators reset for stance leg side; no step taken, no heel strike known."""
+        self.stance_guessed = False
         self.cpg.reset(side)  # nominal drive: the reset must not depend on message order
         self.assembler = SensorAssembler(stance_leg=side)
         self.stance, self.strike_sides = side, []
@@ -348,6 +356,7 @@ class LockstepSync:
         side = published_stance(msg)
         if side is not None:
             self.restart(side)
+        self.stance_guessed = side is None
         self.started = True
         self.counts['resyncs'] += 1
         self._log('warning',
@@ -385,6 +394,13 @@ class LockstepSync:
                 continue
             msg, received = self.pending[ns]
             side = published_stance(msg)
+            if side is not None and self.stance_guessed and not self.strike_sides:
+                # Joined with a guessed stance leg: the first rigid knee settles it.
+                self.stance_guessed = False
+                if side != self.stance:
+                    self.restart(side)
+                    self._log('warning', f'stance leg {side} from the rigid knee at '
+                                         f'{ns * 1e-9:.4f} s (the guess was wrong)')
             if side is not None and side != self.expected_stance(ns):
                 self.counts['strike_waits'] += 1   # its heel_strike event is on its way
                 continue
@@ -457,8 +473,7 @@ class LockstepSync:
         there. At most FIRST_DRIVE_WAIT_S (a drive publisher that does not answer starts:
         a person's `ros2 topic pub`); never free-running (drive_wait 0) or when joining a
         walk in progress (no start event)."""
-        if self.start_ns is None or self.settings.drive_wait == 0.0 or \
-                self.start_ns in self.drives:
+        if self.start_ns is None or self.settings.drive_wait == 0.0 or self.start_answered:
             return False
         return self._first_wait(self.start_wall, now, 'start answer', (
             f'no cpg/drive answering the start event at {self.start_ns * 1e-9:.4f} s within '

@@ -152,8 +152,8 @@ def test_a_landing_waits_for_its_heel_strike_event_then_steps_with_it():
 
 def test_a_heel_strike_waits_for_the_drive_answering_it_then_times_out():
     h = Harness(drive_wait=0.3)
-    h.sync.on_drive(0, ['u_e', 'u_s'], [0.5, 1.0])
     h.start()
+    h.sync.on_drive(0, ['u_e', 'u_s'], [0.5, 1.0])   # the answer to the start
     for k in range(3):
         h.state(k)
     strike = 3 * DT_NS - 500_000
@@ -278,3 +278,35 @@ def test_without_a_start_event_the_walk_is_joined_from_the_rigid_knee():
     assert len(h.answers) == 1 and h.sync.counts['resyncs'] == 1
     assert h.sync.stance == 'right'
     assert any('rigid knee' in text for _, text in h.lines)
+
+
+def test_a_guessed_stance_leg_is_settled_by_the_first_rigid_knee():
+    h = Harness(wait_for_drive=False, start_timeout=1.0)
+    h.sensors(500, flags=[0.0, 0.0, 1.0, 1.0])
+    h.sync.on_joint_states(joints(500))   # no knee reads rigid: the stance leg is guessed
+    h.sync.events_matched()
+    h.wait(1.1)
+    assert h.sync.counts['resyncs'] == 1 and h.sync.stance == 'left'
+    assert any('(default)' in text for _, text in h.lines)
+    sample = joints(501)
+    right_knee = JOINT_NAMES.index('right_knee')
+    rigid = [tuple(0.0 if i == right_knee else v for i, v in enumerate(values))
+             for values in (sample.position, sample.velocity, (1.0,) * 6)]
+    h.sensors(501, flags=[0.0, 0.0, 1.0, 1.0])
+    h.sync.on_joint_states(Sample(sample.stamp_ns, sample.name, *rigid))
+    assert h.answers[-1][0] == 501 * DT_NS   # answered at once, not left waiting
+    assert h.sync.stance == 'right'
+    assert any('the guess was wrong' in text for _, text in h.lines)
+
+
+def test_a_drive_latched_before_the_start_is_not_its_answer():
+    """The supervisor's drive latched at its own start is stamped 0, as is walker_sim's first
+    start: only a drive that comes after the start event answers it."""
+    h = Harness(stale_timeout=10.0)
+    h.sync.on_drive(0, ['u_e', 'u_s'], [0.5, 1.0])   # latched before the walker started
+    h.start(stamp=0)
+    h.state(0)
+    h.wait(1.0)
+    assert not h.answers
+    h.sync.on_drive(0, ['u_e', 'u_s'], [0.5, 1.0])   # the supervisor's answer
+    assert [ns for ns, _, _ in h.answers] == [0]

@@ -12,7 +12,10 @@ from cpg_walker.analysis.metrics import step_table
 from cpg_walker.analysis.report import analyze
 from system_harness import node_argv, Observer
 
-WALK_S = 3.4   # sim s of each walk: heel strikes near 0.85, 1.69, 2.53 and 3.37 s
+#: Sim s of each walk: heel strikes near 0.85, 1.69, 2.53, 3.37 and 4.21 s; the recorder
+#: (volatile) may match a new walker's gait_events after its first one (seen once), and
+#: three steps remain.
+WALK_S = 4.3
 
 
 @pytest.mark.slow
