@@ -240,6 +240,23 @@ class Observer:
         with self.lock:
             return dict(self.diagnostics.get(name, [{}])[-1])
 
+    def wait_for_recorder_writers(self, topics, matched, timeout_s):
+        """Wait until bag_recorder reports, in its second diagnostics after this call, at
+        least one writer (matched=True) or none (False) on every one of topics (absolute
+        names): discovery may match a new node's writers with the recorder seconds late."""
+        with self.lock:
+            seen = len(self.diagnostics.get('bag_recorder', []))
+
+        def reported():
+            with self.lock:
+                fresh = self.diagnostics.get('bag_recorder', [])[seen + 1:]
+            counts = [[int(values.get(f'writers {topic}', -1)) for topic in topics]
+                      for values in fresh]
+            return any(all((n >= 1) if matched else (n == 0) for n in row) for row in counts)
+
+        self.wait_for(reported, timeout_s, f'bag_recorder {"matched with" if matched else "without"}'
+                      f' writers on {", ".join(topics)}')
+
     def strikes_until(self, seconds):
         """Heel strikes in (0, seconds] of sim time, sorted by stamp."""
         limit = int(round(seconds * 1e9))

@@ -110,7 +110,20 @@ def _wait_for_nodes(monitor: RunMonitor, started: Sequence[NodeProcess],
             return None
         time.sleep(_TICK_S)
         missing -= monitor.visible_nodes()
-    time.sleep(0.5)   # nodes are listed before all their endpoints are matched
+    # Nodes are listed before their endpoints are matched, and discovery can match a node's
+    # writers with the recorder seconds later: the walk starts once the recorder has them.
+    unrecorded = monitor.unrecorded(cfg.RECORDED_BEFORE_START)
+    while unrecorded and cfg.RECORDER in {p.name for p in started}:
+        if signals.received:
+            return Outcome('interrupted before the walker started', signum=signals.received)
+        if time.monotonic() > deadline:
+            say(f'{cfg.RECORDER} not matched after {cfg.DISCOVERY_TIMEOUT_S:g} s with the '
+                f'writers of {", ".join(unrecorded)}; starting the last node anyway (the bag '
+                'may miss the start of the walk)')
+            return None
+        time.sleep(_TICK_S)
+        unrecorded = monitor.unrecorded(cfg.RECORDED_BEFORE_START)
+    time.sleep(0.5)   # the other nodes' endpoints
     return None
 
 

@@ -13,6 +13,10 @@ MAX_SIM_TIME_MARGIN_S = 1.0   # walker_sim's own limit lies this far past the ru
 START_TIMEOUT_S = 300.0
 STALL_TIMEOUT_S = 10.0     # wall s without sim time advancing before the run is abandoned
 DISCOVERY_TIMEOUT_S = 15.0   # wall s to see the other nodes before the controller starts
+#: Topics (relative) whose writers the recorder must be matched with before the controller
+#: starts the walk: walker_sim's, the scenario's targets and the supervisor's drive.
+RECORDED_BEFORE_START = ('clock', 'joint_states', 'odom', 'foot_contacts', 'gait_events',
+                         'gait/desired_speed', 'cpg/drive')
 STOP_TIMEOUT_S = 5.0       # wall s after SIGINT before SIGKILL, per stage
 DRAIN_S = 0.5              # wall s the recorder gets for its queue once the others ended
 PROGRESS_PERIOD_S = 1.0    # wall s between progress lines

@@ -68,6 +68,7 @@ class BagRecorderNode(Node):
                                history=HistoryPolicy.KEEP_LAST, depth=settings['queue_depth'],
                                durability=DurabilityPolicy.VOLATILE)
         self._pending: dict[str, str] = {}
+        self._topic_readers: dict[str, object] = {}
         for name in settings['topics']:
             try:
                 topic = self.resolve_topic_name(name)
@@ -111,7 +112,8 @@ class BagRecorderNode(Node):
                 self.get_logger().error(f'{topic}: cannot write to the bag: {err}',
                                         throttle_duration_sec=5.0)
 
-        self.create_subscription(message_class(msgtype), topic, on_message, self._qos, raw=True)
+        self._topic_readers[topic] = self.create_subscription(
+            message_class(msgtype), topic, on_message, self._qos, raw=True)
 
     def _tick(self) -> None:
         if self._pending:
@@ -160,6 +162,10 @@ class BagRecorderNode(Node):
                   'topics_not_seen_yet': len(self._pending), 'write_errors': self.write_errors,
                   'clock_jumps': self.clock_jumps.count,
                   'state': 'cut' if self.cut else 'recording'}
+        # Writers each subscription is matched with: a node that appears on the graph is
+        # recorded only from the moment its writers match (discovery can take seconds).
+        for topic, subscription in self._topic_readers.items():
+            values[f'writers {topic}'] = subscription.get_publisher_count()
         if self.cut:
             values['error'] = self.cut
         level = DiagnosticStatus.ERROR if self.cut else (

@@ -84,7 +84,8 @@ class Progress:
 
 
 class RunMonitor(Node):
-    """Subscribes to odom, gait_events, gait/step_metrics and gait/desired_speed."""
+    """Subscribes to odom, gait_events, gait/step_metrics, gait/desired_speed and the
+    recorder's diagnostics."""
 
     def __init__(self, **node_options) -> None:
         """Create the node; node_options go to rclpy's Node (e.g. context)."""
@@ -97,6 +98,8 @@ class RunMonitor(Node):
                                  _EVENTS_DEPTH)
         self.create_subscription(JointState, 'gait/step_metrics', self._on_step, _EVENTS_DEPTH)
         self.create_subscription(Float64, 'gait/desired_speed', self._on_desired, 10)
+        self._recorder_writers: dict[str, int] = {}
+        self.create_subscription(DiagnosticArray, 'diagnostics', self._on_diagnostics, 50)
 
     def _on_odom(self, data: bytes) -> None:
         try:
@@ -141,6 +144,26 @@ class RunMonitor(Node):
     def _on_desired(self, message: Float64) -> None:
         if math.isfinite(message.data):
             self.progress.desired_speed = message.data
+
+    def _on_diagnostics(self, message: DiagnosticArray) -> None:
+        for status in message.status:
+            if status.name != 'bag_recorder':
+                continue
+            writers = {}
+            for item in status.values:
+                if item.key.startswith('writers '):
+                    try:
+                        writers[item.key[len('writers '):]] = int(item.value)
+                    except ValueError:
+                        pass
+            self._recorder_writers = writers
+
+    def unrecorded(self, topics: tuple[str, ...]) -> list[str]:
+        """Those of topics (relative names) whose writers bag_recorder, in its latest report,
+        is not matched with yet (all of them before its first report)."""
+        writers = self._recorder_writers
+        return [topic for topic in topics
+                if writers.get(self.resolve_topic_name(topic), 0) < 1]
 
     def visible_nodes(self) -> set[str]:
         """Names of the nodes this one has discovered."""

@@ -7,6 +7,7 @@ import time
 
 import pytest
 import rclpy
+import rclpy.executors
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from rosbags.highlevel import AnyReader
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
@@ -117,6 +118,33 @@ def test_recorder_reports_its_health_and_clock_jumps_on_diagnostics(
     assert health['topics'] == '2' and health['bag'] == str(tmp_path / 'bag')
     assert 'the sim clock (/clock) jumped by +999989.6' in recorder.output()
     assert recorder.stop() == 0
+
+
+def test_recorder_reports_the_writers_it_is_matched_with_and_the_bringup_waits_for_them(
+        publisher_node, start_process, tmp_path):
+    """'writers <topic>' counts the matched writers; the bringup's monitor reads it to start
+    the walk only once the recorder has the walker's writers."""
+    from cpg_walker.ros.run_monitor import RunMonitor
+    node, pubs = publisher_node
+    monitor = RunMonitor()
+    executor = rclpy.executors.SingleThreadedExecutor()
+    for each in (node, monitor):
+        executor.add_node(each)
+    assert monitor.unrecorded(('clock', 'joint_states')) == ['clock', 'joint_states']
+    recorder = start_recorder(start_process, tmp_path / 'bag')
+
+    def wait_until(condition, what):
+        deadline = time.monotonic() + 20.0
+        while not condition():
+            assert time.monotonic() < deadline, (what, recorder.output())
+            executor.spin_once(timeout_sec=0.05)
+    wait_until(lambda: monitor.unrecorded(('clock', 'joint_states')) == [], 'both matched')
+    node.destroy_publisher(pubs[1])
+    wait_until(lambda: monitor.unrecorded(('clock', 'joint_states')) == ['joint_states'],
+               'joint_states unmatched once its writer is gone')
+    assert recorder.stop() == 0
+    executor.shutdown()
+    monitor.destroy_node()
 
 
 def test_recorder_killed_with_sigkill_leaves_a_recoverable_bag(
