@@ -254,8 +254,8 @@ class Observer:
                       for values in fresh]
             return any(all((n >= 1) if matched else (n == 0) for n in row) for row in counts)
 
-        self.wait_for(reported, timeout_s, f'bag_recorder {"matched with" if matched else "without"}'
-                      f' writers on {", ".join(topics)}')
+        how = 'matched with' if matched else 'without'
+        self.wait_for(reported, timeout_s, f'bag_recorder {how} writers on {", ".join(topics)}')
 
     def strikes_until(self, seconds):
         """Heel strikes in (0, seconds] of sim time, sorted by stamp."""
