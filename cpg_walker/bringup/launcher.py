@@ -66,8 +66,8 @@ def node_specs(scenario: Path, duration_s: float, bag: Path,
     """The nodes of a run, in start order.
 
     The recorder comes first and cpg_controller last: walker_sim in lockstep does not step
-    before the controller's first command, so once everything else has found everything
-    else the recorder misses nothing of the walk.
+    before the controller's first command, so once the recorder is matched with the others'
+    writers (cpg_walker.bringup.run waits for that) it misses nothing of the walk.
     """
     try:
         cpg = [('config', str(data_file('config', 'cpg.yaml')))]
