@@ -6,6 +6,7 @@ import importlib
 import time
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+import rclpy
 from rclpy.clock import Clock, ClockType
 from rclpy.task import Future
 from rclpy.node import Node
@@ -21,7 +22,7 @@ from cpg_walker.bags.io import (
     stamp_from_cdr,
 )
 from cpg_walker.common.errors import BagWriteError, CpgWalkerError
-from cpg_walker.ros.node_main import ClockJumps, run_node, spin_events
+from cpg_walker.ros.node_main import ClockJumps, make_executor, run_node, running
 from cpg_walker.ros.node_parameters import declare_checked
 from cpg_walker.common.parameters import NodeParameterError, Param
 
@@ -30,6 +31,9 @@ __all__ = ['BagRecorderNode', 'main', 'message_class']
 #: Wall s the recorder stays up after a write error, publishing diagnostics that say so,
 #: before it exits with status 1.
 CUT_LINGER_S = 2.0
+#: Wall s: after SIGINT/SIGTERM the recorder takes what its subscriptions still hold until
+#: nothing has come for DRAIN_QUIET_S, at most DRAIN_MAX_S (within the bringup's 5 s stop).
+DRAIN_QUIET_S, DRAIN_MAX_S = 0.3, 3.0
 
 
 def message_class(msgtype: str):
@@ -194,6 +198,27 @@ class BagRecorderNode(Node):
         super().destroy_node()
 
 
+def _spin_and_drain(node: BagRecorderNode) -> None:
+    """Spin until SIGINT/SIGTERM or a cut; after a signal, go on taking what the
+    subscriptions still hold (a recorder that lags, on a loaded machine, is seconds behind
+    the walker) until nothing has arrived for DRAIN_QUIET_S, at most DRAIN_MAX_S."""
+    executor = make_executor('events')
+    executor.add_node(node)
+    try:
+        while running() and not node.stopped.done():
+            executor.spin_once(timeout_sec=0.1)
+        if node.stopped.done() or node.cut or not rclpy.ok():
+            return
+        deadline, count = time.monotonic() + DRAIN_MAX_S, node.recorder.message_count
+        quiet_since = time.monotonic()
+        while time.monotonic() - quiet_since < DRAIN_QUIET_S and time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.05)
+            if node.recorder.message_count != count:
+                count, quiet_since = node.recorder.message_count, time.monotonic()
+    finally:
+        executor.shutdown()
+
+
 def main(args=None) -> int:
     """Run bag_recorder until SIGINT or SIGTERM; 1 on an unusable output or after the
     recording was cut by a write error (a full disk)."""
@@ -203,8 +228,8 @@ def main(args=None) -> int:
         made.append(BagRecorderNode())
         return made[0]
 
-    code = run_node('bag_recorder', factory, (CpgWalkerError,),
-                    spin=lambda node: spin_events(node, node.stopped), args=args)
+    code = run_node('bag_recorder', factory, (CpgWalkerError,), spin=_spin_and_drain,
+                    args=args)
     return code or (made[0].exit_code if made else 0)
 
 
