@@ -37,12 +37,16 @@ from scipy.optimize import least_squares, minimize
 
 from walker_sim import kernels as kn
 from walker_sim import phases as ph
-from walker_sim.dynamics import Foot, Mode, Model
 from walker_sim.errors import OrbitError, PhaseSequenceError, PhaseSpecError
-from walker_sim.initial_states import shifted_along_ground
 from walker_sim.params import SimParams, WalkerParams
-from walker_sim.simulator import Event, Walker, WalkerState
-from walker_sim.standin import PushOffParams, StandInParams, controller_for, orbit_state
+from walker_sim.simulator import WalkerState
+from walker_sim.standin import StandInParams, controller_for
+from walker_sim.orbit_replay import (Replay, _at_origin, _Recorder, replay,  # noqa: F401
+                                     seed_from_simulator, sequence_of)
+from walker_sim.orbit_sequences import (PUSHOFF_SEED, pushoff_air_phases,  # noqa: F401
+                                        pushoff_phases, standin_orbit_phases)
+from walker_sim.sections import (AIR_SECTION, SECTION, SECTIONS, Section,  # noqa: F401
+                                 section_coords, section_of, section_state, Z_NAMES)
 
 __all__ = ['SECTION', 'AIR_SECTION', 'SECTIONS', 'Section', 'section_of', 'Z_NAMES',
            'section_state', 'section_coords', 'StepOutcome',
@@ -52,191 +56,7 @@ __all__ = ['SECTION', 'AIR_SECTION', 'SECTIONS', 'Section', 'section_of', 'Z_NAM
            'Margins', 'margin_table', 'MarginRow', 'solve_constrained', 'pushoff_phases',
            'PUSHOFF_SEED', 'pushoff_air_phases']
 
-SECTION = ph.Contacts(True, Foot.HEEL, Foot.TOE)  # just after a heel strike
-AIR_SECTION = ph.Contacts(True, Foot.HEEL, Foot.AIR)  # ... when the trailing toe left at it
-Z_NAMES = ('th1', 'th2', 'th1f', 'th1d', 'th2d')
-
-
-@dataclasses.dataclass(frozen=True)
-class Section:
-    """A Poincare section just after a heel strike and its chart.
-
-    Attributes:
-        contacts: the contact set (the trailing knee locked, the new stance foot on its heel).
-        names: the independent coordinates z (positions, then velocities; rad, rad/s).
-        zq, dq: independent and dependent positions (kernels indices; x_h is put at 0).
-        zv, dv: independent and dependent velocities.
-    """
-
-    contacts: ph.Contacts
-    names: tuple[str, ...]
-    zq: tuple[int, ...]
-    dq: tuple[int, ...]
-    zv: tuple[int, ...]
-    dv: tuple[int, ...]
-
-
-# The trailing foot on its toe: heel 1 and toe 2 pinned, 3 + 2 independent coordinates.
-_HEEL_TOE = Section(SECTION, Z_NAMES, (kn.TH1, kn.TH2, kn.TH1F),
-                    (kn.YH, kn.THB, kn.TH2S, kn.TH2F), (kn.TH1, kn.TH2),
-                    (kn.XH, kn.YH, kn.THB, kn.TH2S, kn.TH1F, kn.TH2F))
-# The trailing foot in the air (its toe left at the heel strike): heel 1 pinned, the trailing
-# foot free, 4 + 4 independent coordinates.
-_HEEL_AIR = Section(AIR_SECTION, ('th1', 'th2', 'th1f', 'th2f', 'th1d', 'th2d', 'th1fd',
-                                  'th2fd'),
-                    (kn.TH1, kn.TH2, kn.TH1F, kn.TH2F), (kn.YH, kn.THB, kn.TH2S),
-                    (kn.TH1, kn.TH2, kn.TH1F, kn.TH2F), (kn.XH, kn.YH, kn.THB, kn.TH2S))
-SECTIONS = {s.contacts: s for s in (_HEEL_TOE, _HEEL_AIR)}
-
-
-def section_of(contacts: ph.Contacts) -> Section:
-    """The section chart of a contact set (SECTION or AIR_SECTION)."""
-    if contacts not in SECTIONS:
-        raise OrbitError(f'{contacts} is not a section (known: '
-                         f'{", ".join(str(c) for c in SECTIONS)})')
-    return SECTIONS[contacts]
-
-
 _FAILED_ROW = 10.0  # residual of every row when a trial step leaves the sequence
-
-
-def standin_orbit_phases() -> ph.PhaseSequence:
-    """The stand-in programs' step on their period-one orbit (zero-order hold reset at heel
-    strike), from the section to the next heel strike, legs labelled as after the first:
-
-    0. the stance toe comes down (foot strike) and rocks back at once (Drop toe1);
-    1. knee locked until the trailing knee unlocks by itself;
-    2. the trailing toe's force reaches zero while it would accelerate into the ground: it
-       slides (TOE_SLIDE);
-    3. the sliding toe leaves (toe off, ~7.5 ms later), the stance foot still on its heel;
-    4. single support on the heel until the stance toe comes down (~0.6 ms later);
-    5-7. as phases.standin_phases() 5-7: swing knee strike (the stance heel hops off),
-       heel back down ~6.6 ms later, heel strike (relabel, knee release, knee strike).
-
-    (The event-driven simulator on its absolute 2 ms grid swaps 3 and 4 on some steps:
-    phases.standin_phases() is that order.)
-    """
-    base = ph.standin_phases()
-    return ph.PhaseSequence(base[:3] + (
-        ph.Phase(ph.Contacts(False, Foot.HEEL, Foot.TOE_SLIDE), ph.Guard.TOE2_UNLOAD),
-        ph.Phase(ph.Contacts(False, Foot.HEEL, Foot.AIR), ph.Guard.TOE1_DOWN),
-    ) + base[5:], SECTION)
-
-
-# The stand-in programs with a mild late-stance ankle push (heel-off 0.756 s, heel strike
-# 0.882 s from the stand-in orbit's section state; research/notes/orbits.md).
-PUSHOFF_SEED = PushOffParams(push_time=0.72, push_ankle=-0.1, push_stiffness=300.0)
-
-
-def pushoff_phases(end: Optional[ph.Contacts] = SECTION) -> ph.PhaseSequence:
-    """A push-off step: the stand-in orbit's double support and swing (phases 0-6 of
-    standin_orbit_phases: foot flat, trailing toe off, swing knee strike, which lifts the
-    stance heel, heel back down), then
-
-    7. (knee locked, FLAT, AIR) until the stance heel's force reaches zero (heel-off, the
-       late-stance ankle push of PushOffParams);
-    8. (knee locked, TOE, AIR), the stance foot on its toe, until the heel strike (then the
-       trailing knee strikes).
-
-    `end`: the contact set the heel strike must land in.  SECTION keeps the trailing toe on
-    the ground through the heel strike; with the PUSHOFF_SEED programs the heel-strike
-    impulse pulls on it and it leaves (end (knee locked, HEEL, AIR)).
-    """
-    base = standin_orbit_phases().phases
-    return ph.PhaseSequence(base[:7] + (
-        ph.Phase(ph.Contacts(True, Foot.FLAT, Foot.AIR), ph.Guard.HEEL1_UNLOAD),
-        ph.Phase(ph.Contacts(True, Foot.TOE, Foot.AIR), ph.Guard.HEEL2_DOWN,
-                 (ph.KneeStrike(),)),
-    ), end)
-
-
-def pushoff_air_phases() -> ph.PhaseSequence:
-    """The push-off step from AIR_SECTION (the trailing toe left at the heel strike, the
-    trailing leg swinging from the start), to the next such heel strike:
-
-    0. (knee locked, HEEL, AIR) until the trailing knee unlocks (at once: its flexion
-       command, with no ground reaction to hold it straight);
-    1. (free, HEEL, AIR) until the stance toe comes down (foot flat);
-    2. (free, FLAT, AIR) until the swing knee strikes, which lifts the stance heel;
-    3. (locked, TOE, AIR) until the heel is back down;
-    4. (locked, FLAT, AIR) until heel-off (the late-stance ankle push of PushOffParams);
-    5. (locked, TOE, AIR) until the heel strike (then the trailing knee strikes), whose
-       impulse lifts the trailing toe.
-
-    From PUSHOFF_SEED's own end state this order is not walked: research/notes/orbits.md.
-    """
-    locked, free = True, False
-    return ph.PhaseSequence((
-        ph.Phase(ph.Contacts(locked, Foot.HEEL, Foot.AIR), ph.Guard.KNEE_UNLOCK),
-        ph.Phase(ph.Contacts(free, Foot.HEEL, Foot.AIR), ph.Guard.TOE1_DOWN),
-        ph.Phase(ph.Contacts(free, Foot.FLAT, Foot.AIR), ph.Guard.KNEE_STRIKE),
-        ph.Phase(ph.Contacts(locked, Foot.TOE, Foot.AIR), ph.Guard.HEEL1_DOWN),
-        ph.Phase(ph.Contacts(locked, Foot.FLAT, Foot.AIR), ph.Guard.HEEL1_UNLOAD),
-        ph.Phase(ph.Contacts(locked, Foot.TOE, Foot.AIR), ph.Guard.HEEL2_DOWN,
-                 (ph.KneeStrike(),)),
-    ), AIR_SECTION)
-
-
-def _anchored(model: Model, q: np.ndarray, contacts: ph.Contacts) -> Mode:
-    """The section mode with its contacts anchored where they are at q."""
-    pts = model.points(q)
-    toe2 = model.along_ground(pts[kn.PT_TOE2]) if contacts.foot2 != Foot.AIR else 0.0
-    return Mode(contacts.knee_locked, contacts.foot1, contacts.foot2,
-                (model.along_ground(pts[kn.PT_HEEL1]), 0.0, 0.0, toe2))
-
-
-def section_state(z: np.ndarray, params: WalkerParams = WalkerParams(),
-                  guess: Optional[np.ndarray] = None, t: float = 0.0,
-                  stance_side: str = 'left', section: ph.Contacts = SECTION) -> WalkerState:
-    """The state of independent coordinates z on a section (its Section.names: rad, rad/s).
-
-    The dependent positions (hip height, body angle, swing shank and, on SECTION, the swing
-    foot) are solved by Gauss-Newton on the mode's constraints from `guess` (a q near the
-    answer, default the reference orbit's), the dependent velocities from Phi qd = 0.  On
-    AIR_SECTION the state notes that the airborne trailing foot was on the ground (as the
-    simulator's heel strike does), so its next landing is a heel strike, not a touchdown.
-
-    Raises:
-        OrbitError: the constraints cannot be met near the guess, or z has the wrong size.
-    """
-    sec = section_of(section)
-    model = Model(params)
-    z = np.asarray(z, dtype=float)
-    nq = len(sec.zq)
-    if z.shape != (nq + len(sec.zv),):
-        raise OrbitError(f'z must have {nq + len(sec.zv)} entries {sec.names}, got {z.shape}')
-    q = np.array(orbit_state().q if guess is None else guess, dtype=float)
-    q[kn.XH] = 0.0
-    q[list(sec.zq)] = z[:nq]
-    for _ in range(30):
-        mode = _anchored(model, q, section)
-        xi = model.residual(q, mode)
-        if np.max(np.abs(xi)) < 1e-14:
-            break
-        phi = model.constraint_jacobian(q, mode)
-        q[list(sec.dq)] -= np.linalg.lstsq(phi[:, list(sec.dq)], xi, rcond=None)[0]
-    mode = _anchored(model, q, section)
-    if np.max(np.abs(model.residual(q, mode))) > 1e-12:
-        raise OrbitError(f'no section state at z = {z.tolist()}: constraint residual '
-                         f'{np.max(np.abs(model.residual(q, mode))):.2e}')
-    phi = model.constraint_jacobian(q, mode)
-    qd = np.zeros(kn.NQ)
-    qd[list(sec.zv)] = z[nq:]
-    rhs = -phi[:, list(sec.zv)] @ z[nq:]
-    sol, *_ = np.linalg.lstsq(phi[:, list(sec.dv)], rhs, rcond=None)
-    qd[list(sec.dv)] = sol
-    if np.max(np.abs(phi @ qd)) > 1e-10:
-        raise OrbitError(f'the section velocities at z = {z.tolist()} do not meet Phi qd = 0')
-    return WalkerState(float(t), q, qd, mode, stance_side, 0, False,
-                       section.foot2 == Foot.AIR)
-
-
-def section_coords(state: WalkerState, section: ph.Contacts = SECTION) -> np.ndarray:
-    """Independent coordinates (Section.names) of a state in the section's contact set."""
-    sec = section_of(section)
-    if ph.Contacts.of(state.mode) != section:
-        raise OrbitError(f'state in {ph.Contacts.of(state.mode)}, not the section {section}')
-    return np.concatenate([state.q[list(sec.zq)], state.qd[list(sec.zv)]])
 
 
 @dataclasses.dataclass(frozen=True)
@@ -541,50 +361,6 @@ def solve_constrained(problem: OrbitProblem, x0: np.ndarray, diff_step: float = 
                          str(res.message))
 
 
-class _Recorder(Walker):
-    """The event-driven simulator, noting its state right after its first heel strike (the
-    event table's handler with its settle step: the state the next period continues from)."""
-
-    def __init__(self, *args) -> None:
-        super().__init__(*args)
-        self.after_heel_strike: Optional[WalkerState] = None
-        self.events_to_heel_strike: tuple[Event, ...] = ()
-        self.events: list[Event] = []
-
-    def _handle(self, gi: int) -> None:
-        first = len(self._pending)
-        super()._handle(gi)
-        if self.after_heel_strike is None and any(
-                e.kind == 'heel_strike' for e in self._pending[first:]):
-            self.after_heel_strike = self.state
-            self.events_to_heel_strike = tuple(self.events + self._pending)
-
-
-@dataclasses.dataclass(frozen=True)
-class Replay:
-    """The event-driven simulator over one step from a section state.
-
-    Attributes:
-        start: the section state it started from.
-        end: its state right after the next heel strike (None if it fell before).
-        events: its events up to and including that heel strike's instant.
-        periodicity: max |end - start| over the full state after the shift (inf if it fell).
-        speed: mean speed over the step, m/s (nan if it fell).
-        fall: the fall reason, or None.
-    """
-
-    start: WalkerState
-    end: Optional[WalkerState]
-    events: tuple[Event, ...]
-    periodicity: float
-    speed: float
-    fall: Optional[str]
-
-    def sequence(self) -> ph.PhaseSequence:
-        """The phase sequence the simulator went through (phases.sequence_from_events)."""
-        return ph.sequence_from_events(self.events, self.start)
-
-
 def find_orbit(problem: OrbitProblem, x0: np.ndarray, rounds: int = 4,
                **solve_args) -> tuple[OrbitSolution, Replay]:
     """Solve, replay the solution in the event-driven simulator and, while the simulator
@@ -609,69 +385,6 @@ def find_orbit(problem: OrbitProblem, x0: np.ndarray, rounds: int = 4,
         problem, x = dataclasses.replace(problem, sequence=seq), sol.x
     raise OrbitError(f'the simulator still left the prescribed sequence after {rounds} '
                      'solves')
-
-
-def replay(start: WalkerState, program: StandInParams = StandInParams(),
-           params: WalkerParams = WalkerParams(), sim: SimParams = SimParams(),
-           max_time: float = 2.0) -> Replay:
-    """Walk the event-driven simulator from a section state (t = 0, the programs' clock at
-    0) to its next heel strike, with the stand-in programs of constants `program`."""
-    w, ctrl = _Recorder(params, sim, start), controller_for(program)
-    ctrl.heel_strike(start.t)
-    while w.after_heel_strike is None and not w.fallen and w.t - start.t < max_time:
-        res = w.step(ctrl.commands(w.state))
-        w.events.extend(res.events)
-        for e in res.events:
-            if e.kind == 'heel_strike':
-                ctrl.heel_strike(e.time)
-    end = w.after_heel_strike
-    if end is None:
-        return Replay(start, None, tuple(w.events), np.inf, np.nan,
-                      w.fallen or f'no heel strike within {max_time} s')
-    hs = next(e for e in w.events_to_heel_strike if e.kind == 'heel_strike')
-    dq = end.q - start.q
-    dq[kn.XH] = 0.0
-    per = float(max(np.max(np.abs(dq)), np.max(np.abs(end.qd - start.qd))))
-    speed = float((end.q[kn.XH] - start.q[kn.XH]) / (hs.time - start.t))
-    events = tuple(e for e in w.events_to_heel_strike if e.time <= hs.time)
-    return Replay(start, end, events, per, speed, None)
-
-
-def _at_origin(state: WalkerState, params: WalkerParams) -> WalkerState:
-    """A section state moved to t = 0, hip at x = 0, left stance, step 0."""
-    shift = -state.q[kn.XH] / np.cos(params.slope)
-    s = shifted_along_ground(state, params, shift)
-    return WalkerState(0.0, s.q, s.qd, s.mode, 'left', 0, False, s.foot2_was_down)
-
-
-def seed_from_simulator(steps: int = 4, program: StandInParams = StandInParams(),
-                        params: WalkerParams = WalkerParams(),
-                        sim: SimParams = SimParams()) -> WalkerState:
-    """A section state near the stand-in orbit: walk the simulator from the 'orbit' state
-    for `steps` steps (each restarted at its heel strike with the grid reset, as the step map
-    does), and return the last one moved to the origin."""
-    state = orbit_state()
-    r = replay(state, program, params, sim)
-    for _ in range(steps):
-        if r.end is None:
-            raise OrbitError(f'the seed walk fell: {r.fall}')
-        state = _at_origin(r.end, params)
-        r = replay(state, program, params, sim)
-    return state
-
-
-def sequence_of(start: WalkerState, program: StandInParams = StandInParams(),
-                params: WalkerParams = WalkerParams(),
-                sim: SimParams = SimParams()) -> ph.PhaseSequence:
-    """The phase sequence the simulator walks over one step from a section state."""
-    r = replay(start, program, params, sim)
-    if r.end is None:
-        raise OrbitError(f'the simulator fell over the step: {r.fall}')
-    seq = r.sequence()
-    if seq.end != seq.phases[0].contacts:
-        raise OrbitError(f'the step ends in {seq.end}, not in {seq.phases[0].contacts} where '
-                         'it started')
-    return seq
 
 
 def _first_difference(want: ph.PhaseSequence, got: ph.PhaseSequence) -> str:

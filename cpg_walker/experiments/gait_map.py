@@ -21,7 +21,6 @@ Writes gait_map.csv, gait_map.json and gait_map.png into --out.
 import argparse
 import csv
 import json
-import subprocess
 import multiprocessing
 from pathlib import Path
 import time
@@ -33,6 +32,7 @@ from cpg_walker.loop.closed_loop import rebased, run, steady_metrics  # noqa: E4
 from cpg_walker.sweeps.gait_map import judge  # noqa: E402 (the criteria, shared)
 from cpg_walker.sweeps.gait_map import MAX_DRIFT, MAX_PERIOD_CHANGE  # noqa: E402
 from cpg_walker.sweeps.gait_map import MAX_SPEED_CHANGE, WINDOW  # noqa: E402
+from cpg_walker.sweeps.store import git_state  # noqa: E402
 
 NOMINAL = (0.5, 1.0)
 FIELDS = ('u_e', 'u_s', 'start', 'fell', 'reason', 'sim_time', 'steps', 'speed',
@@ -235,20 +235,10 @@ def figure(path, u_e, u_s, results):
 
 def provenance():
     """The commit the numbers come from, and whether the cores differ from it."""
-    root = Path(__file__).resolve().parents[2]
-
-    def git(*cmd):
-        try:
-            return subprocess.run(['git', *cmd], cwd=root, capture_output=True, text=True,
-                                  check=True).stdout.strip()
-        except (OSError, subprocess.CalledProcessError):
-            return ''
-
-    changed = git('status', '--porcelain', '--', 'walker_sim', 'cpg_controller',
-                  'gait_supervisor', 'cpg_walker/loop/closed_loop.py',
-                  'cpg_walker/loop/step_map.py',
-                  'config')
-    return {'commit': git('rev-parse', 'HEAD'), 'uncommitted_core_changes': changed}
+    commit, changed = git_state(('walker_sim', 'cpg_controller', 'gait_supervisor',
+                                 'cpg_walker/loop/closed_loop.py', 'cpg_walker/loop/step_map.py',
+                                 'config'))
+    return {'commit': commit, 'uncommitted_core_changes': changed}
 
 
 def main():

@@ -1,5 +1,5 @@
-"""Pure helpers of cpg_walker/experiments/cli.py: gait-map inversion, analogues, metrics,
-tables."""
+"""Pure helpers of cpg_walker/experiments (configure, runs, results): gait-map inversion,
+analogues, metrics, tables."""
 
 import math
 

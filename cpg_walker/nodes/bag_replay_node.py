@@ -9,7 +9,6 @@ from pathlib import Path
 
 from builtin_interfaces.msg import Time
 import rclpy
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.serialization import serialize_message
@@ -113,33 +112,21 @@ class BagReplayNode(Node):
         super().destroy_node()
 
 
+def _spin(node: BagReplayNode) -> None:
+    """Play until the bag is done (or SIGINT/SIGTERM), then give reliable subscribers time
+    to take the last messages before the node goes."""
+    while node_main.running() and not node.done.is_set():
+        rclpy.spin_once(node, timeout_sec=0.1)
+    linger_end = time.monotonic() + 1.0
+    while node_main.running() and time.monotonic() < linger_end:
+        rclpy.spin_once(node, timeout_sec=0.1)
+    node.get_logger().info(f'published {node.published} messages')
+
+
 def main(args=None) -> int:
     """Replay the bag once, then exit (or stop early on SIGINT or SIGTERM)."""
-    node_main.init(args=args)
-    try:
-        node = BagReplayNode()
-    except CpgWalkerError as err:
-        rclpy.logging.get_logger('bag_replay').fatal(str(err))
-        rclpy.try_shutdown()
-        return 1
-    except (KeyboardInterrupt, ExternalShutdownException):
-        rclpy.try_shutdown()
-        return 0
-    node_main.spinning()
-    try:
-        while node_main.running() and not node.done.is_set():
-            rclpy.spin_once(node, timeout_sec=0.1)
-        # give reliable subscribers time to take the last messages before the node goes
-        linger_end = time.monotonic() + 1.0
-        while node_main.running() and time.monotonic() < linger_end:
-            rclpy.spin_once(node, timeout_sec=0.1)
-        node.get_logger().info(f'published {node.published} messages')
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return node_main.run_node('bag_replay', BagReplayNode, (CpgWalkerError,), spin=_spin,
+                              args=args)
 
 
 if __name__ == '__main__':

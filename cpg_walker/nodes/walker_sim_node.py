@@ -7,7 +7,6 @@ publishes through cpg_walker.nodes.walker_outputs and reports diagnostics.
 
 from __future__ import annotations
 
-import gc
 from pathlib import Path
 import time
 
@@ -16,7 +15,6 @@ from rcl_interfaces.msg import SetParametersResult
 import rclpy
 from rclpy.clock import Clock, ClockType
 from rclpy.exceptions import ParameterException
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 from sensor_msgs.msg import JointState
@@ -251,23 +249,10 @@ class WalkerSim(Node):
         self.out.diag_pub.publish(msg)
 
 
-def main(args=None) -> int:
-    """Run walker_sim until SIGINT/SIGTERM or max_sim_time; 1 on invalid parameters."""
-    node_main.init(args=args)
-    try:
-        node = WalkerSim()
-    except (WalkerError, ParameterException) as err:
-        rclpy.logging.get_logger('walker_sim').fatal(f'cannot start: {err}')
-        rclpy.try_shutdown()
-        return 1
-    except (KeyboardInterrupt, ExternalShutdownException):
-        rclpy.try_shutdown()
-        return 0
-    node_main.spinning()
+def _spin(node: WalkerSim) -> None:
+    """Step until SIGINT/SIGTERM or max_sim_time, then let the readers take the last states."""
     executor = make_executor(node.settings['executor'])
     executor.add_node(node)
-    gc.collect()
-    gc.freeze()   # as cpg_walker.ros.node_main: no full collections over the startup objects
     try:
         while node_main.running() and not node.finished:
             executor.spin_once(timeout_sec=0.1)
@@ -280,13 +265,14 @@ def main(args=None) -> int:
         deadline = time.monotonic() + LINGER_S
         while node_main.running() and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.05)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
     finally:
         executor.shutdown()
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+
+
+def main(args=None) -> int:
+    """Run walker_sim until SIGINT/SIGTERM or max_sim_time; 1 on invalid parameters."""
+    return node_main.run_node('walker_sim', WalkerSim, (WalkerError, ParameterException),
+                              spin=_spin, args=args)
 
 
 if __name__ == '__main__':

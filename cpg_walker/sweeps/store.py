@@ -15,7 +15,7 @@ from typing import Iterable, Mapping, Sequence
 
 from cpg_walker.sweeps.core import SweepError
 
-__all__ = ['ResultStore', 'parse_cell', 'provenance']
+__all__ = ['ResultStore', 'git_state', 'parse_cell', 'provenance']
 
 ROOT = Path(__file__).resolve().parents[2]
 #: Directories whose uncommitted changes would change the numbers.
@@ -29,6 +29,11 @@ def _git(*cmd: str) -> str:
                               check=True, timeout=10).stdout.strip()
     except (OSError, subprocess.SubprocessError):
         return ''
+
+
+def git_state(paths: Sequence[str] = CORE_PATHS) -> tuple[str, str]:
+    """The checkout's HEAD commit and `git status --porcelain` of paths ('' without git)."""
+    return _git('rev-parse', 'HEAD'), _git('status', '--porcelain', '--', *paths)
 
 
 def _version(name: str) -> str:
@@ -50,9 +55,10 @@ def provenance(config_files: Iterable[str | Path] = ()) -> dict:
     Args:
         config_files: files whose content decides the results (their SHA-256 is recorded).
     """
+    commit, changed = git_state()
     return {
-        'git_commit': _git('rev-parse', 'HEAD'),
-        'uncommitted_core_changes': _git('status', '--porcelain', '--', *CORE_PATHS),
+        'git_commit': commit,
+        'uncommitted_core_changes': changed,
         'package_version': _version('cpg_walker'),
         'versions': {name: _version(name) for name in ('numpy', 'numba', 'dask',
                                                        'distributed')},

@@ -27,7 +27,6 @@ parameters from the defaults along with the drive, over --legs legs (20 s each).
 import argparse
 import dataclasses
 import json
-import subprocess
 import math
 from pathlib import Path
 import sys
@@ -38,6 +37,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
 from cpg_controller.params import CpgParams  # noqa: E402
+from cpg_walker.experiments.gait_map import provenance  # noqa: E402
 from cpg_walker.loop.closed_loop import rebased, run  # noqa: E402
 from cpg_walker.loop.step_map import jacobian, mirror, next_section, SECTION_NAMES  # noqa: E402
 from cpg_walker.loop.step_map import section_vector, with_section  # noqa: E402
@@ -213,24 +213,6 @@ def analyse(drive, loop_args, h, secant=False, legs=0):
     point['kicks'] = kicks(base, loop_args)
     point['wall_s'] = time.perf_counter() - wall
     return point
-
-
-def provenance():
-    """The commit the numbers come from, and whether the cores differ from it."""
-    root = Path(__file__).resolve().parents[2]
-
-    def git(*cmd):
-        try:
-            return subprocess.run(['git', *cmd], cwd=root, capture_output=True, text=True,
-                                  check=True).stdout.strip()
-        except (OSError, subprocess.CalledProcessError):
-            return ''
-
-    changed = git('status', '--porcelain', '--', 'walker_sim', 'cpg_controller',
-                  'gait_supervisor', 'cpg_walker/loop/closed_loop.py',
-                  'cpg_walker/loop/step_map.py',
-                  'config')
-    return {'commit': git('rev-parse', 'HEAD'), 'uncommitted_core_changes': changed}
 
 
 def main():

@@ -11,6 +11,7 @@ import dataclasses
 import numpy as np
 
 from walker_sim import kernels as kn
+from walker_sim import orbit_replay
 from walker_sim import orbits as ob
 from walker_sim import phases as ph
 from walker_sim.errors import OrbitError, PhaseSequenceError
@@ -24,7 +25,7 @@ def main() -> None:
                      multipliers=False)
     res = ph.integrate(ob.pushoff_phases(end=None), orbit.outcome.start,
                        controller_for(ob.PUSHOFF_SEED))
-    s0 = ob._at_origin(res.state, WalkerParams())
+    s0 = orbit_replay._at_origin(res.state, WalkerParams())
     z0 = ob.section_coords(s0, ob.AIR_SECTION)
     back = ob.section_state(z0, section=ob.AIR_SECTION)
     print('seed z', dict(zip(ob.section_of(ob.AIR_SECTION).names, np.round(z0, 5))))

@@ -19,6 +19,7 @@ import numpy as np
 from walker_sim import contacts as ct
 from walker_sim import events as ev
 from walker_sim import kernels as kn
+from walker_sim import orbit_replay
 from walker_sim import orbits as ob
 from walker_sim.dynamics import Foot
 from walker_sim.params import SimParams, WalkerParams
@@ -53,7 +54,7 @@ def walk(start, until, reset=True, slide=False, watch=None):
 
     ev._apply_impact = apply
     try:
-        w = ob._Recorder(WalkerParams(), SimParams(), start)
+        w = orbit_replay._Recorder(WalkerParams(), SimParams(), start)
         ctrl = controller_for(ob.PUSHOFF_SEED)
         ctrl.heel_strike(start.t)
         cmd = ctrl.commands(w.state)

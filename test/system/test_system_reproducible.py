@@ -19,7 +19,7 @@ from gait_supervisor.supervisor import GaitSupervisor
 from walker_sim import kernels as kn
 from walker_sim.messages import leg_to_sides
 from walker_sim.params import load_walker_config
-from system_harness import DRIVE_WAIT_S, STALE_TIMEOUT_S, WALKER_LOCKSTEP_TIMEOUT_S
+from system_harness import DRIVE_WAIT_S, node_argv, STALE_TIMEOUT_S
 
 SIM_TIME_S = 4.0
 CPG_CONFIG = 'config/cpg.yaml'
@@ -85,10 +85,8 @@ def dds_run(start_process, supervised=False, walker_last=False):
         if walker_last:
             controller = start_process(controller_argv)
             controller.wait_for_output('cpg_controller ready', 120.0)
-        walker = start_process([sys.executable, '-m', 'cpg_walker.nodes.walker_sim_node',
-                                '--ros-args', '-p', f'params_file:={WALKER_CONFIG}',
-                                '-p', f'max_sim_time:={SIM_TIME_S}',
-                                '-p', f'lockstep_timeout:={WALKER_LOCKSTEP_TIMEOUT_S}'])
+        walker = start_process(node_argv('walker_sim', params=[('params_file', WALKER_CONFIG),
+                                                             ('max_sim_time', SIM_TIME_S)]))
         # The walker repeats its initial state while it waits for a first command: once
         # that has arrived here, nothing of the walk can be missed.
         deadline = time.monotonic() + 180.0

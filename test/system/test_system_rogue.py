@@ -20,8 +20,8 @@ from rclpy.node import Node
 from sensor_msgs.msg import JointState
 
 from cpg_walker.ros.wire import JointStateReader, JointStateWire
-from system_harness import (DRIVE_WAIT_S, RELIABLE, spin_until_shutdown, STALE_TIMEOUT_S,
-                            WALKER_LOCKSTEP_TIMEOUT_S)
+from system_harness import (DRIVE_WAIT_S, node_argv, RELIABLE, spin_until_shutdown,
+                            STALE_TIMEOUT_S)
 from test_system_reproducible import (assert_same_walk, CPG_CONFIG, in_process_run, Recorder,
                                       SIM_TIME_S, SUPERVISOR_CONFIG, WALKER_CONFIG)
 
@@ -98,10 +98,8 @@ def rogue_run(start_process):
         supervisor = start_process([sys.executable, '-m', 'cpg_walker.nodes.gait_supervisor_node',
                                     '--ros-args', '-p', f'config:={SUPERVISOR_CONFIG}'])
         supervisor.wait_for_output('nominal drive', 120.0)
-        walker = start_process([sys.executable, '-m', 'cpg_walker.nodes.walker_sim_node',
-                                '--ros-args', '-p', f'params_file:={WALKER_CONFIG}',
-                                '-p', f'max_sim_time:={SIM_TIME_S}',
-                                '-p', f'lockstep_timeout:={WALKER_LOCKSTEP_TIMEOUT_S}'])
+        walker = start_process(node_argv('walker_sim', params=[('params_file', WALKER_CONFIG),
+                                                             ('max_sim_time', SIM_TIME_S)]))
         deadline = time.monotonic() + 180.0
         while not (rec.joints and rec.odom) and time.monotonic() < deadline:
             rec.executor.spin_once(timeout_sec=0.05)
