@@ -10,8 +10,13 @@ from walker_sim import kernels as kn
 from walker_sim.dynamics import Foot, Mode, Model
 
 IMPULSE_TOL = 1e-9  # N s: an impulse below -IMPULSE_TOL pulls
-HEEL_LOADED = (Foot.HEEL, Foot.FLAT, Foot.HEEL_SLIDE)
-TOE_LOADED = (Foot.TOE, Foot.FLAT, Foot.TOE_SLIDE)
+SPEED_TOL = 1e-9  # m/s: slower along the ground is at rest (a slide's direction, reversal)
+HEEL_LOADED = (Foot.HEEL, Foot.FLAT, Foot.HEEL_SLIDE, Foot.FLAT_SLIDE)
+TOE_LOADED = (Foot.TOE, Foot.FLAT, Foot.TOE_SLIDE, Foot.FLAT_SLIDE)
+STICKING = (Foot.HEEL, Foot.TOE, Foot.FLAT)
+SLIDING = (Foot.HEEL_SLIDE, Foot.TOE_SLIDE, Foot.FLAT_SLIDE)
+SLIDE_OF = {Foot.HEEL: Foot.HEEL_SLIDE, Foot.TOE: Foot.TOE_SLIDE, Foot.FLAT: Foot.FLAT_SLIDE}
+STICK_OF = {Foot.HEEL_SLIDE: Foot.HEEL, Foot.TOE_SLIDE: Foot.TOE, Foot.FLAT_SLIDE: Foot.FLAT}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -23,6 +28,9 @@ class ImpactResult:
     impulses: np.ndarray  # named impulses (kernels.NF_*), N s or N m s
     dropped: tuple[str, ...]  # contacts dropped because they would pull
     admissible: bool  # False when the contact being made pulls on its own
+    slipped: tuple[str, ...] = ()  # contacts that slide out of the impact (finite friction)
+    stuck: tuple[str, ...] = ()  # slides the impact stopped (finite friction)
+    reason: str = ''  # why it is not admissible
 
 
 def heel_slot(foot: int) -> int:
@@ -35,12 +43,67 @@ def toe_slot(foot: int) -> int:
     return 1 + 4 * (foot - 1) + 3
 
 
-def with_foot(mode: Mode, foot: int, state: Foot, anchors: list[float] | None = None) -> Mode:
-    """A copy of mode with one foot's contact state (and optionally anchors) replaced."""
+def with_foot(mode: Mode, foot: int, state: Foot, anchors: list[float] | None = None,
+              slide: int = 0) -> Mode:
+    """A copy of mode with one foot's contact state (and optionally anchors) replaced.
+
+    `slide` is the new state's slide direction (+1 forward, -1 backward) for a foot sliding
+    against finite friction, else 0.
+    """
     new_anchors = tuple(anchors) if anchors is not None else mode.anchors
+    slides = (slide, mode.slides[1]) if foot == 1 else (mode.slides[0], slide)
     if foot == 1:
-        return dataclasses.replace(mode, foot1=state, anchors=new_anchors)
-    return dataclasses.replace(mode, foot2=state, anchors=new_anchors)
+        return dataclasses.replace(mode, foot1=state, anchors=new_anchors, slides=slides)
+    return dataclasses.replace(mode, foot2=state, anchors=new_anchors, slides=slides)
+
+
+def point_index(foot: int, point: str) -> int:
+    """kernels.PT_* index of a foot's heel or toe."""
+    return (kn.PT_HEEL1 if point == 'heel' else kn.PT_TOE1) + 2 * (foot - 1)
+
+
+def sliding_point(state: Foot) -> str:
+    """'heel' or 'toe': the point of a HEEL/HEEL_SLIDE or TOE/TOE_SLIDE foot (a flat foot
+    moves along the ground with its heel)."""
+    return 'toe' if state in (Foot.TOE, Foot.TOE_SLIDE) else 'heel'
+
+
+def tangential_velocity(model: Model, q: np.ndarray, qd: np.ndarray, foot: int,
+                        point: str) -> float:
+    """Velocity of a heel or toe along the ground (m/s, + forward)."""
+    v = model.point_velocities(q, qd)[point_index(foot, point)]
+    g = model.params.slope
+    return float(v[0] * np.cos(g) - v[1] * np.sin(g))
+
+
+def tangential_force(values: np.ndarray, foot: int) -> float:
+    """The ground's tangential force (or impulse) on a foot from named values (N, + forward)."""
+    b = 1 + 4 * (foot - 1)
+    return float(values[b] + values[b + 2])
+
+
+def normal_force(values: np.ndarray, foot: int) -> float:
+    """The ground's normal force (or impulse) on a foot from named values (N)."""
+    b = 1 + 4 * (foot - 1)
+    return float(values[b + 1] + values[b + 3])
+
+
+def direction_of(speed: float, force: float) -> int:
+    """Slide direction: the sign of the speed along the ground, or where it is ~0 the way
+    the tangential force cannot hold (against the force)."""
+    if abs(speed) > SPEED_TOL:
+        return 1 if speed > 0.0 else -1
+    return -1 if force > 0.0 else 1
+
+
+def stuck_mode(model: Model, q: np.ndarray, mode: Mode, foot: int) -> Mode:
+    """A sliding foot sticking where it is: its tangential anchor at its point's place."""
+    state = mode.foot(foot)
+    point = sliding_point(state)
+    anchors = list(mode.anchors)
+    anchors[2 * (foot - 1) + (0 if point == 'heel' else 1)] = model.along_ground(
+        model.points(q)[point_index(foot, point)])
+    return with_foot(mode, foot, STICK_OF[state], anchors)
 
 
 def drop_unilateral(model: Model, q: np.ndarray, mode: Mode, which: str) -> Mode:
@@ -49,6 +112,9 @@ def drop_unilateral(model: Model, q: np.ndarray, mode: Mode, which: str) -> Mode
         return dataclasses.replace(mode, knee_locked=False)
     point, foot = which[:-1], int(which[-1])
     state = mode.foot(foot)
+    if state == Foot.FLAT_SLIDE:  # the other point slides on, the same way
+        rest = Foot.TOE_SLIDE if point == 'heel' else Foot.HEEL_SLIDE
+        return with_foot(mode, foot, rest, slide=mode.slide(foot))
     if state == Foot.FLAT:
         if point == 'heel':  # heel unloads: stand on the toe where it is
             anchors = list(mode.anchors)
@@ -92,20 +158,72 @@ def impact_into(model: Model, q: np.ndarray, qd: np.ndarray, mode: Mode,
     dropped; when one of them pulls on its own the impact is not admissible.  Only ground
     contacts are dropped for pulling impulses: the knee stop takes the impact and unlocks
     afterwards if its continuous force pulls (the event table's knee unlock).
+
+    With a finite friction coefficient mu (Coulomb's law during the impact), a foot whose
+    no-slip impulse lies outside its friction cone, or a contact being made whose no-slip
+    impulse would pull, slides instead: in the direction it moves along the ground before
+    the impact (or, at rest, against the impulse it cannot hold), its impulse along
+    n - mu s t.  A slide that the impact would reverse sticks instead.  A contact changed
+    twice makes the impact not admissible.
     """
+    finite = model.params.has_friction_limit
     dropped: list[str] = []
-    while True:
+    changed: dict[str, list[str]] = {'slip': [], 'stick': []}
+
+    def result(admissible: bool, reason: str = '') -> ImpactResult:
+        return ImpactResult(qd_plus, mode, imp, tuple(dropped), admissible,
+                            tuple(changed['slip']), tuple(changed['stick']), reason)
+
+    for _ in range(16):
         qd_plus, imp = model.impact(q, qd, mode)
         pulling = [(v, n) for n, v in unilateral_values(mode, imp, making, knee=False)
                    if v < -IMPULSE_TOL]
-        if not pulling:
+        if pulling:
+            _, worst = min(pulling)
+            mode = drop_unilateral(model, q, mode, worst)
+            dropped.append(worst)
+            continue
+        change = _friction_change(model, q, qd, qd_plus, mode, imp, making) if finite else None
+        if change is None:
             break
-        _, worst = min(pulling)
-        mode = drop_unilateral(model, q, mode, worst)
-        dropped.append(worst)
+        foot, new_mode, kind = change
+        if any(foot == f for names in changed.values() for f in names):
+            return result(False, f'foot {foot} would slip and stick in one impact')
+        changed[kind].append(foot)
+        mode = new_mode
+    else:
+        return result(False, 'the contact set did not settle')
     made = [v for n, v in unilateral_values(mode, imp) if n in making]
-    admissible = all(v >= -IMPULSE_TOL for v in made)
-    return ImpactResult(qd_plus, mode, imp, tuple(dropped), admissible)
+    if all(v >= -IMPULSE_TOL for v in made):
+        return result(True)
+    return result(False, 'the new contact would pull')
+
+
+def _friction_change(model, q, qd, qd_plus, mode, imp, making):
+    """The contact whose impulse breaks Coulomb's law worst, as (name of the foot's point,
+    new mode, 'slip' or 'stick'), or None when every contact obeys it."""
+    mu = model.params.friction_coefficient
+    worst = None
+    for foot in (1, 2):
+        state = mode.foot(foot)
+        n_imp, t_imp = normal_force(imp, foot), tangential_force(imp, foot)
+        point = sliding_point(state)
+        if state in STICKING:
+            excess = abs(t_imp) - mu * n_imp
+            if any(m in making for m in (f'heel{foot}', f'toe{foot}')) and min(
+                    v for n, v in unilateral_values(mode, imp) if n[-1] == str(foot)
+                    and n != 'knee') < -IMPULSE_TOL:
+                excess = max(excess, 1.0)  # a pulling new contact: try it sliding
+            if excess > IMPULSE_TOL and (worst is None or excess > worst[0]):
+                speed = tangential_velocity(model, q, qd, foot, point)
+                new = with_foot(mode, foot, SLIDE_OF[state],
+                                slide=direction_of(speed, t_imp))
+                worst = (excess, f'{point}{foot}', new, 'slip')
+        elif state in SLIDING and mode.slide(foot) != 0:
+            after = tangential_velocity(model, q, qd_plus, foot, point)
+            if mode.slide(foot) * after < -SPEED_TOL:
+                return f'{point}{foot}', stuck_mode(model, q, mode, foot), 'stick'
+    return None if worst is None else worst[1:]
 
 
 def relabel(q: np.ndarray, qd: np.ndarray, mode: Mode) -> tuple[np.ndarray, np.ndarray, Mode]:
@@ -116,5 +234,6 @@ def relabel(q: np.ndarray, qd: np.ndarray, mode: Mode) -> tuple[np.ndarray, np.n
     """
     perm = np.array([kn.XH, kn.YH, kn.TH2, kn.TH1, kn.THB, kn.TH1, kn.TH2F, kn.TH1F])
     h1, t1, h2, t2 = mode.anchors
-    new_mode = Mode(True, mode.foot2, mode.foot1, (h2, t2, h1, t1))
+    new_mode = Mode(True, mode.foot2, mode.foot1, (h2, t2, h1, t1),
+                    (mode.slides[1], mode.slides[0]))
     return q[perm].copy(), qd[perm].copy(), new_mode

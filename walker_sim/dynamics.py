@@ -26,26 +26,40 @@ class Foot(enum.IntEnum):
     FLAT = kn.FLAT
     HEEL_SLIDE = kn.HEEL_SLIDE
     TOE_SLIDE = kn.TOE_SLIDE
+    FLAT_SLIDE = kn.FLAT_SLIDE
 
 
 @dataclasses.dataclass(frozen=True)
 class Mode:
     """Active constraint set: the swing-knee lock and each foot's contact with anchors.
 
-    Anchors are the positions along the ground (m) where heel and toe were fixed.
+    Anchors are the positions along the ground (m) where heel and toe were fixed.  `slides`
+    gives, per foot, the direction a HEEL_SLIDE, TOE_SLIDE or FLAT_SLIDE foot slides along the ground
+    (+1 forward, -1 backward): with a finite friction coefficient the ground's force on it
+    is N (n - mu * direction * t).  0 for a foot that does not slide, and for the
+    normal-only slides of unlimited friction (entered where the normal force is zero).
     """
 
     knee_locked: bool
     foot1: Foot
     foot2: Foot
     anchors: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    slides: tuple[int, int] = (0, 0)
+
+    def __post_init__(self) -> None:
+        for foot, direction in zip((self.foot1, self.foot2), self.slides):
+            sliding = foot in (Foot.HEEL_SLIDE, Foot.TOE_SLIDE, Foot.FLAT_SLIDE)
+            if (direction not in (-1, 0, 1) or (direction != 0 and not sliding)
+                    or (foot == Foot.FLAT_SLIDE and direction == 0)):
+                raise StateError(f'slide direction {direction} for a foot in state '
+                                 f'{Foot(foot).name}: only a sliding foot has one (+1 or -1)')
 
     def arrays(self) -> tuple[np.ndarray, np.ndarray]:
         """The (mode, anchors) arrays the kernels take (built once per Mode, read-only)."""
         cached = self.__dict__.get('_arrays')
         if cached is None:
-            m = np.array([int(self.knee_locked), int(self.foot1), int(self.foot2)],
-                         dtype=np.int64)
+            m = np.array([int(self.knee_locked), int(self.foot1), int(self.foot2),
+                          int(self.slides[0]), int(self.slides[1])], dtype=np.int64)
             anchors = np.array(self.anchors, dtype=np.float64)
             m.flags.writeable = anchors.flags.writeable = False
             cached = (m, anchors)
@@ -55,6 +69,10 @@ class Mode:
     def foot(self, index: int) -> Foot:
         """Contact state of foot 1 or 2."""
         return self.foot1 if index == 1 else self.foot2
+
+    def slide(self, index: int) -> int:
+        """Slide direction of foot 1 or 2 (+1, -1, or 0: not sliding against friction)."""
+        return self.slides[index - 1]
 
 
 @dataclasses.dataclass(frozen=True)

@@ -39,6 +39,10 @@ def act(w, gi: int) -> None:
         w._fall(f'hip height {w.q[kn.YH]:.3f} m below {w.sim.fall_hip_height} m')
     elif gi == kn.G_TILT:
         w._fall(f'upper body tilt {w.q[kn.THB]:.3f} rad beyond {w.sim.fall_body_tilt} rad')
+    elif gi in (kn.G_CONE1, kn.G_CONE2):
+        slip(w, 1 + gi - kn.G_CONE1)
+    elif gi in (kn.G_SLIDE1, kn.G_SLIDE2):
+        slide_ends(w, 1 + gi - kn.G_SLIDE1)
     else:
         foot, which = 1 + (gi - 2) // 4, (gi - 2) % 4
         state = w.mode.foot(foot)
@@ -54,11 +58,15 @@ def _apply_impact(w, mode, making, what: str, leg: int) -> bool:
     """Impact into mode; report dropped contacts; a pulling new contact is a fall."""
     res = ct.impact_into(w.model, w.q, w.qd, mode, making)
     if not res.admissible:
-        w._fall(f'{what} not admissible: the new contact would pull')
+        w._fall(f'{what} not admissible: {res.reason}')
         return False
     w.qd, w.mode = res.qd, res.mode
     for name in res.dropped:
         _report_drop(w, name, 'at impact')
+    for name in res.slipped:
+        w._emit('slip', int(name[-1]), name[:-1], 'at impact')
+    for name in res.stuck:
+        w._emit('stick', int(name[-1]), name[:-1], 'at impact')
     _project(w)
     return True
 
@@ -69,7 +77,8 @@ def _report_drop(w, name: str, when: str) -> None:
         return
     foot = int(name[-1])
     state = w.mode.foot(foot)
-    kind = {Foot.TOE: 'heel_off', Foot.HEEL: 'rock_back'}.get(state, 'lift_off')
+    kind = {Foot.TOE: 'heel_off', Foot.HEEL: 'rock_back', Foot.TOE_SLIDE: 'heel_off',
+            Foot.HEEL_SLIDE: 'rock_back'}.get(state, 'lift_off')
     if state == Foot.AIR and name.startswith('toe'):
         kind = 'toe_off'
     w._emit(kind, foot, when)
@@ -196,7 +205,12 @@ def _drop(w, name: str, when: str) -> None:
     foot, point = int(name[-1]), name[:-1]
     old = w.mode.foot(foot)
     new = ct.drop_unilateral(w.model, w.q, w.mode, name)
-    if new.foot(foot) == Foot.AIR and old in (Foot.HEEL, Foot.TOE):
+    # A point whose normal force reached zero keeps a normal-only contact while it would
+    # accelerate into the ground once free (its friction mu N is ~0 there): the state a
+    # sticking point, or one sliding against friction, passes through before it leaves.
+    keeps = old in (Foot.HEEL, Foot.TOE) or (
+        old in (Foot.HEEL_SLIDE, Foot.TOE_SLIDE) and w.mode.slide(foot) != 0)
+    if new.foot(foot) == Foot.AIR and keeps:
         eq, k, c = w._leg_arrays(w._cmd, new)
         if ct.normal_acceleration(w.model, w.q, w.qd, eq, k, c, new, foot, point) < 0.0:
             slide = Foot.HEEL_SLIDE if point == 'heel' else Foot.TOE_SLIDE
@@ -205,6 +219,35 @@ def _drop(w, name: str, when: str) -> None:
             return
     w.mode = new
     _report_drop(w, name, when)
+
+
+def slip(w, foot: int) -> None:
+    """A sticking foot's ground force left its friction cone (|T| > mu N): the foot slides,
+    against the tangential force it could not hold (a flat foot on heel and toe)."""
+    state = w.mode.foot(foot)
+    point = ct.sliding_point(state)
+    speed = ct.tangential_velocity(w.model, w.q, w.qd, foot, point)
+    direction = ct.direction_of(speed, ct.tangential_force(w.forces(), foot))
+    w.mode = ct.with_foot(w.mode, foot, ct.SLIDE_OF[state], slide=direction)
+    w._emit('slip', foot, 'flat' if state == Foot.FLAT else point, 'friction cone')
+
+
+def slide_ends(w, foot: int) -> None:
+    """A sliding foot's speed along the ground reached zero: it sticks where it is if the
+    sticking force lies in the friction cone, else it slides back the other way."""
+    state = w.mode.foot(foot)
+    stuck = ct.stuck_mode(w.model, w.q, w.mode, foot)
+    eq, k, c = w._leg_arrays(w._cmd, stuck)
+    forces = w.model.accelerations(w.q, w.qd, eq, k, c, stuck)[1]
+    tangential, normal = ct.tangential_force(forces, foot), ct.normal_force(forces, foot)
+    name = 'flat' if state == Foot.FLAT_SLIDE else ct.sliding_point(state)
+    if abs(tangential) <= w.params.friction_coefficient * normal:
+        w.mode = stuck
+        _project(w)
+        w._emit('stick', foot, name)
+        return
+    w.mode = ct.with_foot(w.mode, foot, state, slide=ct.direction_of(0.0, tangential))
+    w._emit('slip', foot, name, 'slide reversed')
 
 
 def _after_unload(w, foot: int, new_state: Foot) -> None:

@@ -17,6 +17,11 @@ from numba import njit
 P_MB, P_LB, P_CB, P_MT, P_LT, P_MS, P_LS, P_MF, P_DH, P_DT, P_G, P_SLOPE = range(12)
 P_ML, P_CL, P_IL = 12, 13, 14
 P_STEP_X, P_STEP_H = 15, 16  # step-down edge along the ground line (m, +inf = none), drop m
+P_MU = 17  # Coulomb friction coefficient of heel and toe (+inf: contacts never slip)
+
+# Entries of the mode array: knee locked, foot 1 and foot 2 states, then each foot's slide
+# direction along the ground (+1 forward, -1 backward, 0 none or normal-only).
+M_KNEE, M_FOOT1, M_FOOT2, M_SLIDE1, M_SLIDE2 = range(5)
 
 # Indices into q.
 XH, YH, TH1, TH2, THB, TH2S, TH1F, TH2F = range(8)
@@ -32,10 +37,14 @@ PT_LEG, PT_THIGH, PT_BODY, PT_SHANK, PT_FOOT1, PT_FOOT2 = range(6)
 PT_HEEL1, PT_TOE1, PT_HEEL2, PT_TOE2, PT_KNEE2, PT_ANKLE1, PT_ANKLE2 = range(6, 13)
 NPT = 13
 
-# Foot contact states.  HEEL_SLIDE / TOE_SLIDE hold only the point's normal distance: the
-# contact a no-slip point passes through when its normal force reaches zero while the
-# tangential force does not (Coulomb friction mu N is then ~0), instead of chattering.
-AIR, HEEL, TOE, FLAT, HEEL_SLIDE, TOE_SLIDE = 0, 1, 2, 3, 4, 5
+# Foot contact states.  HEEL_SLIDE / TOE_SLIDE hold only the point's normal distance.  With
+# a finite friction coefficient mu the ground's force on a sliding point is
+# N (n - mu s t), s its slide direction (Coulomb's law, a non-associated force column).
+# With unlimited friction a slide is normal-only: the contact a no-slip point passes
+# through when its normal force reaches zero while the tangential force does not (mu N is
+# then ~0), instead of chattering.  FLAT_SLIDE (finite friction only) is a flat foot
+# sliding on heel and toe, both normal rows with that force.
+AIR, HEEL, TOE, FLAT, HEEL_SLIDE, TOE_SLIDE, FLAT_SLIDE = 0, 1, 2, 3, 4, 5, 6
 
 # Named force slots: knee stop, then per foot heel tangential/normal, toe tangential/normal.
 NF_KNEE = 0
@@ -44,7 +53,10 @@ NF_SIZE = 9
 # Guards: each fires when its value crosses from >= 0 to < 0.
 G_KNEE_STRIKE, G_KNEE_UNLOCK = 0, 1
 G_HIP_LOW, G_TILT = 10, 11
-NG = 12
+# With a finite friction coefficient: a sticking foot's force leaves its friction cone
+# (mu N - |T|, per foot), a sliding point's speed along its slide direction reaches zero.
+G_CONE1, G_CONE2, G_SLIDE1, G_SLIDE2 = 12, 13, 14, 15
+NG = 16
 INACTIVE = 1e300
 
 
@@ -204,6 +216,8 @@ def count_rows(mode):
             n += 3
         elif f == HEEL_SLIDE or f == TOE_SLIDE:
             n += 1
+        elif f == FLAT_SLIDE:
+            n += 2
     return n
 
 
@@ -219,6 +233,17 @@ def _point_row(Phi, rhs, xi, row, jac, conv, pos, pt, d0, d1, anchor):
 
 
 @njit(cache=True)
+def friction_factor(P, mode, foot):
+    """-mu s of a foot's sliding point: its tangential force per unit normal force
+    (0 when the foot does not slide against a finite friction coefficient)."""
+    mu = P[P_MU]
+    s = mode[M_SLIDE1 + foot]
+    if s == 0 or not np.isfinite(mu):
+        return 0.0
+    return -mu * s
+
+
+@njit(cache=True)
 def constraints(P, mode, anchors, pos, jac, conv):
     """Phi, -Phidot qdot, contact residuals xi and the named-force slot of each row.
 
@@ -226,12 +251,17 @@ def constraints(P, mode, anchors, pos, jac, conv):
 
     anchors = (heel1, toe1, heel2, toe2) positions along the ground, m.  A normal row holds
     its point at the ground height of that point's anchor (the level it touched down on).
+
+    Also returns C, the direction of each row's force in q (Phi's row, but n - mu s t for a
+    point sliding against friction), and fric, the tangential force per unit normal force
+    of each row (-mu s on such a row, else 0).
     """
     n = count_rows(mode)
     Phi = np.zeros((n, NQ))
     rhs = np.zeros(n)
     xi = np.zeros(n)
     slot = np.full(n, -1, dtype=np.int64)
+    fric = np.zeros(n)
     Phi[0, TH1] = -0.5
     Phi[0, TH2] = -0.5
     Phi[0, THB] = 1.0
@@ -250,21 +280,33 @@ def constraints(P, mode, anchors, pos, jac, conv):
             _point_row(Phi, rhs, xi, row, jac, conv, pos, heel, cg, -sg, anchors[2 * foot])
             slot[row] = base
             row += 1
-        if state == HEEL or state == FLAT or state == HEEL_SLIDE:
+        if state == HEEL or state == FLAT or state == HEEL_SLIDE or state == FLAT_SLIDE:
             level = ground_at(P, anchors[2 * foot])
             _point_row(Phi, rhs, xi, row, jac, conv, pos, heel, sg, cg, level)
             slot[row] = base + 1
+            if state == HEEL_SLIDE or state == FLAT_SLIDE:
+                fric[row] = friction_factor(P, mode, foot)
             row += 1
         if state == TOE:
             _point_row(Phi, rhs, xi, row, jac, conv, pos, toe, cg, -sg, anchors[2 * foot + 1])
             slot[row] = base + 2
             row += 1
-        if state == TOE or state == FLAT or state == TOE_SLIDE:
+        if state == TOE or state == FLAT or state == TOE_SLIDE or state == FLAT_SLIDE:
             level = ground_at(P, anchors[2 * foot + 1])
             _point_row(Phi, rhs, xi, row, jac, conv, pos, toe, sg, cg, level)
             slot[row] = base + 3
+            if state == TOE_SLIDE or state == FLAT_SLIDE:
+                fric[row] = friction_factor(P, mode, foot)
             row += 1
-    return Phi, rhs, xi, slot
+    C = Phi.copy()
+    for r in range(n):
+        if fric[r] != 0.0:  # a sliding point's force: N (n + fric t), t = (cg, -sg)
+            pt = PT_HEEL1 + (slot[r] - 1) // 4 * 2 + (1 if slot[r] % 4 == 0 else 0)
+            C[r, XH] += fric[r] * cg
+            C[r, YH] -= fric[r] * sg
+            for j in range(6):
+                C[r, 2 + j] += fric[r] * (cg * jac[pt, 0, j] - sg * jac[pt, 1, j])
+    return Phi, rhs, xi, slot, C, fric
 
 
 @njit(cache=True)
@@ -361,46 +403,61 @@ def solve_small(A, b):
 def accelerations(P, a, q, qd, eq, k, c, mode, anchors):
     """Solve the KKT system of eq. 9: returns qdd (8) and the named forces (NF_SIZE)."""
     M, F, pos, jac, conv = mass_and_forces(P, a, q, qd, eq, k, c)
-    Phi, crhs, _, slot = constraints(P, mode, anchors, pos, jac, conv)
+    Phi, crhs, _, slot, C, fric = constraints(P, mode, anchors, pos, jac, conv)
     n = Phi.shape[0]
     A = np.zeros((NQ + n, NQ + n))
     b = np.zeros(NQ + n)
     A[:NQ, :NQ] = M
-    A[:NQ, NQ:] = -Phi.T
+    A[:NQ, NQ:] = -C.T
     A[NQ:, :NQ] = Phi
     b[:NQ] = F
     b[NQ:] = crhs
     sol = solve_small(A, b)
+    return sol[:NQ], named(sol[NQ:], slot, fric), sol[NQ:]
+
+
+@njit(cache=True)
+def named(lam, slot, fric):
+    """Named forces (NF_SIZE) from the rows' multipliers; a sliding point's friction force
+    goes into its tangential slot."""
     nf = np.zeros(NF_SIZE)
-    for r in range(n):
+    for r in range(lam.shape[0]):
         if slot[r] >= 0:
-            nf[slot[r]] = sol[NQ + r]
-    return sol[:NQ], nf, sol[NQ:]
+            nf[slot[r]] = lam[r]
+            if fric[r] != 0.0:
+                nf[slot[r] - 1] = fric[r] * lam[r]
+    return nf
 
 
 @njit(cache=True)
 def impact(P, a, q, qd, mode, anchors):
     """Fully inelastic impact (eq. 13) into the constraint set of `mode`.
 
-    Returns the post-impact velocity, the named impulses and the raw impulses.  With the
-    current set this is also the mass-weighted projection of qdot onto Phi qdot = 0.
+    Returns the post-impact velocity and the named impulses.  A point that slides against
+    friction takes its impulse along n - mu s t (Coulomb's law during the impact, s its slide
+    direction); without such a point this is the mass-weighted projection of qdot onto
+    Phi qdot = 0.
     """
+    return _impact(P, a, q, qd, mode, anchors, True)
+
+
+@njit(cache=True)
+def _impact(P, a, q, qd, mode, anchors, frictional):
     zeros6 = np.zeros(6)
     M, _, pos, jac, conv = mass_and_forces(P, a, q, qd, zeros6, zeros6, zeros6)
-    Phi, _, _, slot = constraints(P, mode, anchors, pos, jac, conv)
+    Phi, _, _, slot, C, fric = constraints(P, mode, anchors, pos, jac, conv)
+    if not frictional:
+        C = Phi
+        fric = np.zeros(Phi.shape[0])
     n = Phi.shape[0]
     A = np.zeros((NQ + n, NQ + n))
     b = np.zeros(NQ + n)
     A[:NQ, :NQ] = M
-    A[:NQ, NQ:] = -Phi.T
+    A[:NQ, NQ:] = -C.T
     A[NQ:, :NQ] = Phi
     b[:NQ] = matvec(M, qd)
     sol = solve_small(A, b)
-    nf = np.zeros(NF_SIZE)
-    for r in range(n):
-        if slot[r] >= 0:
-            nf[slot[r]] = sol[NQ + r]
-    return sol[:NQ], nf
+    return sol[:NQ], named(sol[NQ:], slot, fric)
 
 
 @njit(cache=True)
@@ -408,7 +465,7 @@ def residual(P, a, q, mode, anchors):
     """Constraint residual xi(q) and Phi(q) of a mode."""
     zeros = np.zeros(NQ)
     pos, jac, conv = kinematics(a, q, zeros)
-    Phi, _, xi, _ = constraints(P, mode, anchors, pos, jac, conv)
+    Phi, _, xi, _, _, _ = constraints(P, mode, anchors, pos, jac, conv)
     xi[0] = q[THB] - 0.5 * (q[TH1] + q[TH2])
     if mode[0]:
         xi[1] = q[TH2] - q[TH2S]
@@ -430,19 +487,30 @@ def project(P, a, q, qd, mode, anchors):
             break
         q -= matvec_t(Phi, solve_small(gram(Phi), xi.copy()))
         xi, Phi = residual(P, a, q, mode, anchors)
-    qd_new, _ = impact(P, a, q, qd, mode, anchors)
+    qd_new, _ = _impact(P, a, q, qd, mode, anchors, False)  # a projection, not an impact
     return q, qd_new
 
 
 @njit(cache=True)
-def guards(P, q, pos, nf, mode, offsets):
+def guards(P, q, pos, nf, mode, offsets, vt):
     """Guard values; an event happens where one crosses from >= 0 to < 0.
 
-    offsets = (position offset m, force offset N, fall hip height m, fall tilt rad).  Heights
-    of heel, toe and hip are taken above the ground under each (a step-down's lower level
-    beyond its edge).
+    offsets = (position offset m, force offset N, fall hip height m, fall tilt rad, slide
+    speed offset m/s).  Heights of heel, toe and hip are taken above the ground under each
+    (a step-down's lower level beyond its edge).  vt = each foot's sliding point's velocity
+    along the ground (m/s; read only for a foot sliding against finite friction).
     """
     g = np.full(NG, INACTIVE)
+    mu = P[P_MU]
+    if np.isfinite(mu):
+        for foot in range(2):
+            state = mode[1 + foot]
+            b = 1 + 4 * foot
+            if state == HEEL or state == TOE or state == FLAT:
+                g[G_CONE1 + foot] = (mu * (nf[b + 1] + nf[b + 3])
+                                     - abs(nf[b] + nf[b + 2]) + offsets[1])
+            elif mode[M_SLIDE1 + foot] != 0:  # HEEL_SLIDE, TOE_SLIDE or FLAT_SLIDE
+                g[G_SLIDE1 + foot] = mode[M_SLIDE1 + foot] * vt[foot] + offsets[4]
     sg, cg = np.sin(P[P_SLOPE]), np.cos(P[P_SLOPE])
     if mode[0]:
         g[G_KNEE_UNLOCK] = nf[NF_KNEE] + offsets[1]
@@ -456,9 +524,9 @@ def guards(P, q, pos, nf, mode, offsets):
             g[base] = height_above_ground(P, sg, cg, pos[heel, 0], pos[heel, 1]) + offsets[0]
         if state == AIR or state == HEEL or state == HEEL_SLIDE:
             g[base + 1] = height_above_ground(P, sg, cg, pos[toe, 0], pos[toe, 1]) + offsets[0]
-        if state == HEEL or state == FLAT or state == HEEL_SLIDE:
+        if state == HEEL or state == FLAT or state == HEEL_SLIDE or state == FLAT_SLIDE:
             g[base + 2] = nf[1 + 4 * foot + 1] + offsets[1]
-        if state == TOE or state == FLAT or state == TOE_SLIDE:
+        if state == TOE or state == FLAT or state == TOE_SLIDE or state == FLAT_SLIDE:
             g[base + 3] = nf[1 + 4 * foot + 3] + offsets[1]
     g[G_HIP_LOW] = height_above_ground(P, sg, cg, q[XH], q[YH]) - offsets[2]
     g[G_TILT] = offsets[3] - abs(q[THB])
@@ -490,12 +558,21 @@ def rk4_step_from(P, a, q, qd, a1, h, eq, k, c, mode, anchors):
 def guards_at(P, a, q, qd, eq, k, c, mode, anchors, offsets):
     """Guard values, named forces, the lowest heel/toe height and qdd at a state."""
     qdd, nf, _ = accelerations(P, a, q, qd, eq, k, c, mode, anchors)
-    pos, _, _ = kinematics(a, q, qd)
+    pos, jac, _ = kinematics(a, q, qd)
     sg, cg = np.sin(P[P_SLOPE]), np.cos(P[P_SLOPE])
     low = INACTIVE
     for pt in (PT_HEEL1, PT_TOE1, PT_HEEL2, PT_TOE2):
         low = min(low, height_above_ground(P, sg, cg, pos[pt, 0], pos[pt, 1]))
-    return guards(P, q, pos, nf, mode, offsets), nf, low, qdd
+    vt = np.zeros(2)
+    for foot in range(2):
+        if mode[M_SLIDE1 + foot] != 0:
+            pt = PT_HEEL1 + 2 * foot + (1 if mode[1 + foot] == TOE_SLIDE else 0)
+            vx, vy = qd[XH], qd[YH]
+            for j in range(6):
+                vx += jac[pt, 0, j] * qd[2 + j]
+                vy += jac[pt, 1, j] * qd[2 + j]
+            vt[foot] = cg * vx - sg * vy
+    return guards(P, q, pos, nf, mode, offsets, vt), nf, low, qdd
 
 
 @njit(cache=True)

@@ -30,8 +30,8 @@ SEGMENT_NAMES = ('body', 'left_thigh', 'left_shank', 'left_foot', 'right_thigh',
 _LEG_SLOTS = {'left': np.array([0, 1, 2, 3, 4, 5]), 'right': np.array([3, 4, 5, 0, 1, 2])}
 
 _ZERO_RATES = np.zeros(8)
-_HEEL_CONTACT = (Foot.HEEL, Foot.FLAT, Foot.HEEL_SLIDE)
-_TOE_CONTACT = (Foot.TOE, Foot.FLAT, Foot.TOE_SLIDE)
+_HEEL_CONTACT = (Foot.HEEL, Foot.FLAT, Foot.HEEL_SLIDE, Foot.FLAT_SLIDE)
+_TOE_CONTACT = (Foot.TOE, Foot.FLAT, Foot.TOE_SLIDE, Foot.FLAT_SLIDE)
 _ON_GROUND = (Foot.HEEL, Foot.TOE, Foot.FLAT)
 
 # Names of the numbers an event carries in Event.data, by kind (text goes to the message).

@@ -48,6 +48,10 @@ class WalkerParams:
                            'edge of a step-down along the ground line; +inf = no step',
                            inf_ok=True)
     step_height: float = _field(0.0, 'm', 0.0, 0.2, 'drop of the ground after the edge')
+    friction_coefficient: float = _field(
+        math.inf, '-', 0.0, 10.0,
+        'Coulomb friction of heel and toe on the ground; +inf = the paper\'s sufficient '
+        'friction (contacts never slip)', inf_ok=True)
 
     def __post_init__(self) -> None:
         validate_ranges(self, 'WalkerParams')
@@ -85,8 +89,13 @@ class WalkerParams:
             self.m_body, self.l_body, self.c_body, self.m_thigh, self.l_thigh, self.m_shank,
             self.l_shank, self.m_foot, self.foot_heel, self.foot_toe, self.gravity, self.slope,
             self.m_thigh + self.m_shank, self.stance_leg_com, self.stance_leg_inertia,
-            self.step_x, self.step_height,
+            self.step_x, self.step_height, self.friction_coefficient,
         ], dtype=np.float64)
+
+    @property
+    def has_friction_limit(self) -> bool:
+        """Whether contacts can slip (a finite friction coefficient)."""
+        return math.isfinite(self.friction_coefficient)
 
     @property
     def has_step(self) -> bool:
@@ -113,6 +122,8 @@ class SimParams:
     event_time_tol: float = _field(1e-7, 's', 1e-12, 1e-6, 'root-finding tolerance')
     position_guard_offset: float = _field(1e-7, 'm', 0.0, 1e-5, 'contact guards fire here')
     force_guard_offset: float = _field(1e-6, 'N', 0.0, 1.0, 'unilateral force guards')
+    slide_guard_offset: float = _field(1e-6, 'm/s', 0.0, 1e-3,
+                                       'a slide ends when its speed reverses by this')
     penetration_limit: float = _field(1e-6, 'm', 1e-9, 1e-2, 'deeper is a reported fall')
     damping_hip: float = _field(0.5, 'N m s/rad', 0.0, 50.0, 'stand-in gait')
     damping_knee: float = _field(2.0525, 'N m s/rad', 0.0, 50.0, 'stand-in gait')

@@ -60,6 +60,10 @@ class Guard(enum.IntEnum):
     TOE2_UNLOAD = 9
     HIP_LOW = kn.G_HIP_LOW  # watched only: a fall
     TILT = kn.G_TILT  # watched only: a fall
+    CONE1 = kn.G_CONE1  # foot 1's force leaves its friction cone (finite friction only)
+    CONE2 = kn.G_CONE2
+    SLIDE1 = kn.G_SLIDE1  # foot 1's slide comes to rest (finite friction only)
+    SLIDE2 = kn.G_SLIDE2
 
 
 _FALL_GUARDS = (Guard.HIP_LOW, Guard.TILT)
@@ -90,10 +94,10 @@ class Contacts:
 
 def active_guards(contacts: Contacts) -> tuple[Guard, ...]:
     """The guards ``kernels.guards`` evaluates in a contact set (the others are inactive)."""
-    mode = np.array([int(contacts.knee_locked), int(contacts.foot1), int(contacts.foot2)],
-                    dtype=np.int64)
+    mode = np.array([int(contacts.knee_locked), int(contacts.foot1), int(contacts.foot2),
+                     0, 0], dtype=np.int64)
     g = kn.guards(WalkerParams().as_array(), np.zeros(kn.NQ), np.zeros((kn.NPT, 2)),
-                  np.zeros(kn.NF_SIZE), mode, np.zeros(4))
+                  np.zeros(kn.NF_SIZE), mode, np.zeros(5), np.zeros(2))
     return tuple(Guard(i) for i in range(kn.NG) if g[i] != kn.INACTIVE)
 
 
@@ -505,6 +509,8 @@ STANDIN_STEP_END = Contacts(True, Foot.HEEL, Foot.TOE)
 
 
 _WOULD_PULL, _AT_IMPACT = 'force would pull', 'at impact'
+_CONE = 'friction cone'
+_FRICTION_SLIPS = (_CONE, 'slide reversed')
 _UNLOADED_POINT = {'heel_off': 'heel', 'rock_back': 'toe', 'toe_off': 'toe', 'lift_off': 'heel'}
 _AFTER_UNLOAD = {'heel_off': Foot.TOE, 'rock_back': Foot.HEEL, 'toe_off': Foot.AIR,
                  'lift_off': Foot.AIR}
@@ -585,8 +591,13 @@ def sequence_from_events(events, start: WalkerState) -> PhaseSequence:
                          []])
         elif e.kind == 'touchdown':
             rows.append([e.time, here, _foot_guard(leg, e.data[0], True), []])
+        elif e.kind == 'slip' and why in _FRICTION_SLIPS:
+            rows.append([e.time, here, Guard(kn.G_CONE1 + leg - 1 if why == _CONE
+                                             else kn.G_SLIDE1 + leg - 1), []])
         elif e.kind == 'slip':
             rows.append([e.time, here, _foot_guard(leg, e.data[0], False), []])
+        elif e.kind == 'stick':
+            rows.append([e.time, here, Guard(kn.G_SLIDE1 + leg - 1), []])
         elif e.kind in _UNLOADED_POINT:
             rows.append([e.time, here, _foot_guard(leg, _UNLOADED_POINT[e.kind], False), []])
         else:
@@ -603,7 +614,10 @@ def sequence_from_events(events, start: WalkerState) -> PhaseSequence:
         elif e.kind in _AFTER_UNLOAD:
             feet[leg - 1] = _AFTER_UNLOAD[e.kind]
         elif e.kind == 'slip':
-            feet[leg - 1] = Foot.HEEL_SLIDE if e.data[0] == 'heel' else Foot.TOE_SLIDE
+            feet[leg - 1] = {'heel': Foot.HEEL_SLIDE, 'toe': Foot.TOE_SLIDE,
+                             'flat': Foot.FLAT_SLIDE}[e.data[0]]
+        elif e.kind == 'stick':
+            feet[leg - 1] = {'heel': Foot.HEEL, 'toe': Foot.TOE, 'flat': Foot.FLAT}[e.data[0]]
         elif e.kind == 'touchdown':
             feet[leg - 1] = Foot.HEEL if e.data[0] == 'heel' else Foot.TOE
     if not rows:

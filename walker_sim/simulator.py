@@ -93,7 +93,8 @@ class Walker:
         self._set_state(state)
         self._cmd = JointCommands(np.zeros(6), np.zeros(6))
         self._offsets = np.array([sim.position_guard_offset, sim.force_guard_offset,
-                                  sim.fall_hip_height, sim.fall_body_tilt])
+                                  sim.fall_hip_height, sim.fall_body_tilt,
+                                  sim.slide_guard_offset])
 
     def _set_state(self, state: WalkerState) -> None:
         for name, arr in (('q', state.q), ('qd', state.qd)):
@@ -129,7 +130,7 @@ class Walker:
 
     def _leg_layout(self, mode: Mode, stance: str):
         """Side-to-leg index map and joint damping for a mode (cached: modes change rarely)."""
-        key = (mode.knee_locked, mode.foot1, mode.foot2, stance)
+        key = (mode.knee_locked, mode.foot1, mode.foot2, mode.slides, stance)
         cached = self._layouts.get(key)
         if cached is None:
             s = self.sim
@@ -138,7 +139,10 @@ class Walker:
             damp = np.array([s.damping_hip, s.damping_knee, 0.0, s.damping_hip,
                              s.damping_knee, 0.0])
             for leg, slot in ((1, 2), (2, 5)):
-                planted = mode.foot(leg) in (Foot.HEEL, Foot.TOE, Foot.FLAT)  # sliding: air
+                # A foot sliding against friction is loaded; a normal-only slide (unlimited
+                # friction, entered at zero normal force) counts as air.
+                planted = (mode.foot(leg) in (Foot.HEEL, Foot.TOE, Foot.FLAT)
+                           or mode.slide(leg) != 0)
                 damp[slot] = s.damping_ankle_contact if planted else s.damping_ankle_air
             cached = self._layouts[key] = (idx, damp)
         return cached
