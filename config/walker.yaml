@@ -18,6 +18,8 @@ walker:
   slope: 0.0          # rad, positive = downhill
   step_x: .inf        # m, edge of a step-down along the ground line; .inf (or null) = no step
   step_height: 0.0    # m, [0, 0.2], how far the ground drops from the edge on; 0 = no step
+  friction_coefficient: .inf  # -, [0, 10] or .inf (null): Coulomb friction of heel and toe;
+                              # .inf = the paper's sufficient friction, contacts never slip
 
 simulation:
   control_period: 0.002          # s, commands are held over one period (zero-order hold)
@@ -25,6 +27,7 @@ simulation:
   event_time_tol: 1.0e-7         # s, event location tolerance
   position_guard_offset: 1.0e-7  # m
   force_guard_offset: 1.0e-6     # N
+  slide_guard_offset: 1.0e-6     # m/s, a slide ends when its speed reverses by this (finite friction)
   penetration_limit: 1.0e-6      # m, a heel or toe deeper than this is a reported fall
   damping_hip: 0.5               # N m s/rad
   damping_knee: 2.0525           # N m s/rad

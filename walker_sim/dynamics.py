@@ -34,10 +34,11 @@ class Mode:
     """Active constraint set: the swing-knee lock and each foot's contact with anchors.
 
     Anchors are the positions along the ground (m) where heel and toe were fixed.  `slides`
-    gives, per foot, the direction a HEEL_SLIDE, TOE_SLIDE or FLAT_SLIDE foot slides along the ground
-    (+1 forward, -1 backward): with a finite friction coefficient the ground's force on it
-    is N (n - mu * direction * t).  0 for a foot that does not slide, and for the
-    normal-only slides of unlimited friction (entered where the normal force is zero).
+    gives, per foot, the direction a HEEL_SLIDE, TOE_SLIDE or FLAT_SLIDE foot slides along
+    the ground (+1 forward, -1 backward): with a finite friction coefficient the ground's
+    force on each of its sliding points is N (n - mu * direction * t).  0 for a foot that
+    does not slide, and for the normal-only slides of unlimited friction (entered where the
+    normal force is zero).
     """
 
     knee_locked: bool
