@@ -28,8 +28,10 @@ class ImpactResult:
     impulses: np.ndarray  # named impulses (kernels.NF_*), N s or N m s
     dropped: tuple[str, ...]  # contacts dropped because they would pull
     admissible: bool  # False when the contact being made pulls on its own
-    slipped: tuple[str, ...] = ()  # contacts that slide out of the impact (finite friction)
-    stuck: tuple[str, ...] = ()  # slides the impact stopped (finite friction)
+    # finite friction: what slides out of the impact and what slide it stopped ('heel1',
+    # 'toe2', 'flat1': a flat foot on heel and toe, ...)
+    slipped: tuple[str, ...] = ()
+    stuck: tuple[str, ...] = ()
     reason: str = ''  # why it is not admissible
 
 
@@ -199,6 +201,11 @@ def impact_into(model: Model, q: np.ndarray, qd: np.ndarray, mode: Mode,
     return result(False, 'the new contact would pull')
 
 
+def _slide_name(state: Foot) -> str:
+    """What slips or sticks: 'heel', 'toe' or 'flat' (a flat foot on heel and toe)."""
+    return 'flat' if state in (Foot.FLAT, Foot.FLAT_SLIDE) else sliding_point(state)
+
+
 def _friction_change(model, q, qd, qd_plus, mode, imp, making):
     """The contact whose impulse breaks Coulomb's law worst, as (name of the foot's point,
     new mode, 'slip' or 'stick'), or None when every contact obeys it."""
@@ -218,11 +225,11 @@ def _friction_change(model, q, qd, qd_plus, mode, imp, making):
                 speed = tangential_velocity(model, q, qd, foot, point)
                 new = with_foot(mode, foot, SLIDE_OF[state],
                                 slide=direction_of(speed, t_imp))
-                worst = (excess, f'{point}{foot}', new, 'slip')
+                worst = (excess, f'{_slide_name(state)}{foot}', new, 'slip')
         elif state in SLIDING and mode.slide(foot) != 0:
             after = tangential_velocity(model, q, qd_plus, foot, point)
             if mode.slide(foot) * after < -SPEED_TOL:
-                return f'{point}{foot}', stuck_mode(model, q, mode, foot), 'stick'
+                return f'{_slide_name(state)}{foot}', stuck_mode(model, q, mode, foot), 'stick'
     return None if worst is None else worst[1:]
 
 

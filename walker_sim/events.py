@@ -55,7 +55,8 @@ def act(w, gi: int) -> None:
 
 
 def _apply_impact(w, mode, making, what: str, leg: int) -> bool:
-    """Impact into mode; report dropped contacts; a pulling new contact is a fall."""
+    """Impact into mode; report dropped contacts, slips and sticks; a fall when it is not
+    admissible (a pulling new contact, or with friction no consistent slip)."""
     res = ct.impact_into(w.model, w.q, w.qd, mode, making)
     if not res.admissible:
         w._fall(f'{what} not admissible: {res.reason}')
