@@ -201,7 +201,7 @@ def impact_into(model: Model, q: np.ndarray, qd: np.ndarray, mode: Mode,
     return result(False, 'the new contact would pull')
 
 
-def _slide_name(state: Foot) -> str:
+def slide_name(state: Foot) -> str:
     """What slips or sticks: 'heel', 'toe' or 'flat' (a flat foot on heel and toe)."""
     return 'flat' if state in (Foot.FLAT, Foot.FLAT_SLIDE) else sliding_point(state)
 
@@ -225,11 +225,11 @@ def _friction_change(model, q, qd, qd_plus, mode, imp, making):
                 speed = tangential_velocity(model, q, qd, foot, point)
                 new = with_foot(mode, foot, SLIDE_OF[state],
                                 slide=direction_of(speed, t_imp))
-                worst = (excess, f'{_slide_name(state)}{foot}', new, 'slip')
+                worst = (excess, f'{slide_name(state)}{foot}', new, 'slip')
         elif state in SLIDING and mode.slide(foot) != 0:
             after = tangential_velocity(model, q, qd_plus, foot, point)
             if mode.slide(foot) * after < -SPEED_TOL:
-                return f'{_slide_name(state)}{foot}', stuck_mode(model, q, mode, foot), 'stick'
+                return f'{slide_name(state)}{foot}', stuck_mode(model, q, mode, foot), 'stick'
     return None if worst is None else worst[1:]
 
 

@@ -230,7 +230,7 @@ def slip(w, foot: int) -> None:
     speed = ct.tangential_velocity(w.model, w.q, w.qd, foot, point)
     direction = ct.direction_of(speed, ct.tangential_force(w.forces(), foot))
     w.mode = ct.with_foot(w.mode, foot, ct.SLIDE_OF[state], slide=direction)
-    w._emit('slip', foot, 'flat' if state == Foot.FLAT else point, 'friction cone')
+    w._emit('slip', foot, ct.slide_name(state), 'friction cone')
 
 
 def slide_ends(w, foot: int) -> None:
@@ -241,7 +241,7 @@ def slide_ends(w, foot: int) -> None:
     eq, k, c = w._leg_arrays(w._cmd, stuck)
     forces = w.model.accelerations(w.q, w.qd, eq, k, c, stuck)[1]
     tangential, normal = ct.tangential_force(forces, foot), ct.normal_force(forces, foot)
-    name = 'flat' if state == Foot.FLAT_SLIDE else ct.sliding_point(state)
+    name = ct.slide_name(state)
     if abs(tangential) <= w.params.friction_coefficient * normal:
         w.mode = stuck
         _project(w)

@@ -262,6 +262,7 @@ def constraints(P, mode, anchors, pos, jac, conv):
     xi = np.zeros(n)
     slot = np.full(n, -1, dtype=np.int64)
     fric = np.zeros(n)
+    fpt = np.zeros(n, dtype=np.int64)  # the point of a sliding row
     Phi[0, TH1] = -0.5
     Phi[0, TH2] = -0.5
     Phi[0, THB] = 1.0
@@ -285,7 +286,7 @@ def constraints(P, mode, anchors, pos, jac, conv):
             _point_row(Phi, rhs, xi, row, jac, conv, pos, heel, sg, cg, level)
             slot[row] = base + 1
             if state == HEEL_SLIDE or state == FLAT_SLIDE:
-                fric[row] = friction_factor(P, mode, foot)
+                fric[row], fpt[row] = friction_factor(P, mode, foot), heel
             row += 1
         if state == TOE:
             _point_row(Phi, rhs, xi, row, jac, conv, pos, toe, cg, -sg, anchors[2 * foot + 1])
@@ -296,12 +297,12 @@ def constraints(P, mode, anchors, pos, jac, conv):
             _point_row(Phi, rhs, xi, row, jac, conv, pos, toe, sg, cg, level)
             slot[row] = base + 3
             if state == TOE_SLIDE or state == FLAT_SLIDE:
-                fric[row] = friction_factor(P, mode, foot)
+                fric[row], fpt[row] = friction_factor(P, mode, foot), toe
             row += 1
     C = Phi.copy()
     for r in range(n):
         if fric[r] != 0.0:  # a sliding point's force: N (n + fric t), t = (cg, -sg)
-            pt = PT_HEEL1 + (slot[r] - 1) // 4 * 2 + (1 if slot[r] % 4 == 0 else 0)
+            pt = fpt[r]
             C[r, XH] += fric[r] * cg
             C[r, YH] -= fric[r] * sg
             for j in range(6):

@@ -87,7 +87,7 @@ def _state(oracle, rng, blocks):
             break
         q = q - np.linalg.lstsq(jac, xi, rcond=None)[0]
     points = oracle.contact_points(values, q)
-    _, jac, _, _, frictions = _rows(oracle, values, q, qd, blocks, points)
+    _, jac, _, _, _ = _rows(oracle, values, q, qd, blocks, points)
     qd = qd - np.linalg.pinv(jac) @ (jac @ qd)
     return values, q, qd, points
 
