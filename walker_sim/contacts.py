@@ -173,8 +173,13 @@ def impact_into(model: Model, q: np.ndarray, qd: np.ndarray, mode: Mode,
     changed: dict[str, list[str]] = {'slip': [], 'stick': []}
 
     def result(admissible: bool, reason: str = '') -> ImpactResult:
+        # Only what the impact ends in is reported: a contact that slipped and was then
+        # dropped, say, left the ground.
+        def ended(name: str, states: tuple) -> bool:
+            return name not in dropped and mode.foot(int(name[-1])) in states
         return ImpactResult(qd_plus, mode, imp, tuple(dropped), admissible,
-                            tuple(changed['slip']), tuple(changed['stick']), reason)
+                            tuple(n for n in changed['slip'] if ended(n, SLIDING)),
+                            tuple(n for n in changed['stick'] if ended(n, STICKING)), reason)
 
     for _ in range(16):
         qd_plus, imp = model.impact(q, qd, mode)

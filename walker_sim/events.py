@@ -62,12 +62,12 @@ def _apply_impact(w, mode, making, what: str, leg: int) -> bool:
         w._fall(f'{what} not admissible: {res.reason}')
         return False
     w.qd, w.mode = res.qd, res.mode
-    for name in res.dropped:
-        _report_drop(w, name, 'at impact')
     for name in res.slipped:
         w._emit('slip', int(name[-1]), name[:-1], 'at impact')
     for name in res.stuck:
         w._emit('stick', int(name[-1]), name[:-1], 'at impact')
+    for name in res.dropped:
+        _report_drop(w, name, 'at impact')
     _project(w)
     return True
 

@@ -92,12 +92,23 @@ class Contacts:
         return f'({knee}, foot 1 {self.foot1.name}, foot 2 {self.foot2.name})'
 
 
-def active_guards(contacts: Contacts) -> tuple[Guard, ...]:
-    """The guards ``kernels.guards`` evaluates in a contact set (the others are inactive)."""
-    mode = np.array([int(contacts.knee_locked), int(contacts.foot1), int(contacts.foot2),
-                     0, 0], dtype=np.int64)
-    g = kn.guards(WalkerParams().as_array(), np.zeros(kn.NQ), np.zeros((kn.NPT, 2)),
-                  np.zeros(kn.NF_SIZE), mode, np.zeros(5), np.zeros(2))
+_SLIDES = (Foot.HEEL_SLIDE, Foot.TOE_SLIDE, Foot.FLAT_SLIDE)
+_FRICTION = dataclasses.replace(WalkerParams(), friction_coefficient=1.0).as_array()
+
+
+def active_guards(contacts: Contacts, friction: bool = False) -> tuple[Guard, ...]:
+    """The guards ``kernels.guards`` evaluates in a contact set (the others are inactive).
+
+    With `friction`, also those of a finite friction coefficient: the cone guard of a
+    sticking foot and the slide guard of a sliding one.
+    """
+    feet = (contacts.foot1, contacts.foot2)
+    slides = [1 if friction and f in _SLIDES else 0 for f in feet]
+    mode = np.array([int(contacts.knee_locked), int(feet[0]), int(feet[1])] + slides,
+                    dtype=np.int64)
+    P = _FRICTION if friction else WalkerParams().as_array()
+    g = kn.guards(P, np.zeros(kn.NQ), np.zeros((kn.NPT, 2)), np.zeros(kn.NF_SIZE), mode,
+                  np.zeros(5), np.zeros(2))
     return tuple(Guard(i) for i in range(kn.NG) if g[i] != kn.INACTIVE)
 
 
@@ -161,7 +172,7 @@ class Phase:
     def __post_init__(self) -> None:
         if self.guard in _FALL_GUARDS:
             raise PhaseSpecError(f'{self.guard.name} is a fall, not the end of a phase')
-        if self.guard not in active_guards(self.contacts):
+        if self.guard not in active_guards(self.contacts, friction=True):
             raise PhaseSpecError(f'guard {self.guard.name} cannot fire in {self.contacts}')
         for f in self.then:
             if not isinstance(f, (KneeStrike, Drop)):
@@ -612,7 +623,10 @@ def sequence_from_events(events, start: WalkerState) -> PhaseSequence:
         elif e.kind == 'foot_strike':
             feet[leg - 1] = Foot.FLAT
         elif e.kind in _AFTER_UNLOAD:
-            feet[leg - 1] = _AFTER_UNLOAD[e.kind]
+            after = _AFTER_UNLOAD[e.kind]
+            if feet[leg - 1] in _SLIDES:  # a sliding foot's other point slides on
+                after = {Foot.TOE: Foot.TOE_SLIDE, Foot.HEEL: Foot.HEEL_SLIDE}.get(after, after)
+            feet[leg - 1] = after
         elif e.kind == 'slip':
             feet[leg - 1] = {'heel': Foot.HEEL_SLIDE, 'toe': Foot.TOE_SLIDE,
                              'flat': Foot.FLAT_SLIDE}[e.data[0]]

@@ -12,7 +12,7 @@ from independent_model import ModelValues, get_model
 from walker_sim import contacts as ct
 from walker_sim import kernels as kn
 from walker_sim.dynamics import Foot, Mode, Model
-from walker_sim.errors import ParameterError, StateError
+from walker_sim.errors import ParameterError, PhaseSpecError, StateError
 from walker_sim.params import WalkerParams
 
 MU = 0.7
@@ -334,3 +334,40 @@ def test_pushoff_touchdown_without_a_no_slip_solution_slides_and_sticks(pushoff_
                 assert tangential == pytest.approx(-mu * mode.slide(foot) * normal, abs=1e-9)
                 checked_slide += 1
     assert checked_slide >= 1
+
+
+def test_phase_integration_follows_the_friction_walk_event_for_event(pushoff_start):
+    """The phase integrator over the sequence read from the simulator's events (slips and
+    sticks at impacts and in flight, a sliding flat foot, heel-offs on a sliding foot)
+    repeats the walk: the same events at the same times, through the push-off step and the
+    one after it."""
+    import copy
+    from walker_sim import orbits as ob
+    from walker_sim import phases as ph
+    from walker_sim.params import SimParams
+    from walker_sim.standin import controller_for
+    params = dataclasses.replace(WalkerParams(), friction_coefficient=0.8)
+    program = controller_for(ob.PUSHOFF_SEED)
+    program.heel_strike(pushoff_start.t)
+    _, events, _ = _walk_pushoff(pushoff_start, params, 1.8)
+    strikes = [e.time for e in events if e.kind == 'heel_strike']
+    span = [e for e in events if e.time <= strikes[1]]
+    assert {'slip', 'stick'} <= {e.kind for e in span}
+    assert any(e.kind == 'slip' and e.data[0] == 'flat' for e in span)
+    sequence = ph.sequence_from_events(span, pushoff_start)
+    res = ph.integrate(sequence, pushoff_start, copy.deepcopy(program), params, SimParams())
+    assert [(e.kind, e.side, e.data) for e in res.events] == [
+        (e.kind, e.side, e.data) for e in span]
+    assert max(abs(a.time - b.time) for a, b in zip(res.events, span)) == 0.0
+
+
+def test_phases_know_the_friction_guards():
+    from walker_sim import phases as ph
+    sliding = ph.Contacts(True, Foot.HEEL, Foot.TOE_SLIDE)
+    with_friction = ph.active_guards(sliding, friction=True)
+    assert ph.Guard.SLIDE2 in with_friction and ph.Guard.CONE1 in with_friction
+    assert ph.Guard.CONE2 not in with_friction and ph.Guard.SLIDE1 not in with_friction
+    assert not {ph.Guard.SLIDE2, ph.Guard.CONE1} & set(ph.active_guards(sliding))
+    ph.Phase(sliding, ph.Guard.SLIDE2)  # a slide that ends in a stick is a phase
+    with pytest.raises(PhaseSpecError, match='cannot fire'):
+        ph.Phase(ph.Contacts(True, Foot.HEEL, Foot.TOE), ph.Guard.SLIDE2)
