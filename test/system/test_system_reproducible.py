@@ -140,9 +140,10 @@ def stance_sides(result):
 def assert_same_walk(reference, recording, from_first_recorded=False):
     """Every joint state and hip state of the in-process run within 1e-9 of the DDS run,
     and the same events at the same times; from_first_recorded: from the first joint state
-    the recording holds on (its subscriptions may have matched after the walk began)."""
+    the recording holds on both topics (its subscriptions may have matched after the walk
+    began, each at its own moment)."""
     joints, odom, events = recording
-    start = min(joints) if from_first_recorded else 0
+    start = max(min(joints), min(odom)) if from_first_recorded else 0
     # The recorder's subscriptions can match walker_sim a little after the walk began when
     # the walker starts last (seen: 0.586 s of sim time with the machine busy); from 1.5 s on
     # three heel strikes remain to compare.
