@@ -26,7 +26,7 @@ from walker_sim.kernels_body import (
 )
 from walker_sim.kernels_contact import (
     count_rows, _point_row, friction_factor, constraints, matvec, matvec_t, gram, solve_small,
-    accelerations, named, impact, _impact, residual, project,
+    accelerations, solve_kkt, named, impact, _impact, residual, project,
 )
 from walker_sim.kernels_events import (
     guards, rk4_step, rk4_step_from, guards_at, _locate, advance,

@@ -199,16 +199,22 @@ def accelerations(P, a, q, qd, eq, k, c, mode, anchors):
     """Solve the KKT system of eq. 9: returns qdd (8) and the named forces (NF_SIZE)."""
     M, F, pos, jac, conv = mass_and_forces(P, a, q, qd, eq, k, c)
     Phi, crhs, _, slot, C, fric = constraints(P, mode, anchors, pos, jac, conv)
+    sol = solve_kkt(M, C, Phi, F, crhs)
+    return sol[:NQ], named(sol[NQ:], slot, fric), sol[NQ:]
+
+
+@njit(cache=True)
+def solve_kkt(M, C, Phi, top, bottom):
+    """Solve [[M, -C'], [Phi, 0]] [x; lam] = [top; bottom] (C = Phi without friction)."""
     n = Phi.shape[0]
     A = np.zeros((NQ + n, NQ + n))
     b = np.zeros(NQ + n)
     A[:NQ, :NQ] = M
     A[:NQ, NQ:] = -C.T
     A[NQ:, :NQ] = Phi
-    b[:NQ] = F
-    b[NQ:] = crhs
-    sol = solve_small(A, b)
-    return sol[:NQ], named(sol[NQ:], slot, fric), sol[NQ:]
+    b[:NQ] = top
+    b[NQ:] = bottom
+    return solve_small(A, b)
 
 
 @njit(cache=True)
@@ -244,14 +250,7 @@ def _impact(P, a, q, qd, mode, anchors, frictional):
     if not frictional:
         C = Phi
         fric = np.zeros(Phi.shape[0])
-    n = Phi.shape[0]
-    A = np.zeros((NQ + n, NQ + n))
-    b = np.zeros(NQ + n)
-    A[:NQ, :NQ] = M
-    A[:NQ, NQ:] = -C.T
-    A[NQ:, :NQ] = Phi
-    b[:NQ] = matvec(M, qd)
-    sol = solve_small(A, b)
+    sol = solve_kkt(M, C, Phi, matvec(M, qd), np.zeros(Phi.shape[0]))
     return sol[:NQ], named(sol[NQ:], slot, fric)
 
 
