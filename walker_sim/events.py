@@ -247,7 +247,17 @@ def slide_ends(w, foot: int) -> None:
         _project(w)
         w._emit('stick', foot, name)
         return
-    w.mode = ct.with_foot(w.mode, foot, state, slide=ct.direction_of(0.0, tangential))
+    direction = ct.direction_of(0.0, tangential)
+    if direction == w.mode.slide(foot):
+        # The slide stopped against its own direction, and the force it cannot hold would
+        # push it on the same way: no contact mode is consistent (Painleve's inconsistency;
+        # seen near a toe-off with mu >= 1.5, where N -> 0 while |T| / N grows).
+        w._fall(f'no consistent contact for {name}{foot} (Painleve): sticking needs '
+                f'|T|/N = {abs(tangential) / max(normal, 1e-300):.4g} > mu = '
+                f'{w.params.friction_coefficient:g} and its slide '
+                f'{"forward" if direction > 0 else "backward"} decelerates to rest')
+        return
+    w.mode = ct.with_foot(w.mode, foot, state, slide=direction)
     w._emit('slip', foot, name, 'slide reversed')
 
 

@@ -5,6 +5,8 @@
         [--workers N | --scheduler tcp://HOST:PORT] [--retry-failed]
     cpg-walker sweep basin --out DIR [--impulses ...] [--after-strike ...] [--strike 10]
     cpg-walker sweep scenarios --out DIR [NAME ...]
+    cpg-walker sweep pushoff --out DIR --target 1.0 [--from pushoff-0.86] [--friction 0.8]
+        [--generations 25] [--population 48] [--elite 8] [--seed 0] [--duration 15]
 
 Parameters come from config/cpg.yaml and config/walker.yaml (the source tree's, or an
 installed share/cpg_walker's) unless --cpg-config / --walker-config name others.
@@ -13,6 +15,7 @@ installed share/cpg_walker's) unless --cpg-config / --walker-config name others.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 from pathlib import Path
 
 from cpg_walker.sweeps.core import SweepError
@@ -105,6 +108,58 @@ def _scenarios(args) -> int:
                 (*configs, sup_path, *(p for p, _ in loaded)))
 
 
+def _pushoff(args) -> int:
+    import json
+
+    from cpg_walker.sweeps import pushoff
+    from cpg_walker.sweeps.runner import _client, run_sweep
+    from cpg_walker.sweeps.store import ResultStore
+    from walker_sim import pushoff_gaits
+    from walker_sim.errors import OrbitError, ParameterError
+    from walker_sim.params import load_walker_config
+    walker_path = _config('walker.yaml', args.walker_config)
+    walker, sim = load_walker_config(walker_path)
+    try:
+        start = pushoff_gaits.gait(args.start)
+        pushoff_gaits.walker_params(walker, args.friction)
+    except (OrbitError, ParameterError) as err:
+        raise SweepError(str(err)) from None
+    settings = pushoff.SearchSettings(
+        target_speed=args.target, friction=args.friction, duration=args.duration,
+        population=args.population, elite=args.elite, generations=args.generations,
+        seed=args.seed)
+    session = {'search': dataclasses.asdict(settings), 'from': args.start}
+    client = cluster = None
+    scheduler = args.scheduler
+    if args.workers != 0 and not scheduler:  # one LocalCluster for every generation
+        client, cluster = _client(args.workers, None, True)
+        scheduler = cluster.scheduler_address
+    try:
+        with ResultStore(args.out, 'pushoff', pushoff.COLUMNS) as store:
+            def run(tasks):
+                run_sweep(tasks, store, workers=args.workers, scheduler=scheduler,
+                          retry_failed=args.retry_failed, session=session,
+                          config_files=(walker_path,))
+                rows = store.rows()
+                return {t.key: rows[t.key] for t in tasks if t.key in rows}
+            result = pushoff.search(start, settings, run, walker=walker, sim=sim)
+            rows = list(store.rows().values())
+    finally:
+        if client is not None:
+            client.close()
+            cluster.close()
+    figure = Path(args.out) / 'pushoff.png'
+    pushoff.figure(figure, rows)
+    best = Path(args.out) / 'best.json'
+    best.write_text(json.dumps({'program': {k: getattr(result.best, k) for k in pushoff.KNOBS},
+                                'record': result.record, 'search': session}, indent=1,
+                               default=str) + '\n')
+    print(f'best: {result.record}')
+    print(best)
+    print(figure)
+    return 0
+
+
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument('--out', type=Path, required=True,
                    help='directory of the results (CSV, provenance JSON, figure); a rerun '
@@ -122,7 +177,7 @@ def _common(p: argparse.ArgumentParser) -> None:
 
 
 def register(subparsers) -> None:
-    """Add `sweep gait-map`, `sweep basin` and `sweep scenarios`."""
+    """Add `sweep gait-map`, `sweep basin`, `sweep scenarios` and `sweep pushoff`."""
     sweep = subparsers.add_parser('sweep', help='many closed-loop runs on Dask (resumable)')
     kinds = sweep.add_subparsers(dest='sweep', required=True, metavar='SWEEP')
     p = kinds.add_parser('gait-map', help='speed, cadence, stability over (u_e, u_s)')
@@ -158,3 +213,16 @@ def register(subparsers) -> None:
                    help='default config/supervisor.yaml')
     _common(p)
     p.set_defaults(handler=_scenarios)
+
+    p = kinds.add_parser('pushoff', help='search push-off programs for a target speed')
+    p.add_argument('--target', type=float, required=True, help='target speed, m/s')
+    p.add_argument('--from', dest='start', default='pushoff-0.86',
+                   help='the gait whose program is the first mean (walker_sim.pushoff_gaits)')
+    p.add_argument('--friction', type=float, default=0.8, help='friction coefficient (0.8)')
+    p.add_argument('--generations', type=int, default=25)
+    p.add_argument('--population', type=int, default=48)
+    p.add_argument('--elite', type=int, default=8)
+    p.add_argument('--seed', type=int, default=0)
+    p.add_argument('--duration', type=float, default=15.0, help='sim s per walk (15)')
+    _common(p)
+    p.set_defaults(handler=_pushoff)
