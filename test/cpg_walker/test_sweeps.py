@@ -145,7 +145,7 @@ def test_the_sweep_modules_do_not_import_rclpy():
     import subprocess
     import sys
     probe = ('import sys, cpg_walker.sweeps.cli, cpg_walker.sweeps.gait_map, '
-             'cpg_walker.sweeps.basin, cpg_walker.sweeps.runner; '
+             'cpg_walker.sweeps.basin, cpg_walker.sweeps.runner, cpg_walker.sweeps.pushoff; '
              "print(sorted(m for m in sys.modules if m.split('.')[0] == 'rclpy'))")
     from conftest import source_environment
     out = subprocess.run([sys.executable, '-c', probe], capture_output=True, text=True,
