@@ -38,6 +38,15 @@ __all__ = ['FRICTION', 'GAITS', 'ProgramWalk', 'StepRecord', 'gait', 'start_stat
 FRICTION = 0.8
 
 GAITS: dict[str, PushOffParams] = {
+    # 0.832 m/s, 0.764 s per step, 0.636 m steps (Froude 0.30)
+    'pushoff-0.83': PushOffParams(
+        hip_amplitude=0.24555, hip_half_period=0.59968, hip_phase=0.14609,
+        hip_stiffness=199.43736, knee_flexion=0.83906, knee_extend_after=0.05,
+        knee_extend_angle=0.39547, knee_stiffness=22.99654, ankle_touchdown=-0.20901,
+        ankle_mid=0.01038, stance_ankle_stiffness=197.89892, trailing_ankle=-0.08402,
+        trailing_ankle_stiffness=202.42951, swing_foot_pitch=0.17914,
+        swing_ankle_stiffness=30.60557, push_time=0.64822, push_ramp=0.04529,
+        push_ankle=-0.10976, push_stiffness=207.20315),
     # 0.858 m/s, 0.756 s per step, 0.649 m steps (Froude 0.31)
     'pushoff-0.86': PushOffParams(
         hip_amplitude=0.22108, hip_half_period=0.59461, hip_phase=0.21379,

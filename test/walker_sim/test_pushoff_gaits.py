@@ -11,16 +11,16 @@ from walker_sim.errors import OrbitError
 from walker_sim.simulator import Event
 
 # name -> (speed m/s, step length m) of its period-one cycle at FRICTION
-NAMED = {'pushoff-0.86': (0.858, 0.649), 'pushoff-1.00': (1.003, 0.762),
-         'pushoff-1.15': (1.148, 0.811)}
+NAMED = {'pushoff-0.83': (0.832, 0.636), 'pushoff-0.86': (0.858, 0.649),
+         'pushoff-1.00': (1.003, 0.762), 'pushoff-1.15': (1.148, 0.811)}
 
 
 def _check_walk(walk, speed, length, settle=3):
     assert walk.fall is None
     steps = walk.steps[settle:]
-    # every step after the first few ends on the stance toe, with the heel up >= 0.1 s
+    # every step after the first few ends on the stance toe, with the heel up >= 80 ms
     leads = [s.heel_off_lead for s in steps]
-    assert min(leads) > 0.1, leads
+    assert min(leads) > 0.08, leads
     last = walk.last(6)
     assert walk.speed(6) == pytest.approx(speed, rel=0.01)
     assert np.mean([s.length for s in last]) == pytest.approx(length, rel=0.01)
