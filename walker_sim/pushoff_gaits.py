@@ -24,6 +24,7 @@ from typing import Optional, Sequence
 import numpy as np
 
 from walker_sim import orbit_replay
+from walker_sim.dynamics import Foot
 from walker_sim.errors import OrbitError
 from walker_sim.params import SimParams, WalkerParams
 from walker_sim.simulator import Event, Walker, WalkerState
@@ -122,6 +123,8 @@ class StepRecord:
         heel_off_lead: time from the stance heel's last heel-off to the next heel strike (s;
             0 when the stance heel stayed down: a flat-foot step).
         slide_time: time feet spent sliding over the step (s, summed over the two feet).
+        clearance: the swing foot's lowest heel or toe height above the ground over the
+            middle half of its control periods in the air (m; nan when not sampled).
     """
 
     start: float
@@ -129,6 +132,7 @@ class StepRecord:
     length: float
     heel_off_lead: float
     slide_time: float
+    clearance: float = math.nan
 
     @property
     def pushoff(self) -> bool:
@@ -194,17 +198,31 @@ def _slide_times(events: Sequence[Event], n_strikes: int) -> list[float]:
     return out
 
 
-def steps_of(events: Sequence[Event]) -> tuple[StepRecord, ...]:
+def _clearances(swing: np.ndarray, strikes: Sequence[Event]) -> list[float]:
+    """Per step, the least swing-foot height over the middle half of its airborne samples
+    (rows of `swing`: time s, height m)."""
+    out = []
+    for a, b in zip(strikes, strikes[1:]):
+        h = swing[(swing[:, 0] > a.time) & (swing[:, 0] < b.time), 1] if len(swing) else ()
+        n = len(h)
+        out.append(float(np.min(h[n // 4: n - n // 4])) if n >= 4 else math.nan)
+    return out
+
+
+def steps_of(events: Sequence[Event], swing: Optional[np.ndarray] = None
+             ) -> tuple[StepRecord, ...]:
     """The steps between the heel strikes of a walk's events (the strike's data: the heel's
-    x, m); the stance leg of a step is the side of the heel strike that began it."""
+    x, m); the stance leg of a step is the side of the heel strike that began it.  `swing`:
+    (time s, swing-foot height m) samples for the clearance."""
     strikes = [e for e in events if e.kind == 'heel_strike']
     slides = _slide_times(events, len(strikes))
+    clear = _clearances(np.zeros((0, 2)) if swing is None else swing, strikes)
     steps = []
     for i, (a, b) in enumerate(zip(strikes, strikes[1:])):
         offs = [e.time for e in events
                 if e.kind == 'heel_off' and e.side == a.side and a.time < e.time < b.time]
         steps.append(StepRecord(a.time, b.time - a.time, b.data[0] - a.data[0],
-                                b.time - offs[-1] if offs else 0.0, slides[i]))
+                                b.time - offs[-1] if offs else 0.0, slides[i], clear[i]))
     return tuple(steps)
 
 
@@ -230,6 +248,8 @@ def walk_program(program: PushOffParams, duration: float,
     w, ctrl = Walker(params, sim, start), controller_for(program)
     ctrl.heel_strike(start.t)
     events: list[Event] = []
+    swing: list[tuple[float, float]] = []
+    feet = [2, 3]  # heel 2 and toe 2 in Model.heights
     end = start.t + duration
     while not w.fallen and w.t < end - 1e-12:
         res = w.step(ctrl.commands(w.state))
@@ -237,7 +257,10 @@ def walk_program(program: PushOffParams, duration: float,
         for e in res.events:
             if e.kind == 'heel_strike':
                 ctrl.heel_strike(e.time)
-    return ProgramWalk(steps_of(events), w.fallen or None, float(w.t), tuple(events))
+        if w.mode.foot2 == Foot.AIR:
+            swing.append((w.t, float(np.min(w.model.heights(w.q)[feet]))))
+    return ProgramWalk(steps_of(events, np.array(swing).reshape(-1, 2)), w.fallen or None,
+                       float(w.t), tuple(events))
 
 
 def strike_states(program: PushOffParams, steps: int, params: Optional[WalkerParams] = None,

@@ -41,10 +41,13 @@ KNOBS: dict[str, tuple[float, float]] = {
 }
 #: Steps a scored walk must make; the steps judged (the last ones); the least heel-off lead.
 MIN_STEPS, JUDGED, MIN_LEAD = 10, 8, 0.02
-#: Cost scales: 0.01 m/s of speed error, 10 ms of sliding per step, 0.1 ms of period spread.
-SPEED_SCALE, SLIDE_SCALE, SPREAD_SCALE = 0.01, 0.010, 1e-4
+#: The swing foot's least mid-swing clearance below which a walk pays (m).
+MIN_CLEARANCE = 0.01
+#: Cost scales: 0.01 m/s of speed error, 10 ms of sliding per step, 0.1 ms of period spread,
+#: 1 mm of clearance short of MIN_CLEARANCE.
+SPEED_SCALE, SLIDE_SCALE, SPREAD_SCALE, CLEARANCE_SCALE = 0.01, 0.010, 1e-4, 0.001
 OUTPUTS = ('cost', 'feasible', 'steps', 'pushoff_steps', 'speed', 'period', 'step_length',
-           'period_spread', 'heel_off_lead', 'slide_ms', 'fall')
+           'period_spread', 'heel_off_lead', 'slide_ms', 'clearance', 'fall')
 COLUMNS = ('key', 'generation', 'member', 'target_speed', 'friction', 'duration', *KNOBS,
            *OUTPUTS, 'error', 'wall_s')
 
@@ -63,8 +66,9 @@ def score(walk, target_speed: float) -> dict:
     Feasible: no fall, at least MIN_STEPS steps, and each judged step a push-off step (the
     stance heel up at least MIN_LEAD s before the heel strike).  A feasible walk costs
     |speed - target| / SPEED_SCALE + slide time per step / SLIDE_SCALE + period spread /
-    SPREAD_SCALE (the spread is zero on a period-one cycle); an infeasible one 1e4 less ten
-    per step made and one per push-off step (more steps score better).
+    SPREAD_SCALE (the spread is zero on a period-one cycle) + max(0, MIN_CLEARANCE - least
+    mid-swing clearance) / CLEARANCE_SCALE; an infeasible one 1e4 less ten per step made and
+    one per push-off step (more steps score better).
     """
     last = walk.last(JUDGED)
     pushoff = sum(1 for s in walk.steps if s.heel_off_lead >= MIN_LEAD)
@@ -76,10 +80,14 @@ def score(walk, target_speed: float) -> dict:
               'step_length': last[-1].length if last else math.nan,
               'period_spread': walk.period_spread(JUDGED),
               'heel_off_lead': min(s.heel_off_lead for s in last) if last else math.nan,
-              'slide_ms': 1e3 * slide, 'fall': walk.fall or ''}
+              'slide_ms': 1e3 * slide, 'fall': walk.fall or '',
+              'clearance': min((s.clearance for s in last), default=math.nan)}
     if feasible:
+        short = max(0.0, MIN_CLEARANCE - record['clearance'])
         record['cost'] = (abs(record['speed'] - target_speed) / SPEED_SCALE
-                          + slide / SLIDE_SCALE + record['period_spread'] / SPREAD_SCALE)
+                          + slide / SLIDE_SCALE + record['period_spread'] / SPREAD_SCALE
+                          + (short if math.isfinite(short) else MIN_CLEARANCE)
+                          / CLEARANCE_SCALE)
     else:
         record['cost'] = 1e4 - 10.0 * len(walk.steps) - pushoff
     return record
@@ -196,7 +204,8 @@ def search(start: PushOffParams, settings: SearchSettings,
         r = best[2]
         log(f'generation {g + 1}/{settings.generations}: {feasible} feasible; best cost '
             f'{best[0]:.3f}' + (f' ({r["speed"]:.4f} m/s, {r["step_length"]:.3f} m, '
-                                f'{r["slide_ms"]:.1f} ms sliding per step)'
+                                f'{r["slide_ms"]:.1f} ms sliding per step, clearance '
+                                f'{1e3 * r["clearance"]:.1f} mm)'
                                 if r.get('feasible') else ''))
     if best[1] is None:
         raise SweepError('no generation produced a scored point')

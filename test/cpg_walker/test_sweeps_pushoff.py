@@ -13,21 +13,26 @@ from cpg_walker.sweeps.core import SweepError
 from walker_sim import pushoff_gaits as pg
 
 
-def _walk(periods, lengths, leads, slides=None, fall=None):
+def _walk(periods, lengths, leads, slides=None, fall=None, clearance=0.02):
     t, steps = 0.0, []
     for i, (p, length, h) in enumerate(zip(periods, lengths, leads)):
-        steps.append(pg.StepRecord(t, p, length, h, slides[i] if slides else 0.0))
+        steps.append(pg.StepRecord(t, p, length, h, slides[i] if slides else 0.0, clearance))
         t += p
     return pg.ProgramWalk(tuple(steps), fall, t, ())
 
 
-def test_a_feasible_walk_costs_its_speed_error_sliding_and_period_spread():
+def test_a_feasible_walk_costs_its_speed_error_sliding_period_spread_and_low_clearance():
     n = 12
     walk = _walk([0.75] * n, [0.75] * n, [0.15] * n, [0.02] * n)
     rec = pushoff.score(walk, target_speed=0.98)
     assert rec['feasible'] and rec['speed'] == pytest.approx(1.0)
     assert rec['period_spread'] == 0.0 and rec['slide_ms'] == pytest.approx(20.0)
     assert rec['cost'] == pytest.approx(0.02 / 0.01 + 0.02 / 0.010)
+    # a swing foot that passes 6 mm above the ground pays for the 4 mm it lacks
+    low = pushoff.score(_walk([0.75] * n, [0.75] * n, [0.15] * n, [0.02] * n, clearance=0.006),
+                        target_speed=0.98)
+    assert low['clearance'] == 0.006
+    assert low['cost'] - rec['cost'] == pytest.approx(0.004 / 0.001)
 
 
 def test_falls_flat_foot_steps_and_short_walks_are_infeasible_and_ranked_by_steps():

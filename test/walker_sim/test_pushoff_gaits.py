@@ -35,6 +35,8 @@ def test_the_one_metre_per_second_gait_walks_on_its_toe_rocker():
     _check_walk(walk, *NAMED['pushoff-1.00'])
     # the paper's steps at 1.0 m/s are 0.79-0.89 m; the gait makes >= 0.75 m
     assert min(s.length for s in walk.last(6)) >= 0.75
+    # the swing foot stays above the ground in mid-swing (its clearance is sampled)
+    assert all(0.0 < s.clearance < 0.1 for s in walk.last(6))
     # its events: heel strike, trailing toe off, stance foot flat, swing knee lock, which
     # lifts the stance heel, then the next heel strike, in that order each step
     strikes = [e for e in walk.events if e.kind == 'heel_strike']
@@ -78,6 +80,7 @@ def test_steps_are_read_from_heel_strikes_and_slides_counted_in_their_step():
     assert (first.start, first.period, first.length) == (0.0, 0.7, 0.6)
     assert first.heel_off_lead == pytest.approx(0.2) and first.pushoff
     assert first.slide_time == pytest.approx(0.002 + 0.02)
+    assert math.isnan(first.clearance)  # no swing samples given
     assert second.heel_off_lead == 0.0 and not second.pushoff
     assert second.slide_time == 0.0
 
