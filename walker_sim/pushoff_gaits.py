@@ -57,15 +57,15 @@ GAITS: dict[str, PushOffParams] = {
         trailing_ankle_stiffness=188.62702, swing_foot_pitch=0.16622,
         swing_ankle_stiffness=28.42521, push_time=0.61744, push_ramp=0.03838,
         push_ankle=-0.1234, push_stiffness=201.74534),
-    # 1.003 m/s, 0.760 s per step, 0.762 m steps (Froude 0.36)
+    # 1.000 m/s, 0.778 s per step, 0.778 m steps (Froude 0.36)
     'pushoff-1.00': PushOffParams(
-        hip_amplitude=0.25557, hip_half_period=0.61664, hip_phase=0.22014,
-        hip_stiffness=158.34261, knee_flexion=0.82599, knee_extend_after=0.10698,
-        knee_extend_angle=0.36239, knee_stiffness=24.1722, ankle_touchdown=-0.18931,
-        ankle_mid=0.00714, stance_ankle_stiffness=219.00527, trailing_ankle=-0.11357,
-        trailing_ankle_stiffness=199.39023, swing_foot_pitch=0.12525,
-        swing_ankle_stiffness=23.27865, push_time=0.59318, push_ramp=0.04553,
-        push_ankle=-0.11204, push_stiffness=213.82591),
+        hip_amplitude=0.28237, hip_half_period=0.60139, hip_phase=0.20418,
+        hip_stiffness=170.98278, knee_flexion=0.82422, knee_extend_after=0.09717,
+        knee_extend_angle=0.38343, knee_stiffness=19.41993, ankle_touchdown=-0.1996,
+        ankle_mid=0.02918, stance_ankle_stiffness=233.98429, trailing_ankle=-0.10009,
+        trailing_ankle_stiffness=236.51457, swing_foot_pitch=0.11613,
+        swing_ankle_stiffness=24.43597, push_time=0.58206, push_ramp=0.04408,
+        push_ankle=-0.11255, push_stiffness=209.20605),
     # 1.148 m/s, 0.706 s per step, 0.811 m steps (Froude 0.41)
     'pushoff-1.15': PushOffParams(
         hip_amplitude=0.28432, hip_half_period=0.59604, hip_phase=0.23296,

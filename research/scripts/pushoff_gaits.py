@@ -195,12 +195,21 @@ def main():
     parser.add_argument('gaits', nargs='*', default=list(pg.GAITS))
     parser.add_argument('--friction', type=float, default=pg.FRICTION)
     parser.add_argument('--figures', action='store_true')
+    parser.add_argument('--program', type=Path, default=None,
+                        help="a search's best.json to measure instead (constants rounded to "
+                        '5 decimals, as GAITS holds them), named by the first gait name')
     args = parser.parse_args()
     commit = subprocess.run(['git', 'rev-parse', 'HEAD'], capture_output=True, text=True,
                             cwd=Path(__file__).parent).stdout.strip()
     OUT.mkdir(parents=True, exist_ok=True)
-    for name in args.gaits:
-        out = measure(name, pg.gait(name), args.friction, args.figures)
+    if not args.program:
+        programs = {name: pg.gait(name) for name in args.gaits}
+    else:
+        constants = json.loads(args.program.read_text())['program']
+        programs = {args.gaits[0]: dataclasses.replace(
+            pg.gait('pushoff-1.00'), **{k: round(v, 5) for k, v in constants.items()})}
+    for name, program in programs.items():
+        out = measure(name, program, args.friction, args.figures)
         out['commit'] = commit
         (OUT / f'{name}.json').write_text(json.dumps(out, indent=1, default=str) + '\n')
         h = out['human']
