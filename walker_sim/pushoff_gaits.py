@@ -66,15 +66,15 @@ GAITS: dict[str, PushOffParams] = {
         trailing_ankle_stiffness=236.51457, swing_foot_pitch=0.11613,
         swing_ankle_stiffness=24.43597, push_time=0.58206, push_ramp=0.04408,
         push_ankle=-0.11255, push_stiffness=209.20605),
-    # 1.148 m/s, 0.706 s per step, 0.811 m steps (Froude 0.41)
+    # 1.150 m/s, 0.702 s per step, 0.807 m steps (Froude 0.41)
     'pushoff-1.15': PushOffParams(
-        hip_amplitude=0.28432, hip_half_period=0.59604, hip_phase=0.23296,
-        hip_stiffness=196.66117, knee_flexion=0.7852, knee_extend_after=0.14055,
-        knee_extend_angle=0.40917, knee_stiffness=25.93872, ankle_touchdown=-0.20016,
-        ankle_mid=0.03668, stance_ankle_stiffness=201.18077, trailing_ankle=-0.09823,
-        trailing_ankle_stiffness=228.84436, swing_foot_pitch=0.14042,
-        swing_ankle_stiffness=23.69617, push_time=0.57029, push_ramp=0.03975,
-        push_ankle=-0.11686, push_stiffness=221.15317),
+        hip_amplitude=0.29338, hip_half_period=0.56172, hip_phase=0.25497,
+        hip_stiffness=215.07343, knee_flexion=0.77614, knee_extend_after=0.17563,
+        knee_extend_angle=0.44892, knee_stiffness=25.62615, ankle_touchdown=-0.20715,
+        ankle_mid=0.0383, stance_ankle_stiffness=187.80725, trailing_ankle=-0.12047,
+        trailing_ankle_stiffness=227.10656, swing_foot_pitch=0.14258,
+        swing_ankle_stiffness=25.66537, push_time=0.54707, push_ramp=0.04938,
+        push_ankle=-0.10108, push_stiffness=212.75024),
 }
 
 

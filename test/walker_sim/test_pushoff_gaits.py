@@ -12,7 +12,7 @@ from walker_sim.simulator import Event
 
 # name -> (speed m/s, step length m) of its period-one cycle at FRICTION
 NAMED = {'pushoff-0.83': (0.832, 0.636), 'pushoff-0.86': (0.858, 0.649),
-         'pushoff-1.00': (1.000, 0.778), 'pushoff-1.15': (1.148, 0.811)}
+         'pushoff-1.00': (1.000, 0.778), 'pushoff-1.15': (1.150, 0.807)}
 
 
 def _check_walk(walk, speed, length, settle=3):
