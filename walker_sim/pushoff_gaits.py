@@ -261,30 +261,3 @@ def walk_program(program: PushOffParams, duration: float,
             swing.append((w.t, float(np.min(w.model.heights(w.q)[feet]))))
     return ProgramWalk(steps_of(events, np.array(swing).reshape(-1, 2)), w.fallen or None,
                        float(w.t), tuple(events))
-
-
-def strike_states(program: PushOffParams, steps: int, params: Optional[WalkerParams] = None,
-                  sim: SimParams = SimParams(), start: Optional[WalkerState] = None
-                  ) -> np.ndarray:
-    """The state (q without x_h, then qd) at the first control instant after each of the
-    first `steps` heel strikes: the sampled-data step map's section (the programs' clock and
-    the control grid both fixed there), for convergence and multiplier estimates."""
-    params = walker_params() if params is None else params
-    start = start_state(params, sim) if start is None else start
-    w, ctrl = Walker(params, sim, start), controller_for(program)
-    ctrl.heel_strike(start.t)
-    out: list[np.ndarray] = []
-    struck = False
-    while not w.fallen and len(out) < steps:
-        if struck:
-            s = w.state
-            out.append(np.concatenate([s.q[1:], s.qd]))
-            struck = False
-        res = w.step(ctrl.commands(w.state))
-        for e in res.events:
-            if e.kind == 'heel_strike':
-                ctrl.heel_strike(e.time)
-                struck = True
-    if w.fallen:
-        raise OrbitError(f'the walk fell after {len(out)} heel strikes: {w.fallen}')
-    return np.array(out)

@@ -43,11 +43,24 @@ STICKING = (Foot.HEEL, Foot.TOE, Foot.FLAT)
 KICK_STRIKE, KICK_AFTER = 20, 0.2
 
 
+class _Ledger(Walker):
+    """The simulator, adding up the kinetic energy its events' impacts take (J)."""
+
+    def __init__(self, *args):
+        super().__init__(*args)
+        self.impact_loss = 0.0
+
+    def _handle(self, gi):
+        before = self.model.kinetic_energy(self.q, self.qd)
+        super()._handle(gi)
+        self.impact_loss += before - self.model.kinetic_energy(self.q, self.qd)
+
+
 def walk(program, duration, params, sim=SimParams(), kick=None):
     """Walk and record every control period; kick(w) is applied once at KICK_AFTER s after
     the KICK_STRIKE-th heel strike."""
     start = pg.start_state(params, sim)
-    w, ctrl = Walker(params, sim, start), controller_for(program)
+    w, ctrl = _Ledger(params, sim, start), controller_for(program)
     ctrl.heel_strike(start.t)
     rec = {k: [] for k in ('t', 'joints', 'odom', 'contacts', 'swing')}
     events, strikes, kicked, ratio = [], 0, False, 0.0
@@ -60,6 +73,7 @@ def walk(program, duration, params, sim=SimParams(), kick=None):
             if e.kind == 'heel_strike':
                 ctrl.heel_strike(e.time)
                 strikes += 1
+                rec.setdefault('loss_at_strike', []).append(w.impact_loss)
         s = res.state
         rec['t'].append(s.t)
         rec['joints'].append(messages.joint_state_values(s, sim, cmd)[0])
@@ -141,8 +155,10 @@ def measure(name, program, friction, figures):
         if len(t) > 4:  # the middle half of the swing foot's time in the air
             n = len(t)
             clear.append(t[n // 4: 3 * n // 4, 1].min())
+    loss = np.diff(rec['loss_at_strike'])[-20:]
     out = {
         'gait': name,
+        'impact_loss_J_per_step': float(np.mean(loss)),
         'mid_swing_clearance_m': float(min(clear)) if clear else math.nan,
         'heel_velocity_at_strike_m_s': list(strikes_of(events)[-1].data[1:]),
         'friction': friction, 'fall': w.fallen, 'steps': len(steps),
