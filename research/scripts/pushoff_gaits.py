@@ -231,7 +231,8 @@ def main():
         h = out['human']
         print(f"{name}: {out['speed_m_s']:.4f} m/s, {out['period_s']:.4f} s, "
               f"{out['step_length_m']:.4f} m, lead {out['heel_off_lead_s']:.3f} s, "
-              f"slide {out['slide_ms_per_step']:.1f} ms/step, |T|/N max "
+              f"slide {out['slide_ms_per_step']:.1f} ms/step, impacts "
+              f"{out['impact_loss_J_per_step']:.2f} J/step, |T|/N max "
               f"{out['largest_stick_ratio_N_over_50']:.3f}, multiplier "
               f"{out.get('largest_multiplier_estimate', math.nan):.3f}, mid-swing clearance "
               f"{100 * out['mid_swing_clearance_m']:.1f} cm, heel at strike "
