@@ -165,11 +165,13 @@ def impact_into(model: Model, q: np.ndarray, qd: np.ndarray, mode: Mode,
     no-slip impulse lies outside its friction cone, or a contact being made whose no-slip
     impulse would pull, slides instead: in the direction it moves along the ground before
     the impact (or, at rest, against the impulse it cannot hold), its impulse along
-    n - mu s t.  A slide that the impact would reverse sticks instead.  A contact changed
-    twice makes the impact not admissible.
+    n - mu s t.  A slide that the impact would reverse sticks instead.  A foot that would
+    go back to a state the impact ruled out slides the other way; when sticking and both
+    slides are ruled out the impact is not admissible.
     """
     finite = model.params.has_friction_limit
     dropped: list[str] = []
+    tried: dict[int, set] = {}  # per foot, the (sticking, slide direction) states tried
     changed: dict[str, list[str]] = {'slip': [], 'stick': []}
 
     def result(admissible: bool, reason: str = '') -> ImpactResult:
@@ -194,8 +196,19 @@ def impact_into(model: Model, q: np.ndarray, qd: np.ndarray, mode: Mode,
         if change is None:
             break
         foot, new_mode, kind = change
-        if any(foot == f for names in changed.values() for f in names):
-            return result(False, f'foot {foot} would slip and stick in one impact')
+        f = int(foot[-1])
+        seen = tried.setdefault(f, {_friction_state(mode, f)})
+        if _friction_state(new_mode, f) in seen:
+            # Back to a state this impact already ruled out: the one left is sliding the
+            # other way (the impulse on the other edge of the cone).
+            state = new_mode.foot(f) if new_mode.foot(f) in SLIDING else SLIDE_OF[
+                new_mode.foot(f)]
+            direction = -(new_mode.slide(f) or mode.slide(f))
+            new_mode, kind = with_foot(mode, f, state, slide=direction), 'slip'
+            if _friction_state(new_mode, f) in seen:
+                return result(False, f'foot {foot}: no sticking or sliding impulse obeys '
+                              "Coulomb's law")
+        seen.add(_friction_state(new_mode, f))
         changed[kind].append(foot)
         mode = new_mode
     else:
@@ -204,6 +217,11 @@ def impact_into(model: Model, q: np.ndarray, qd: np.ndarray, mode: Mode,
     if all(v >= -IMPULSE_TOL for v in made):
         return result(True)
     return result(False, 'the new contact would pull')
+
+
+def _friction_state(mode: Mode, foot: int) -> tuple[bool, int]:
+    """(sticking, slide direction) of a foot: what an impact with friction chooses."""
+    return mode.foot(foot) in STICKING, mode.slide(foot)
 
 
 def slide_name(state: Foot) -> str:
