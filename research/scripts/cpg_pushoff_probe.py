@@ -1,0 +1,139 @@
+"""A first probe of the CPG walking push-off steps: a cross-entropy search over 19 CPG
+parameters and the drive (u_e, u_s), each candidate walked 15 s in the in-process closed loop
+(cpg_walker.loop.closed_loop) with Coulomb friction 0.8 from the stand-in gait, scored as the
+push-off program search scores its walks (cpg_walker.sweeps.pushoff.score).
+
+    python research/scripts/cpg_pushoff_probe.py TARGET SEED GENERATIONS OUT.json \
+        [DURATION] [START.json]
+
+The CPG's push-off burst (ankle.push_off_offset, armed when the swing heel is below
+push_off_height with the swing knee within push_off_knee_angle of straight) is the push.
+hip.tau_adapt is kept at 3 hip.tau_rise.  Starts from config/cpg.yaml with a weak burst.
+Result (research/notes/orbits.md, piece 7, "A first probe of the CPG"): push-off steps at
+0.39-0.53 m/s for 15 s, not yet periodic.  Two worker processes (multiprocessing).
+"""
+import json
+import sys
+import time
+
+from multiprocessing import Pool
+from pathlib import Path
+
+import numpy as np
+
+KNOBS = {
+    'hip.output_gain': (0.6, 1.6), 'hip.tau_rise': (0.10, 0.20), 'hip.reset_phase': (0.0, 0.5),
+    'hip.stiffness': (100, 400), 'hip.rate_to_equilibrium': (0.0, 0.12),
+    'knee.flexion_drive': (0.3, 0.7), 'knee.extension_delay': (0.05, 0.3),
+    'knee.extension_inter_leg_angle': (0.2, 0.6), 'knee.stiffness': (10, 40),
+    'ankle.offset_stance': (-0.1, 0.1), 'ankle.offset_trailing': (-0.3, 0.1),
+    'ankle.stiffness_stance': (150, 400), 'ankle.stiffness_trailing': (50, 300),
+    'ankle.stiffness_swing': (10, 50), 'ankle.level_angle': (0.0, 0.3),
+    'ankle.push_off_offset': (-0.4, 0.0), 'ankle.push_off_stiffness': (0, 400),
+    'ankle.push_off_height': (0.02, 0.15), 'ankle.push_off_knee_angle': (0.005, 0.1),
+    'drive.u_e': (0.3, 1.0), 'drive.u_s': (0.8, 1.6),
+}
+NAMES = list(KNOBS)
+FRICTION = 0.8
+_BASE = []
+
+
+def base():
+    """config/cpg.yaml's parameters (loaded once per process)."""
+    if not _BASE:
+        from cpg_controller.params import load_cpg_params
+        _BASE.append(load_cpg_params(Path(__file__).resolve().parents[2] / 'config'
+                                     / 'cpg.yaml'))
+    return _BASE[0]
+
+
+def params_of(x):
+    """(CpgParams, drive) of a vector in NAMES' order."""
+    sections = {}
+    for name, value in zip(NAMES, x):
+        section, key = name.split('.')
+        if section != 'drive':
+            sections.setdefault(section, {})[key] = float(value)
+    sections['hip']['tau_adapt'] = 3.0 * sections['hip']['tau_rise']
+    drive = (float(x[NAMES.index('drive.u_e')]), float(x[NAMES.index('drive.u_s')]))
+    return base().with_values(**sections), drive
+
+
+def evaluate(args):
+    """The push-off score of one candidate's walk (cpg_walker.sweeps.pushoff.score)."""
+    from cpg_walker.loop.closed_loop import ClosedLoop
+    from cpg_walker.sweeps import pushoff
+    from walker_sim import pushoff_gaits as pg
+    from walker_sim.dynamics import Foot
+    x, target, duration = args
+    try:
+        cpg, drive = params_of(x)
+        loop = ClosedLoop(start=pg.start_state(), drive=drive, cpg_params=cpg,
+                          walker_params=pg.walker_params(friction=FRICTION))
+    except Exception as err:  # noqa: BLE001 - a rejected candidate scores worst
+        return {'cost': 3e4, 'error': str(err)}
+    events, swing, fall = [], [], None
+    try:
+        for _ in range(int(round(duration / loop.sim.control_period))):
+            events.extend(loop.step().events)
+            w = loop.walker
+            if w.fallen:
+                fall = w.fallen
+                break
+            if w.mode.foot2 == Foot.AIR:
+                swing.append((w.t, float(np.min(w.model.heights(w.q)[[2, 3]]))))
+    except Exception as err:  # noqa: BLE001 - a core's refusal ends the walk
+        fall = f'{type(err).__name__}: {err}'
+    steps = pg.steps_of(events, np.array(swing).reshape(-1, 2))
+    return pushoff.score(pg.ProgramWalk(steps, fall, loop.walker.t, ()), target)
+
+
+def start_vector():
+    """config/cpg.yaml's values, drive (0.6, 1.2) and a weak burst armed near touchdown."""
+    b, x = base(), []
+    for name in NAMES:
+        section, key = name.split('.')
+        x.append({'u_e': 0.6, 'u_s': 1.2}[key] if section == 'drive'
+                 else getattr(getattr(b, section), key))
+    x[NAMES.index('ankle.push_off_offset')] = -0.12
+    x[NAMES.index('ankle.push_off_stiffness')] = 100.0
+    x[NAMES.index('ankle.push_off_height')] = 0.1
+    return x
+
+
+def main():
+    target, seed, generations, out = (float(sys.argv[1]), int(sys.argv[2]),
+                                      int(sys.argv[3]), sys.argv[4])
+    duration = float(sys.argv[5]) if len(sys.argv) > 5 else 15.0
+    x0 = json.load(open(sys.argv[6]))['best'] if len(sys.argv) > 6 else start_vector()
+    lo = np.array([KNOBS[k][0] for k in NAMES])
+    hi = np.array([KNOBS[k][1] for k in NAMES])
+    rng = np.random.default_rng(seed)
+    mean, sigma = np.clip(np.array(x0, float), lo, hi), 0.08 * (hi - lo)
+    best = (np.inf, None, None)
+    population, elite = 48, 8
+    with Pool(2) as pool:
+        for g in range(generations):
+            xs = np.clip(mean + sigma * rng.standard_normal((population, len(mean))), lo, hi)
+            xs[0] = mean if best[1] is None else best[1]
+            t0 = time.time()
+            records = pool.map(evaluate, [(x, target, duration) for x in xs], chunksize=2)
+            costs = np.array([r['cost'] for r in records])
+            order = np.argsort(costs, kind='stable')
+            if costs[order[0]] < best[0]:
+                best = (costs[order[0]], xs[order[0]].copy(), records[order[0]])
+            top = xs[order[:elite]]
+            mean = top.mean(axis=0)
+            sigma = np.maximum(0.7 * sigma + 0.3 * top.std(axis=0), 0.005 * (hi - lo))
+            r = best[2]
+            print(f"generation {g}: {time.time() - t0:.1f} s, "
+                  f"{sum(bool(x.get('feasible')) for x in records)} feasible, best cost "
+                  f"{best[0]:.2f}: {r.get('steps')} steps, {r.get('pushoff_steps')} push-off, "
+                  f"{r.get('speed', float('nan')):.3f} m/s, fall {r.get('fall')!r}", flush=True)
+            with open(out, 'w') as f:
+                json.dump({'best': [float(v) for v in best[1]], 'record': best[2],
+                           'names': NAMES, 'target': target, 'seed': seed}, f, default=str)
+
+
+if __name__ == '__main__':
+    main()
