@@ -4,7 +4,11 @@ parameters and the drive (u_e, u_s), each candidate walked 15 s in the in-proces
 push-off program search scores its walks (cpg_walker.sweeps.pushoff.score).
 
     python research/scripts/cpg_pushoff_probe.py TARGET SEED GENERATIONS OUT.json \
-        [DURATION] [START.json]
+        [DURATION] [START.json | GAIT]
+
+START.json: an earlier probe's best; GAIT: a push-off gait (walker_sim.pushoff_gaits) carried
+onto the CPG by `mapped`, to run with CPG_BASE=defaults (the built-in defaults, which
+reproduce the stand-in's programs, as the base the knobs replace).
 
 The CPG's push-off burst (ankle.push_off_offset, armed when the swing heel is below
 push_off_height with the swing knee within push_off_knee_angle of straight) is the push.
@@ -39,12 +43,42 @@ _BASE = []
 
 
 def base():
-    """config/cpg.yaml's parameters (loaded once per process)."""
+    """The parameters the knobs replace (loaded once per process): config/cpg.yaml, or with
+    CPG_BASE=defaults the built-in defaults (the stand-in programs' reproduction)."""
     if not _BASE:
-        from cpg_controller.params import load_cpg_params
-        _BASE.append(load_cpg_params(Path(__file__).resolve().parents[2] / 'config'
+        import os
+
+        from cpg_controller.params import CpgParams, load_cpg_params
+        _BASE.append(CpgParams() if os.environ.get('CPG_BASE') == 'defaults' else
+                     load_cpg_params(Path(__file__).resolve().parents[2] / 'config'
                                      / 'cpg.yaml'))
     return _BASE[0]
+
+
+def mapped(program, trigger_height=0.15, trigger_knee=0.01):
+    """A push-off program's constants carried onto the CPG the way the built-in defaults
+    carry the stand-in's (amplitudes and time constants scaled by the stand-in's ratios, the
+    push as the burst armed at the swing knee's lock), as a vector in NAMES' order."""
+    from cpg_controller.params import CpgParams
+    from walker_sim.standin import StandInParams
+    d, si, p = CpgParams(), StandInParams(), program
+    values = {
+        'hip.output_gain': d.hip.output_gain * p.hip_amplitude / si.hip_amplitude,
+        'hip.tau_rise': d.hip.tau_rise * p.hip_half_period / si.hip_half_period,
+        'hip.reset_phase': p.hip_phase, 'hip.stiffness': p.hip_stiffness,
+        'hip.rate_to_equilibrium': p.hip_rate_gain,
+        'knee.flexion_drive': d.knee.flexion_drive * p.knee_flexion / si.knee_flexion,
+        'knee.extension_delay': p.knee_extend_after,
+        'knee.extension_inter_leg_angle': p.knee_extend_angle, 'knee.stiffness': p.knee_stiffness,
+        'ankle.offset_stance': p.ankle_mid, 'ankle.offset_trailing': p.trailing_ankle,
+        'ankle.stiffness_stance': p.stance_ankle_stiffness,
+        'ankle.stiffness_trailing': p.trailing_ankle_stiffness,
+        'ankle.stiffness_swing': p.swing_ankle_stiffness, 'ankle.level_angle': p.swing_foot_pitch,
+        'ankle.push_off_offset': min(0.0, p.push_ankle - p.ankle_mid),
+        'ankle.push_off_stiffness': max(0.0, p.push_stiffness - p.stance_ankle_stiffness),
+        'ankle.push_off_height': trigger_height, 'ankle.push_off_knee_angle': trigger_knee,
+        'drive.u_e': 0.5, 'drive.u_s': 1.0}
+    return [values[k] for k in NAMES]
 
 
 def params_of(x):
@@ -105,7 +139,13 @@ def main():
     target, seed, generations, out = (float(sys.argv[1]), int(sys.argv[2]),
                                       int(sys.argv[3]), sys.argv[4])
     duration = float(sys.argv[5]) if len(sys.argv) > 5 else 15.0
-    x0 = json.load(open(sys.argv[6]))['best'] if len(sys.argv) > 6 else start_vector()
+    if len(sys.argv) > 6 and sys.argv[6].endswith('.json'):
+        x0 = json.load(open(sys.argv[6]))['best']
+    elif len(sys.argv) > 6:  # a gait of walker_sim.pushoff_gaits, carried onto the CPG
+        from walker_sim import pushoff_gaits as pg
+        x0 = mapped(pg.gait(sys.argv[6]))
+    else:
+        x0 = start_vector()
     lo = np.array([KNOBS[k][0] for k in NAMES])
     hi = np.array([KNOBS[k][1] for k in NAMES])
     rng = np.random.default_rng(seed)
