@@ -5,8 +5,9 @@
         [--workers N | --scheduler tcp://HOST:PORT] [--retry-failed]
     cpg-walker sweep basin --out DIR [--impulses ...] [--after-strike ...] [--strike 10]
     cpg-walker sweep scenarios --out DIR [NAME ...]
-    cpg-walker sweep pushoff --out DIR --target 1.0 [--from pushoff-0.86] [--friction 0.8]
-        [--generations 25] [--population 48] [--elite 8] [--seed 0] [--duration 15]
+    cpg-walker sweep pushoff --out DIR --target 1.0 [--from pushoff-0.86|best.json]
+        [--friction 0.8] [--generations 25] [--population 48] [--elite 8] [--seed 0]
+        [--duration 15]
 
 Parameters come from config/cpg.yaml and config/walker.yaml (the source tree's, or an
 installed share/cpg_walker's) unless --cpg-config / --walker-config name others.
@@ -115,14 +116,14 @@ def _pushoff(args) -> int:
     from cpg_walker.sweeps.runner import _client, run_sweep
     from cpg_walker.sweeps.store import ResultStore
     from walker_sim import pushoff_gaits
-    from walker_sim.errors import OrbitError, ParameterError
+    from walker_sim.errors import ParameterError
     from walker_sim.params import load_walker_config
     walker_path = _config('walker.yaml', args.walker_config)
     walker, sim = load_walker_config(walker_path)
+    start = pushoff.start_program(args.start)
     try:
-        start = pushoff_gaits.gait(args.start)
         pushoff_gaits.walker_params(walker, args.friction)
-    except (OrbitError, ParameterError) as err:
+    except ParameterError as err:
         raise SweepError(str(err)) from None
     settings = pushoff.SearchSettings(
         target_speed=args.target, friction=args.friction, duration=args.duration,
@@ -217,7 +218,8 @@ def register(subparsers) -> None:
     p = kinds.add_parser('pushoff', help='search push-off programs for a target speed')
     p.add_argument('--target', type=float, required=True, help='target speed, m/s')
     p.add_argument('--from', dest='start', default='pushoff-0.86',
-                   help='the gait whose program is the first mean (walker_sim.pushoff_gaits)')
+                   help='the first mean: a gait of walker_sim.pushoff_gaits, or the best.json '
+                   'of an earlier search (to continue in speed from it)')
     p.add_argument('--friction', type=float, default=0.8, help='friction coefficient (0.8)')
     p.add_argument('--generations', type=int, default=25)
     p.add_argument('--population', type=int, default=48)

@@ -24,7 +24,7 @@ from walker_sim.params import SimParams, WalkerParams
 from walker_sim.standin import PushOffParams
 
 __all__ = ['COLUMNS', 'FUNCTION', 'KNOBS', 'SearchSettings', 'SearchResult', 'figure',
-           'program_of', 'program_point', 'score', 'search', 'tasks']
+           'program_of', 'program_point', 'score', 'search', 'start_program', 'tasks']
 
 FUNCTION = 'cpg_walker.sweeps.pushoff:program_point'
 
@@ -58,6 +58,36 @@ def program_of(values: Sequence[float], base: PushOffParams = PushOffParams()
     if len(values) != len(KNOBS):
         raise SweepError(f'{len(values)} values for the {len(KNOBS)} push-off constants')
     return dataclasses.replace(base, **{k: float(v) for k, v in zip(KNOBS, values)})
+
+
+def start_program(spec: str) -> PushOffParams:
+    """The program a search starts from: a gait of walker_sim.pushoff_gaits.GAITS by name, or
+    a search's best.json (its "program": the KNOBS constants) by path.
+
+    Raises:
+        SweepError: neither a known gait nor a readable best.json with finite KNOBS values.
+    """
+    import json
+    from pathlib import Path
+
+    from walker_sim import pushoff_gaits
+    if spec in pushoff_gaits.GAITS:
+        return pushoff_gaits.GAITS[spec]
+    path = Path(spec)
+    if not path.is_file():
+        known = ', '.join(pushoff_gaits.GAITS)
+        raise SweepError(f'--from {spec!r}: not a push-off gait ({known}) nor a best.json file')
+    try:
+        constants = json.loads(path.read_text())['program']
+        values = [float(constants[k]) for k in KNOBS]
+    except (OSError, ValueError, KeyError, TypeError) as err:
+        raise SweepError(f'{path}: not a push-off search result with a "program" of the '
+                         f'{len(KNOBS)} constants ({type(err).__name__}: {err})') from None
+    unknown = sorted(set(constants) - set(KNOBS))
+    if unknown or not all(math.isfinite(v) for v in values):
+        raise SweepError(f'{path}: "program" has unknown keys {unknown} or a value that is not '
+                         'finite')
+    return program_of(values)
 
 
 def score(walk, target_speed: float) -> dict:

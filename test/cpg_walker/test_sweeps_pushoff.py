@@ -85,7 +85,7 @@ def test_bad_search_settings_are_refused():
 
 
 @pytest.mark.parametrize('extra, message', [
-    (['--from', 'pushoff-7'], "no push-off gait 'pushoff-7'"),
+    (['--from', 'pushoff-7'], "--from 'pushoff-7': not a push-off gait (pushoff-0.83"),
     (['--friction', '-1'], 'friction_coefficient'),
 ])
 def test_the_command_line_refuses_an_unknown_start_and_a_bad_friction(tmp_path, capsys,
@@ -97,11 +97,30 @@ def test_the_command_line_refuses_an_unknown_start_and_a_bad_friction(tmp_path, 
     assert not (tmp_path / 'pushoff.csv').exists()
 
 
-def test_the_command_line_writes_the_best_program(tmp_path, capsys):
+def test_the_command_line_writes_the_best_program_and_continues_from_it(tmp_path, capsys):
+    first, second = tmp_path / 'first', tmp_path / 'second'
     argv = ['sweep', 'pushoff', '--target', '1.0', '--workers', '0', '--generations', '1',
-            '--population', '3', '--elite', '2', '--duration', '2', '--out', str(tmp_path)]
-    assert cli.main(argv) == 0
-    best = json.loads((tmp_path / 'best.json').read_text())
+            '--population', '3', '--elite', '2', '--duration', '2']
+    assert cli.main(argv + ['--out', str(first)]) == 0
+    best = json.loads((first / 'best.json').read_text())
     assert set(best['program']) == set(pushoff.KNOBS)
     assert best['record']['generation'] == 0
-    assert (tmp_path / 'pushoff.png').stat().st_size > 1000
+    assert (first / 'pushoff.png').stat().st_size > 1000
+    # a search started from that result: its first point is the best program, as walked
+    assert cli.main(argv + ['--out', str(second), '--from', str(first / 'best.json')]) == 0
+    start = csv_rows(second)[0]
+    assert all(start[k] == best['program'][k] for k in pushoff.KNOBS)
+
+
+_ALL_BUT_ONE_NAN = json.dumps({'program': {k: (math.nan if k == 'push_ankle' else 0.1)
+                                             for k in pushoff.KNOBS}})
+
+
+@pytest.mark.parametrize('text, message', [
+    ('{"program": {"hip_amplitude": 0.2}}', 'KeyError'), ('not json', 'JSONDecodeError'),
+    (_ALL_BUT_ONE_NAN, 'not finite')])
+def test_a_start_file_that_is_not_a_search_result_is_refused(tmp_path, text, message):
+    path = tmp_path / 'best.json'
+    path.write_text(text)
+    with pytest.raises(SweepError, match=message):
+        pushoff.start_program(str(path))
