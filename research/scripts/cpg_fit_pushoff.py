@@ -7,6 +7,10 @@ over cpg_pushoff_probe's knobs (the drive fixed at the mapping's 0.5, 1.0) from 
 carried onto the built-in defaults (`cpg_pushoff_probe.mapped`).
 
     CPG_BASE=defaults python research/scripts/cpg_fit_pushoff.py GAIT SEED GENERATIONS OUT.json
+    CPG_BASE=defaults python research/scripts/cpg_fit_pushoff.py --hybrid GAIT
+
+--hybrid walks the program with one joint pair at a time (hips, knees, ankles, then all)
+commanded by the mapped CPG instead, 30 s each: which of the CPG's units can take over.
 
 Result (research/notes/orbits.md, piece 7, "A first probe of the CPG"): for pushoff-1.00 the
 RMS torque difference goes 8.9 -> 4.8 N m in 20 generations (hip 6.5, ankle 5.3, knee 0.6),
@@ -65,6 +69,37 @@ def torque_difference(x, gait, duration=5.0, per_joint=False):
             else float(np.sqrt(np.mean(rows ** 2))))
 
 
+def hybrid(gait, from_cpg, duration=30.0):
+    """Walk the program with the joints `from_cpg` (JOINT_NAMES indices) commanded by the
+    mapped CPG, fed the closed loop's topics; returns the ProgramWalk."""
+    from cpg_walker.loop.closed_loop import ClosedLoop, stamp_ns
+    from walker_sim import pushoff_gaits as pg
+    from walker_sim.simulator import JointCommands
+    from walker_sim.standin import controller_for
+    cpg, drive = probe.params_of(np.array(probe.mapped(pg.gait(gait))))
+    loop = ClosedLoop(start=pg.start_state(), drive=drive, cpg_params=cpg,
+                      walker_params=pg.walker_params())
+    program = controller_for(pg.gait(gait))
+    program.heel_strike(loop.walker.t)
+    events = []
+    while loop.walker.t < duration and not loop.walker.fallen:
+        w = loop.walker
+        mine, theirs = loop._control(), program.commands(w.state)
+        eq, k = theirs.equilibrium.copy(), theirs.stiffness.copy()
+        for j in from_cpg:
+            eq[j], k[j] = mine.equilibrium[j], mine.stiffness[j]
+        command = JointCommands(eq, k)
+        result = w.step(command)
+        loop.command, loop.forces = command, result.forces
+        events.extend(result.events)
+        for e in result.events:
+            if e.kind == 'heel_strike':
+                loop.assembler.add_heel_strike(stamp_ns(e.time), e.side)
+                program.heel_strike(e.time)
+    return pg.ProgramWalk(pg.steps_of(events), loop.walker.fallen, loop.walker.t,
+                          tuple(events))
+
+
 def _cost(args):
     try:
         return torque_difference(*args)
@@ -74,6 +109,13 @@ def _cost(args):
 
 def main():
     from walker_sim import pushoff_gaits as pg
+    if sys.argv[1] == '--hybrid':
+        for label, joints in (('program', ()), ('CPG hips', (0, 3)), ('CPG knees', (1, 4)),
+                              ('CPG ankles', (2, 5)), ('CPG all', tuple(range(6)))):
+            w = hybrid(sys.argv[2], joints)
+            print(f'{label:10s}: {len(w.steps)} steps, fall {w.fall!r} at {w.end_time:.1f} s, '
+                  f'{w.speed(6):.3f} m/s, period spread {w.period_spread(6):.4f} s')
+        return
     gait, seed, generations, out = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4]
     x0 = np.array(probe.mapped(pg.gait(gait)))
     lo = np.array([probe.KNOBS[k][0] for k in probe.NAMES])
