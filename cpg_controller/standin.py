@@ -77,7 +77,7 @@ def run_phase_locked(cpg: Cpg, steps: int, step_period: float = 0.8775,
         strike = t - last_strike >= step_period - 1e-9
         if strike:
             stance, last_strike = 1 - stance, last_strike + step_period
-        since = t - last_strike
+        since = max(0.0, t - last_strike)  # not -4e-16 from the sums' rounding
         sensors.heel_strike, sensors.heel_strike_leg = strike, LEGS[stance]
         sensors.stance_leg, sensors.time_since_heel_strike = LEGS[stance], since
         swing = sensors.legs()[1 - stance]

@@ -219,6 +219,17 @@ def test_phase_locked_ankles_follow_the_stand_in_role_programs(locked):
     np.testing.assert_allclose(k_stance, 244.585)
 
 
+@pytest.mark.parametrize('period', [0.778, 0.78, 0.7020])
+def test_a_phase_locked_run_takes_any_step_period(period):
+    """Heel strikes at sums of a period that is no multiple of the 2 ms control period in
+    binary (once: time since the strike -4e-16 s, refused by the CPG's input check)."""
+    run = run_phase_locked(Cpg(CpgParams()), 6, step_period=period)
+    assert run.since_strike.min() >= 0.0
+    strikes = run.time[1:][np.diff(run.stance) != 0]
+    assert len(strikes) >= 5
+    np.testing.assert_allclose(np.diff(strikes), period, atol=0.002)
+
+
 def test_compiled_kernel_equals_the_numpy_rk4_of_the_same_system():
     from cpg_controller.kernels import new_work, rk4_substeps
     from cpg_controller.network import NetworkConstants
