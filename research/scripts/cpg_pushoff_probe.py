@@ -44,14 +44,21 @@ _BASE = []
 
 def base():
     """The parameters the knobs replace (loaded once per process): config/cpg.yaml, or with
-    CPG_BASE=defaults the built-in defaults (the stand-in programs' reproduction)."""
+    CPG_BASE=defaults the built-in defaults (the stand-in programs' reproduction), or with
+    CPG_BASE=programs those defaults without the hip washout (hip.washout_gain 0), which
+    the spring programs do not have."""
     if not _BASE:
         import os
 
         from cpg_controller.params import CpgParams, load_cpg_params
-        _BASE.append(CpgParams() if os.environ.get('CPG_BASE') == 'defaults' else
-                     load_cpg_params(Path(__file__).resolve().parents[2] / 'config'
-                                     / 'cpg.yaml'))
+        which = os.environ.get('CPG_BASE', 'config')
+        if which == 'defaults':
+            _BASE.append(CpgParams())
+        elif which == 'programs':  # the defaults without the hip washout the programs lack
+            _BASE.append(CpgParams().with_values(hip={'washout_gain': 0.0}))
+        else:
+            _BASE.append(load_cpg_params(Path(__file__).resolve().parents[2] / 'config'
+                                         / 'cpg.yaml'))
     return _BASE[0]
 
 
