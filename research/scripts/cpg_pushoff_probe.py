@@ -13,8 +13,10 @@ reproduce the stand-in's programs, as the base the knobs replace).
 The CPG's push-off burst (ankle.push_off_offset, armed when the swing heel is below
 push_off_height with the swing knee within push_off_knee_angle of straight) is the push.
 hip.tau_adapt is kept at 3 hip.tau_rise.  Starts from config/cpg.yaml with a weak burst.
-Result (research/notes/orbits.md, piece 7, "A first probe of the CPG"): push-off steps at
-0.39-0.53 m/s for 15 s, not yet periodic.  Two worker processes (multiprocessing).
+Results (research/notes/orbits.md, piece 7): from config/cpg.yaml, push-off steps at
+0.39-0.53 m/s for 15 s, not periodic; with CPG_BASE=programs from a carried push-off gait,
+CPG push-off gaits at 0.85 and 1.00 m/s ("The CPG walks push-off gaits").  Two worker
+processes (multiprocessing).
 """
 import json
 import sys
