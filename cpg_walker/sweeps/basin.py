@@ -16,7 +16,7 @@ from cpg_controller.params import CpgParams
 from cpg_walker.sweeps.core import SweepError, Task
 from walker_sim.params import SimParams, WalkerParams
 
-__all__ = ['COLUMNS', 'FUNCTION', 'figure', 'push', 'push_point', 'tasks']
+__all__ = ['COLUMNS', 'FUNCTION', 'figure', 'push', 'push_point', 'push_walker', 'tasks']
 
 FUNCTION = 'cpg_walker.sweeps.basin:push_point'
 OUTPUTS = ('survived', 'reason', 'fell_at', 'pushed_at', 'strikes_after')
@@ -26,8 +26,12 @@ COLUMNS = ('key', 'impulse', 'after_strike', 'strike', 'duration', 'u_e', 'u_s',
 
 def push(loop, impulse: float) -> None:
     """Apply a horizontal impulse (N s, forward positive) at the upper body's CoM."""
+    push_walker(loop.walker, impulse)
+
+
+def push_walker(w, impulse: float) -> None:
+    """push() on a walker_sim Walker itself."""
     from walker_sim import kernels as kn
-    w = loop.walker
     _, jac, _ = kn.kinematics(w.model.arms, w.q, w.qd)
     j_body = np.zeros(8)
     j_body[kn.XH] = 1.0

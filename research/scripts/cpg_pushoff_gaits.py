@@ -12,11 +12,14 @@ About 15 s per set.  Numbers: research/notes/orbits.md, piece 7.
 
 import dataclasses
 import json
-import math
 import os
 from pathlib import Path
+import sys
 
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from pushoff_gaits import body_push, decay_multiplier, scale_rates  # noqa: E402
 
 DATA = Path(__file__).resolve().parents[1] / 'data' / 'pushoff'
 KICK_STRIKE, KICK_AFTER = 20, 0.2
@@ -25,8 +28,6 @@ KICK_STRIKE, KICK_AFTER = 20, 0.2
 def cpg_sets():
     """name -> (CpgParams, drive) of the three sets."""
     os.environ['CPG_BASE'] = 'programs'
-    import sys
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
     import cpg_pushoff_probe as probe
     from cpg_controller.standin import params_from_program
     from walker_sim import pushoff_gaits as pg
@@ -57,32 +58,6 @@ def walk(cpg, drive, params, kick=None, duration=60.0):
                           tuple(events))
 
 
-def scale_rates(factor):
-    def kick(w):
-        w.qd = w.model.impact(w.q, w.qd * factor, w.mode)[0]
-    return kick
-
-
-def body_push(impulse):
-    def kick(w):
-        from walker_sim import kernels as kn
-        _, jac, _ = kn.kinematics(w.model.arms, w.q, w.qd)
-        j = np.zeros(8)
-        j[kn.XH] = 1.0
-        j[2:] = jac[kn.PT_BODY, 0]
-        w.qd = w.model.impact(w.q, w.qd + np.linalg.solve(w.model.mass_matrix(w.q), j * impulse),
-                              w.mode)[0]
-    return kick
-
-
-def decay(periods, first):
-    """|multiplier| from the decay of the period's deviation from its last value."""
-    p = np.asarray(periods[first:])
-    d = np.abs(p - p[-1])
-    k = np.flatnonzero((d > 1e-9) & (d < 1e-3))
-    return float(math.exp(np.polyfit(k, np.log(d[k]), 1)[0])) if len(k) >= 4 else math.nan
-
-
 def main():
     from walker_sim import pushoff_gaits as pg
     params = pg.walker_params()
@@ -94,7 +69,8 @@ def main():
                'steps': len(base.steps), 'fall': base.fall}
         strike_x = [e.data[0] for e in base.events if e.kind == 'heel_strike'][KICK_STRIKE]
         small = walk(cpg, drive, params, scale_rates(1.001))
-        rec['multiplier_estimate'] = decay([s.period for s in small.steps], KICK_STRIKE)
+        rec['multiplier_estimate'] = decay_multiplier([s.period for s in small.steps],
+                                                      KICK_STRIKE, upper=1e-3)
         for label, kick in (('rates +5%', scale_rates(1.05)), ('rates -5%', scale_rates(0.95)),
                             ('push +5 N s', body_push(5.0)), ('push -5 N s', body_push(-5.0))):
             rec[label] = walk(cpg, drive, params, kick).fall or 'ok'

@@ -65,29 +65,15 @@ def base():
 
 
 def mapped(program, trigger_height=0.15, trigger_knee=0.01):
-    """A push-off program's constants carried onto the CPG the way the built-in defaults
-    carry the stand-in's (amplitudes and time constants scaled by the stand-in's ratios, the
-    push as the burst armed at the swing knee's lock), as a vector in NAMES' order."""
-    from cpg_controller.params import CpgParams
-    from walker_sim.standin import StandInParams
-    d, si, p = CpgParams(), StandInParams(), program
-    values = {
-        'hip.output_gain': d.hip.output_gain * p.hip_amplitude / si.hip_amplitude,
-        'hip.tau_rise': d.hip.tau_rise * p.hip_half_period / si.hip_half_period,
-        'hip.reset_phase': p.hip_phase, 'hip.stiffness': p.hip_stiffness,
-        'hip.rate_to_equilibrium': p.hip_rate_gain,
-        'knee.flexion_drive': d.knee.flexion_drive * p.knee_flexion / si.knee_flexion,
-        'knee.extension_delay': p.knee_extend_after,
-        'knee.extension_inter_leg_angle': p.knee_extend_angle, 'knee.stiffness': p.knee_stiffness,
-        'ankle.offset_stance': p.ankle_mid, 'ankle.offset_trailing': p.trailing_ankle,
-        'ankle.stiffness_stance': p.stance_ankle_stiffness,
-        'ankle.stiffness_trailing': p.trailing_ankle_stiffness,
-        'ankle.stiffness_swing': p.swing_ankle_stiffness, 'ankle.level_angle': p.swing_foot_pitch,
-        'ankle.push_off_offset': min(0.0, p.push_ankle - p.ankle_mid),
-        'ankle.push_off_stiffness': max(0.0, p.push_stiffness - p.stance_ankle_stiffness),
-        'ankle.push_off_height': trigger_height, 'ankle.push_off_knee_angle': trigger_knee,
-        'drive.u_e': 0.5, 'drive.u_s': 1.0}
-    return [values[k] for k in NAMES]
+    """A push-off program carried onto the CPG (cpg_controller.standin.params_from_program,
+    the push as the burst armed at the swing knee's lock) as a vector in NAMES' order, at
+    the drive (0.5, 1.0) the mapping assumes."""
+    from cpg_controller.standin import params_from_program
+    carried = params_from_program(program, push_height=trigger_height,
+                                  push_knee_angle=trigger_knee)
+    drive = {'u_e': 0.5, 'u_s': 1.0}
+    return [drive[k.split('.')[1]] if k.startswith('drive.') else
+            getattr(getattr(carried, k.split('.')[0]), k.split('.')[1]) for k in NAMES]
 
 
 def params_of(x):

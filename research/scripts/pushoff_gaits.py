@@ -28,9 +28,9 @@ import subprocess
 import numpy as np
 
 from cpg_walker.analysis import curves, metrics
+from cpg_walker.sweeps import basin
 from cpg_walker.analysis.loading import GaitEvent, RunData
 from walker_sim import contacts as ct
-from walker_sim import kernels as kn
 from walker_sim import messages
 from walker_sim import pushoff_gaits as pg
 from walker_sim.dynamics import Foot
@@ -117,21 +117,16 @@ def scale_rates(factor):
 
 def body_push(impulse):
     def kick(w):
-        _, jac, _ = kn.kinematics(w.model.arms, w.q, w.qd)
-        j = np.zeros(8)
-        j[kn.XH] = 1.0
-        j[2:] = jac[kn.PT_BODY, 0]
-        dqd = np.linalg.solve(w.model.mass_matrix(w.q), j * impulse)
-        w.qd = w.model.impact(w.q, w.qd + dqd, w.mode)[0]
+        basin.push_walker(w, impulse)
     return kick
 
 
-def decay_multiplier(periods, first):
+def decay_multiplier(periods, first, upper=1e-4):
     """|multiplier| from the period's deviation from its final value after a kick: the
-    slope of log deviation over the steps where it lies in (1e-9, 1e-4) s."""
+    slope of log deviation over the steps where it lies in (1e-9, upper) s."""
     p = np.asarray(periods[first:])
     d = np.abs(p - p[-1])
-    k = np.flatnonzero((d > 1e-9) & (d < 1e-4))
+    k = np.flatnonzero((d > 1e-9) & (d < upper))
     if len(k) < 4:
         return math.nan
     slope = np.polyfit(k, np.log(d[k]), 1)[0]
