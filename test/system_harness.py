@@ -45,6 +45,10 @@ WALKER_LOCKSTEP_TIMEOUT_S = 4.0
 #: 1 s default can pass, and a joined walk differs from a started one.
 START_TIMEOUT_S = 5.0
 RELIABLE = QoSProfile(depth=500, reliability=ReliabilityPolicy.RELIABLE)
+#: gait_events: the hostile test sends ~1500 garbage events in its 1 s burst to the topic
+#: the observer reads walker_sim's heel strikes from. Its single reader thread falls behind,
+#: and a history of 500 dropped a real strike that came in the burst.
+EVENTS = QoSProfile(depth=10_000, reliability=ReliabilityPolicy.RELIABLE)
 LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
@@ -136,7 +140,7 @@ class Observer:
         self.diagnostics, self.drives = {}, []
         self.commands, self.last_sim_ns, self.state_walls = 0, -1, []
         sub = self.node.create_subscription
-        sub(DiagnosticArray, 'gait_events', self._on_events, RELIABLE)
+        sub(DiagnosticArray, 'gait_events', self._on_events, EVENTS)
         sub(DiagnosticArray, 'diagnostics', self._on_diagnostics, RELIABLE)
         # The 500 Hz streams as bytes, read in place: several observers share the test
         # process, and a slow reader makes Fast DDS drop and later repair samples.

@@ -175,7 +175,11 @@ def test_garbage_on_every_topic_is_refused_counted_and_changes_nothing(hostile_r
     # burst. Mostly they agree to the nanosecond; in about one run in six on two loaded
     # cores the first strike in the burst moved by 0.44 us (cause not found, docs/system.md).
     strikes = hostile.strikes_until(SIM_TIME_S)
-    assert [side for _, side in strikes] == [side for _, side in reference]
+    # A strike missing here was once the observer's, not the walker's: its queue overflowed
+    # with the burst's garbage events. The message says how many of those it received.
+    garbage_events = sum(1 for e in hostile.events if e[1] != 'start' and 'step' not in e[3])
+    assert [side for _, side in strikes] == [side for _, side in reference], (
+        strikes, reference, f'{garbage_events} garbage events received')
     assert max(abs(a - b) for (a, _), (b, _) in zip(strikes, reference)) <= 100_000   # ns
     (sim0, wall0), (sim1, wall1) = hostile_run['during']
     # On two shared cores the controller falls behind in the burst (measured: 4 ms of sim
