@@ -127,6 +127,9 @@ class LockstepSync:
         self.sensor_wall = 0.0   # of the last odom or foot_contacts, valid or not
         self.started = False   # a start or reset event, or a resynchronisation, was seen
         self.strike_sides: list[tuple[int, str]] = []   # (stamp ns, leg) of known strikes
+        #: (stamp ns, leg) of touchdowns: a foot landing that is not a heel strike (with
+        #: finite friction, e.g. a swing foot that scuffs back down); not a CPG input
+        self.touchdowns: list[tuple[int, str]] = []
         self.stance = 'left'
         self.stance_guessed = False   # joined a walk with no single rigid knee to read
         self.counts = dict.fromkeys(COUNTERS, 0)
@@ -191,6 +194,8 @@ class LockstepSync:
             try:
                 if event.name == 'heel_strike':
                     self.on_heel_strike(event)
+                elif event.name == 'touchdown':
+                    self.on_touchdown(event)
                 elif event.name in ('start', 'reset'):
                     self.on_start(event)
             except CpgError as err:
@@ -222,6 +227,14 @@ class LockstepSync:
             self.strikes_without_drive += 1
             self.strike_sides.append((stamp, side))
 
+    def on_touchdown(self, event: GaitEvent) -> None:
+        """A foot landing that is not a heel strike: it explains a heel seen landing in
+        foot_contacts (awaiting_strike), and changes nothing else."""
+        if event.side not in LEGS:
+            raise CpgInputError(f'touchdown hardware_id {event.side!r} is not one of {LEGS}')
+        if self.plausible(event.stamp_ns, 'touchdown', behind=LATE_STRIKE_NS):
+            self.touchdowns.append((event.stamp_ns, event.side))
+
     def on_start(self, event: GaitEvent) -> None:
         """The walker (re)starts: reset the oscillators for its stance side and, when its
         initial state is just after a heel strike, start the step clock there."""
@@ -247,7 +260,7 @@ class LockstepSync:
         self.stance_guessed = False
         self.cpg.reset(side)  # nominal drive: the reset must not depend on message order
         self.assembler = SensorAssembler(stance_leg=side)
-        self.stance, self.strike_sides = side, []
+        self.stance, self.strike_sides, self.touchdowns = side, [], []
         self.last_ns = None
         self.prev_contacts = None
 
@@ -415,15 +428,17 @@ class LockstepSync:
 
     def awaiting_strike(self, ns: int, received: float) -> bool:
         """Whether state ns shows a heel strike (a foot that was in the air at the last
-        state now has its heel down) whose gait_events message has not arrived yet; waits
+        state now has its heel down) whose gait_events message (a heel_strike, or a
+        touchdown where the landing is not one) has not arrived yet; waits
         at most stale_timeout (not at all with latest_only, where waiting only adds delay)."""
         before, now = self.prev_contacts, self.contacts[ns]
         if before is None or self.settings.latest_only or self.last_ns is None:
             return False
         landed = [leg for i, leg in enumerate(LEGS)
                   if now.heel[i] and not (before.heel[i] or before.toe[i])]
-        if not landed or all(any(self.last_ns < t <= ns and side == leg
-                                 for t, side in self.strike_sides) for leg in landed):
+        known = self.strike_sides + self.touchdowns
+        if not landed or all(any(self.last_ns < t <= ns and side == leg for t, side in known)
+                             for leg in landed):
             return False
         timeout = self.settings.stale_timeout
         if self._clock() - received < timeout:
@@ -507,6 +522,7 @@ class LockstepSync:
             return
         self.stance = sensors.stance_leg
         self.strike_sides = [s for s in self.strike_sides if s[0] > ns]
+        self.touchdowns = [s for s in self.touchdowns if s[0] > ns]
         self.last_ns = ns
         self.prev_contacts = contacts
         for old in [k for k in (*self.odom, *self.contacts) if k <= ns]:

@@ -150,6 +150,25 @@ def test_a_landing_waits_for_its_heel_strike_event_then_steps_with_it():
                                   replay.step(3, flags=BOTH_DOWN).equilibrium)
 
 
+def test_a_landing_that_is_a_touchdown_steps_without_a_heel_strike():
+    """With finite friction a foot can land without a heel strike (a swing foot that
+    scuffs back down): its touchdown event explains the landing, the step goes on at once
+    and the CPG sees no heel strike, as in one process."""
+    h, replay = Harness(wait_for_drive=False, stale_timeout=5.0), Replay()
+    h.start()
+    for k in range(3):
+        h.state(k)
+        replay.step(k)
+    h.state(3, flags=BOTH_DOWN)
+    assert len(h.answers) == 3   # waiting: a heel strike, or is it a touchdown?
+    h.sync.on_events([GaitEvent('touchdown', 'right', 3 * DT_NS - 500_000, {})])
+    assert len(h.answers) == 4 and h.sync.counts['strike_timeouts'] == 0
+    np.testing.assert_array_equal(h.answers[-1][1].equilibrium,
+                                  replay.step(3, flags=BOTH_DOWN).equilibrium)
+    h.sync.on_events([GaitEvent('touchdown', 'middle', 4 * DT_NS, {})])
+    assert h.sync.counts['rejected_input'] == 1
+
+
 def test_a_heel_strike_waits_for_the_drive_answering_it_then_times_out():
     h = Harness(drive_wait=0.3)
     h.start()
