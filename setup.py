@@ -57,6 +57,7 @@ def data_files():
         (share, ['package.xml']),
         (os.path.join(share, 'config'), files_matching('config/*.yaml')),
         (os.path.join(share, 'config', 'scenarios'), files_matching('config/scenarios/*.yaml')),
+        (os.path.join(share, 'config', 'pushoff'), files_matching('config/pushoff/*.yaml')),
         (os.path.join(share, 'launch'), files_matching('launch/*.launch.py')),
         (os.path.join(share, 'reference'), files_matching('reference/*')),
         (os.path.join('lib', PACKAGE_NAME), ['shims/' + name for name in NODE_EXECUTABLES]),

@@ -307,3 +307,21 @@ def load_cpg_params(path: str | Path) -> CpgParams:
         except CpgParamError as err:
             raise CpgParamError(f'{path}: {err}') from None
     return CpgParams(**sections)
+
+
+def cpg_yaml(params: CpgParams, comment: str = '') -> str:
+    """A CPG YAML file of params (every section and key, each with its unit, allowed range
+    and the built-in default's origin as a comment, or the built-in value where params
+    differs) that load_cpg_params reads back as params; comment lines first.
+    """
+    lines = [f'# {line}'.rstrip() for line in comment.splitlines()]
+    defaults = CpgParams()
+    for name in SECTIONS:
+        lines.append(f'{name}:')
+        section, default = getattr(params, name), getattr(defaults, name)
+        for f in dataclasses.fields(section):
+            m, value, built_in = f.metadata, getattr(section, f.name), getattr(default, f.name)
+            origin = m['origin'] if value == built_in else f'built-in {built_in!r}'
+            entry = f'{f.name}: {value!r}'
+            lines.append(f"  {entry:<38}  # {m['unit']}, [{m['low']}, {m['high']}], {origin}")
+    return '\n'.join(lines) + '\n'

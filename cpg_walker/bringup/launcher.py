@@ -25,8 +25,8 @@ from cpg_walker.bringup.settings import (
 )
 from cpg_walker.common.share import data_file, PackageDataError, share_directories
 
-__all__ = ['BringupError', 'NodeSpec', 'command_line', 'node_specs', 'register',
-           'ros_environment']
+__all__ = ['BringupError', 'CONFIG_FILES', 'NodeSpec', 'command_line', 'config_directory',
+           'node_specs', 'register', 'ros_environment']
 
 @dataclass(frozen=True)
 class NodeSpec:
@@ -61,27 +61,73 @@ def load_scenario(name: str):
         raise BringupError(str(err)) from None
 
 
+#: The files a configuration directory may hold, and the node parameter each one sets.
+CONFIG_FILES = {'walker.yaml': (SIMULATOR, 'params_file'), 'cpg.yaml': (CONTROLLER, 'config'),
+                'supervisor.yaml': ('gait_supervisor', 'config')}
+
+
+def config_directory(name: str) -> dict[str, Path]:
+    """The configuration files of a directory, or of a directory of the package's config/
+    (e.g. 'pushoff'), checked: {file name: path} for those of CONFIG_FILES it holds.
+
+    Raises:
+        BringupError: no such directory, none of the files in it, or an invalid file (the
+            message names the file, the key, the value and the allowed range).
+    """
+    from cpg_controller.errors import CpgParamError
+    from cpg_controller.params import load_cpg_params
+    from gait_supervisor.config import load_supervisor_params
+    from gait_supervisor.errors import ConfigError
+    from walker_sim.errors import ParameterError
+    from walker_sim.params import load_walker_config
+    candidates = [Path(name)] + [d / 'config' / name for d in share_directories()]
+    directory = next((d for d in candidates if d.is_dir()), None)
+    if directory is None:
+        raise BringupError(f'--configs {name}: no such directory, here or in the package\'s '
+                           f'config/ ({", ".join(str(c) for c in candidates[1:])})')
+    found = {f: (directory / f).resolve() for f in CONFIG_FILES if (directory / f).is_file()}
+    if not found:
+        raise BringupError(f'--configs {name}: {directory} holds none of '
+                           f'{", ".join(CONFIG_FILES)}')
+    loaders = {'walker.yaml': load_walker_config, 'cpg.yaml': load_cpg_params,
+               'supervisor.yaml': load_supervisor_params}
+    for file, path in found.items():
+        try:
+            loaders[file](path)
+        except (CpgParamError, ConfigError, ParameterError) as err:
+            raise BringupError(f'--configs {name}: {err}') from None
+    return found
+
+
 def node_specs(scenario: Path, duration_s: float, bag: Path,
-               on_fall: str = 'stop') -> list[NodeSpec]:
+               on_fall: str = 'stop', configs: Mapping[str, Path] | None = None
+               ) -> list[NodeSpec]:
     """The nodes of a run, in start order.
 
     The recorder comes first and cpg_controller last: walker_sim in lockstep does not step
     before the controller's first command, so once the recorder is matched with the others'
     writers (cpg_walker.bringup.run waits for that) it misses nothing of the walk.
+    `configs` ({file name: path}, config_directory) replaces the package's config files.
     """
+    configs = dict(configs or {})
     try:
-        cpg = [('config', str(data_file('config', 'cpg.yaml')))]
+        configs.setdefault('cpg.yaml', data_file('config', 'cpg.yaml'))
     except PackageDataError as err:
         raise BringupError(str(err)) from None
+    given = {CONFIG_FILES[f]: str(path) for f, path in configs.items()}
+    own = lambda node: tuple((key, value) for (n, key), value in given.items()  # noqa: E731
+                             if n == node)
+    cpg = list(own(CONTROLLER))
     cpg.append(('wait_for_drive', True))   # the supervisor's first drive, before stepping
     return [
         NodeSpec(RECORDER, 'cpg_walker.nodes.bag_recorder_node', (('output', str(bag)),)),
-        NodeSpec('gait_supervisor', 'cpg_walker.nodes.gait_supervisor_node'),
+        NodeSpec('gait_supervisor', 'cpg_walker.nodes.gait_supervisor_node',
+                 own('gait_supervisor')),
         NodeSpec('scenario_player', 'cpg_walker.nodes.scenario_player_node',
                  (('scenario', str(scenario)), ('on_end', 'idle'))),
         NodeSpec(SIMULATOR, 'cpg_walker.nodes.walker_sim_node',
-                 (('max_sim_time', duration_s + MAX_SIM_TIME_MARGIN_S), ('on_fall', on_fall)),
-                 sim_time=False),
+                 (('max_sim_time', duration_s + MAX_SIM_TIME_MARGIN_S), ('on_fall', on_fall))
+                 + own(SIMULATOR), sim_time=False),
         NodeSpec(CONTROLLER, 'cpg_walker.nodes.cpg_controller_node', tuple(cpg),
                  sim_time=False),   # timed by the stamps of the states it answers
     ]
@@ -171,6 +217,7 @@ def _handler(args: argparse.Namespace) -> int:
     from cpg_walker.bringup.run import execute, Limits
 
     path, scenario = load_scenario(args.scenario)
+    configs = config_directory(args.configs) if args.configs else {}
     duration = args.duration if args.duration is not None else scenario.end_time
     run_dir = new_run_directory(args.output_dir.absolute(), scenario.name)
     logs = run_dir / 'logs'
@@ -180,7 +227,9 @@ def _handler(args: argparse.Namespace) -> int:
     env = child_environment(os.environ, extra)
     bin_dir = Path(sys.executable).parent
     processes = [NodeProcess(s.name, command_line(s, bin_dir), logs / f'{s.name}.log')
-                 for s in node_specs(path, duration, run_dir / 'bag', args.on_fall)]
+                 for s in node_specs(path, duration, run_dir / 'bag', args.on_fall, configs)]
+    if configs:
+        _say('configuration: ' + ', '.join(str(p) for p in configs.values()))
     _say(f'run {run_dir}: scenario {scenario.name} ({path}), {duration:g} s sim time, '
          f'ROS_DOMAIN_ID={os.environ["ROS_DOMAIN_ID"]}; node logs in {logs}')
     limits = Limits(duration, args.wall_limit, args.on_fall == 'stop')
@@ -210,6 +259,10 @@ def register(subparsers) -> None:
     p.add_argument('--output-dir', type=Path, default=Path('runs'), metavar='DIR',
                    help='where the run directory <date>_<time>_<scenario> is made '
                         '(default runs)')
+    p.add_argument('--configs', default=None, metavar='DIR',
+                   help="a directory holding any of walker.yaml, cpg.yaml, supervisor.yaml, "
+                        "or the name of one in the package's config/ (e.g. 'pushoff'), "
+                        "whose files replace the package's config/ ones")
     p.add_argument('--steady-steps', type=int, default=10, metavar='N',
                    help='steps at the end that the analysis counts as steady (default 10)')
     p.set_defaults(handler=_handler)

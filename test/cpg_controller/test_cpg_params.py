@@ -8,7 +8,7 @@ import sys
 import pytest
 
 from cpg_controller.errors import CpgParamError
-from cpg_controller.params import CpgParams, load_cpg_params, SECTIONS
+from cpg_controller.params import CpgParams, cpg_yaml, load_cpg_params, SECTIONS
 
 CONFIG = Path(__file__).resolve().parents[2] / 'config' / 'cpg.yaml'
 
@@ -111,6 +111,23 @@ def test_with_values_validates_and_keeps_the_rest():
         CpgParams().with_values(hip={'stiffness': 5000.0})
     with pytest.raises(CpgParamError, match='unknown section'):
         CpgParams().with_values(spine={'x': 1.0})
+
+
+def test_a_written_yaml_reads_back_as_the_same_parameters(tmp_path):
+    """cpg_yaml writes every key; values that differ from the built-in defaults say so."""
+    searched = load_cpg_params(CONFIG).with_values(hip={'stiffness': 182.28248518641084},
+                                                   drive={'u_e_nominal': 0.475})
+    path = tmp_path / 'cpg.yaml'
+    path.write_text(cpg_yaml(searched, 'a searched set\nsecond line'))
+    assert load_cpg_params(path) == searched
+    text = path.read_text()
+    assert text.startswith('# a searched set\n# second line\n')
+    line = next(t for t in text.splitlines() if t.strip().startswith('stiffness: 182.28'))
+    assert f'built-in {CpgParams().hip.stiffness!r}' in line and 'N m/rad' in line
+    count = sum(len(dataclasses.fields(getattr(CpgParams(), name))) for name in SECTIONS)
+    assert sum(1 for t in text.splitlines() if t.startswith('  ')) == count
+    path.write_text(cpg_yaml(CpgParams()))
+    assert load_cpg_params(path) == CpgParams() and 'built-in' not in path.read_text()
 
 
 def test_the_core_imports_without_rclpy():

@@ -48,3 +48,30 @@ def test_with_the_defaults_hip_washout_the_carried_cpg_falls():
     with_washout = carried.with_values(hip={'washout_gain': CpgParams().hip.washout_gain})
     walk = _walk(with_washout, 20.0)
     assert walk.fall is not None and walk.end_time < 10.0
+
+
+def test_the_shipped_push_off_configuration_walks_from_the_nodes_start():
+    """config/pushoff (CPG and walker files, as `cpg-walker run --configs pushoff` gives
+    them to the nodes) walks on its toe rocker from walker_sim's 'orbit' start at the
+    file's nominal drive: 1.0 m/s with 0.75 m steps, the paper's 0.79-0.89 m at 1.0 m/s
+    not quite reached."""
+    from pathlib import Path
+
+    from cpg_controller.params import load_cpg_params
+    from walker_sim.initial_states import initial_state
+    from walker_sim.params import load_walker_config
+    config = Path(__file__).resolve().parents[2] / 'config' / 'pushoff'
+    cpg = load_cpg_params(config / 'cpg.yaml')
+    walker, sim = load_walker_config(config / 'walker.yaml')
+    assert walker.friction_coefficient == 0.8
+    loop = ClosedLoop(start=initial_state('orbit', walker), cpg_params=cpg,
+                      walker_params=walker, sim=sim,
+                      drive=(cpg.drive.u_e_nominal, cpg.drive.u_s_nominal))
+    events = []
+    while loop.walker.t < 20.0 and not loop.walker.fallen:
+        events.extend(loop.step().events)
+    walk = pg.ProgramWalk(pg.steps_of(events), loop.walker.fallen, loop.walker.t, ())
+    assert walk.fall is None and len(walk.steps) >= 25
+    assert min(s.heel_off_lead for s in walk.last(10)) > 0.1
+    assert walk.speed(10) == pytest.approx(1.0, rel=0.03)
+    assert np.mean([s.length for s in walk.last(10)]) > 0.72

@@ -40,6 +40,37 @@ def test_node_command_lines_pass_sim_time_and_doubles_with_a_decimal_point(tmp_p
     assert 'scenario:=/x/s.yaml' in argv['scenario_player']
 
 
+def test_a_configuration_directory_replaces_the_packages_files_node_by_node(tmp_path):
+    """--configs pushoff: the package's push-off walker and CPG files go to walker_sim and
+    cpg_controller; the supervisor keeps its own (the directory has none)."""
+    found = bringup.config_directory('pushoff')
+    assert set(found) == {'walker.yaml', 'cpg.yaml'}
+    specs = bringup.node_specs(Path('/x/s.yaml'), 5.0, tmp_path / 'bag', 'stop', found)
+    argv = {s.name: bringup.command_line(s, tmp_path) for s in specs}
+    assert f"params_file:={found['walker.yaml']}" in argv['walker_sim']
+    assert f"config:={found['cpg.yaml']}" in argv['cpg_controller']
+    assert not any(a.startswith('config:=') for a in argv['gait_supervisor'])
+    default = {s.name: bringup.command_line(s, tmp_path)
+               for s in bringup.node_specs(Path('/x/s.yaml'), 5.0, tmp_path / 'bag')}
+    assert not any(a.startswith('params_file:=') for a in default['walker_sim'])
+    assert any(a.startswith('config:=') and a.endswith('config/cpg.yaml')
+               for a in default['cpg_controller'])
+
+
+def test_a_bad_configuration_directory_is_refused_before_any_node_starts(tmp_path):
+    with pytest.raises(bringup.BringupError, match='no such directory'):
+        bringup.config_directory(str(tmp_path / 'absent'))
+    with pytest.raises(bringup.BringupError, match='holds none of'):
+        bringup.config_directory(str(tmp_path))
+    (tmp_path / 'cpg.yaml').write_text('hip:\n  stiffness: -3.0\n')
+    with pytest.raises(bringup.BringupError, match=r'cpg\.yaml.*hip\.stiffness'):
+        bringup.config_directory(str(tmp_path))
+    (tmp_path / 'cpg.yaml').write_text('hip:\n  stiffness: 150.0\n')
+    (tmp_path / 'walker.yaml').write_text('walker:\n  friction_coefficient: nan\n')
+    with pytest.raises(bringup.BringupError, match='friction_coefficient'):
+        bringup.config_directory(str(tmp_path))
+
+
 def test_command_line_prefers_the_console_script_of_the_interpreters_bin(tmp_path):
     spec = bringup.NodeSpec('walker_sim', 'cpg_walker.nodes.walker_sim_node', sim_time=False)
     fallback = bringup.command_line(spec, tmp_path)

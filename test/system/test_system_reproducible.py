@@ -25,6 +25,8 @@ SIM_TIME_S = 4.0
 CPG_CONFIG = 'config/cpg.yaml'
 SUPERVISOR_CONFIG = 'config/supervisor.yaml'
 WALKER_CONFIG = 'config/walker.yaml'
+#: The push-off gaits' configuration (`cpg-walker run --configs pushoff`): Coulomb friction.
+PUSHOFF = {'cpg_config': 'config/pushoff/cpg.yaml', 'walker_config': 'config/pushoff/walker.yaml'}
 
 
 class Recorder:
@@ -62,7 +64,8 @@ class Recorder:
         self.node.destroy_node()
 
 
-def dds_run(start_process, supervised=False, walker_last=False):
+def dds_run(start_process, supervised=False, walker_last=False, cpg_config=CPG_CONFIG,
+            walker_config=WALKER_CONFIG):
     """walker_sim and cpg_controller (and gait_supervisor) as processes in lockstep; returns
     the recording. walker_last: the controller is up before walker_sim starts (else it starts
     once the walker waits for it)."""
@@ -78,14 +81,14 @@ def dds_run(start_process, supervised=False, walker_last=False):
         # The harness's waits: the defaults (0.3 s for a drive, 0.5 s for odom) can pass on
         # a loaded machine, and a step taken without them changes the walk.
         controller_argv = [sys.executable, '-m', 'cpg_walker.nodes.cpg_controller_node',
-                           '--ros-args', '-p', f'config:={CPG_CONFIG}',
+                           '--ros-args', '-p', f'config:={cpg_config}',
                            '-p', f'wait_for_drive:={str(supervised).lower()}',
                            '-p', f'drive_wait:={DRIVE_WAIT_S}',
                            '-p', f'stale_timeout:={STALE_TIMEOUT_S}']
         if walker_last:
             controller = start_process(controller_argv)
             controller.wait_for_output('cpg_controller ready', 120.0)
-        walker = start_process(node_argv('walker_sim', params=[('params_file', WALKER_CONFIG),
+        walker = start_process(node_argv('walker_sim', params=[('params_file', walker_config),
                                                              ('max_sim_time', SIM_TIME_S)]))
         # The walker repeats its initial state while it waits for a first command: once
         # that has arrived here, nothing of the walk can be missed.
@@ -111,10 +114,10 @@ def dds_run(start_process, supervised=False, walker_last=False):
         rclpy.try_shutdown()
 
 
-def in_process_run(supervised=False):
+def in_process_run(supervised=False, cpg_config=CPG_CONFIG, walker_config=WALKER_CONFIG):
     """The same walk through the pure cores (cpg_walker.loop.closed_loop)."""
-    params, sim = load_walker_config(WALKER_CONFIG)
-    cpg = load_cpg_params(CPG_CONFIG)
+    params, sim = load_walker_config(walker_config)
+    cpg = load_cpg_params(cpg_config)
     supervisor = None
     if supervised:
         supervisor = GaitSupervisor(load_supervisor_params(SUPERVISOR_CONFIG))
@@ -183,6 +186,17 @@ def test_lockstep_over_dds_equals_the_in_process_run_and_repeats(start_process):
     runs = [dds_run(start_process) for _ in range(2)]
     assert_same_walk(in_process_run(), runs[0])
     assert_identical(runs[0], runs[1])
+
+
+@pytest.mark.slow
+def test_the_push_off_configuration_over_dds_equals_its_in_process_run(start_process):
+    """config/pushoff: Coulomb friction, so the walk has slides (events of their own) and
+    the CPG pushes off from the stance toe; the nodes compute the same walk as one process."""
+    reference = in_process_run(**PUSHOFF)
+    kinds = {kind for _, kind, _ in reference.events}
+    assert {'heel_strike', 'heel_off'} <= kinds and any('slip' in k or 'slide' in k
+                                                         for k in kinds), kinds
+    assert_same_walk(reference, dds_run(start_process, **PUSHOFF))
 
 
 @pytest.mark.slow
