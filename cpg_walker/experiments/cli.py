@@ -52,6 +52,14 @@ def main(argv=None):
     p.add_argument('--washout', type=float, default=0.0, help='speed washout gain (0 = off)')
     p.add_argument('--max-change', default='0.01,0.01',
                    help='largest u_e,u_s change per heel strike')
+    p.add_argument('--supervisor-out', default=None,
+                   help='where the supervisor YAML goes (default config/supervisor.yaml); '
+                        'given, the analogue scenarios are not written')
+    p.add_argument('--cpg-label', default='config/cpg.yaml',
+                   help="the CPG file the map was made with, named in the YAML's header")
+    p.add_argument('--initial', default=None, metavar='V,F',
+                   help='initial target speed (m/s) and step frequency (Hz); default the '
+                        "steady_medium analogue's")
     p = sub.add_parser('in-process', help='scenarios through closed_loop, one process')
     p.add_argument('names', nargs='*', default=list(ALL))
     p = sub.add_parser('dds', help='scenarios as cpg-walker run over DDS')

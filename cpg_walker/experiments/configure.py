@@ -92,7 +92,8 @@ def _flow(values, fmt, indent):
     return '\n'.join(lines + [line])
 
 
-def supervisor_yaml(region, table, gains, washout, rates, initial, source):
+def supervisor_yaml(region, table, gains, washout, rates, initial, source,
+                    cpg_label='config/cpg.yaml'):
     """The text of config/supervisor.yaml (every number from the gait map in `source`)."""
     verts = '\n'.join(f'    - [{v:.4f}, {f:.4f}]' for v, f in region['vertices'])
     drive = '\n'.join(f'    - [{a:.4f}, {b:.4f}]' for a, b in region['drive_vertices'])
@@ -101,7 +102,7 @@ def supervisor_yaml(region, table, gains, washout, rates, initial, source):
 # Every value is validated at load; an error names this file, the key, the value and the
 # allowed range. Absent keys keep the defaults of gait_supervisor/params.py.
 # Region, drive limits and feed-forward are written by `python -m cpg_walker.experiments configure`
-# from the gait map {source} (config/cpg.yaml); docs/experiments.md.
+# from the gait map {source} ({cpg_label}); docs/experiments.md.
 
 leg_length: 0.8          # m, l in V/sqrt(g l); paper section 3.1
 gravity: 9.81            # m/s^2
@@ -229,18 +230,31 @@ def scenario_start(text):
 
 
 def configure(args):
-    """Write config/supervisor.yaml and the analogue scenarios from a gait map."""
+    """Write config/supervisor.yaml and the analogue scenarios from a gait map (or, with
+    args.supervisor_out and args.initial, only that supervisor file)."""
     u_e, u_s, grid = read_map(Path(args.map) / 'gait_map.csv')
     region = region_from_map(u_e, u_s, grid)
     table = feed_forward(region)
-    scenarios, trans = analogue_scenarios(region)
+    out, initial = getattr(args, 'supervisor_out', None), getattr(args, 'initial', None)
+    if not (out and initial):
+        scenarios, trans = analogue_scenarios(region)
     gains = tuple(float(g) for g in args.gains.split(','))
     washout = (args.washout > 0, args.washout, 0.0)
     source = Path(args.map).resolve().relative_to(ROOT)
     rates = tuple(float(r) for r in args.max_change.split(','))
-    medium = scenario_start(scenarios['steady_medium'])
-    SUPERVISOR_CONFIG.write_text(supervisor_yaml(region, table, gains, washout, rates,
-                                                 medium, source))
+    if initial:
+        medium = tuple(float(v) for v in initial.split(','))
+    else:
+        medium = scenario_start(scenarios['steady_medium'])
+    label = getattr(args, 'cpg_label', 'config/cpg.yaml')
+    text = supervisor_yaml(region, table, gains, washout, rates, medium, source, label)
+    if out:   # another configuration: its supervisor file only
+        Path(out).write_text(text)
+        print(json.dumps({'map': str(source), 'supervisor': str(out),
+                          'drive_box': {'u_e': region['u_e'], 'u_s': region['u_s']},
+                          'vertices': region['vertices']}, indent=1))
+        return 0
+    SUPERVISOR_CONFIG.write_text(text)
     for name, text in scenarios.items():
         (SCENARIOS / f'{name}.yaml').write_text(text)
     summary = {'map': str(source), 'drive_box': {'u_e': region['u_e'], 'u_s': region['u_s']},

@@ -1,0 +1,99 @@
+"""A CPG push-off set that walks over a region of drives, not at scattered points: a
+cross-entropy search over the 19 CPG constants of cpg_pushoff_probe.KNOBS whose cost counts
+the falls over a small drive grid (u_e 0.475 with u_s 0.85 ... 1.15, and u_e 0.45 / 0.50 at
+u_s 1.0), each point walked DURATION s from the stand-in gait (closed loop, Coulomb friction
+0.8), and adds, over the points that walk, their period spread and sliding and how far
+their speeds fall short of spanning 0.83-1.15 m/s.
+
+    python research/scripts/cpg_pushoff_robust.py SEED GENERATIONS OUT.json [START.json]
+
+Starts from config/pushoff/cpg.yaml's constants (the 1.00 m/s set, research/notes/orbits.md
+piece 7) or an earlier run's best.  Two worker processes.  Numbers: orbits.md, piece 8.
+"""
+
+import json
+import os
+from multiprocessing import Pool
+from pathlib import Path
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+os.environ['CPG_BASE'] = 'programs'
+import cpg_pushoff_probe as probe  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+DRIVES = [(0.475, u_s) for u_s in (0.85, 0.925, 1.0, 1.075, 1.15)] + [(0.45, 1.0), (0.50, 1.0)]
+SPAN = (0.83, 1.15)
+DURATION = 12.0
+CONSTANTS = [n for n in probe.NAMES if not n.startswith('drive.')]
+LO = np.array([probe.KNOBS[n][0] for n in CONSTANTS])
+HI = np.array([probe.KNOBS[n][1] for n in CONSTANTS])
+
+
+def vector(z, drive):
+    values = dict(zip(CONSTANTS, z))
+    values['drive.u_e'], values['drive.u_s'] = drive
+    return np.array([values[n] for n in probe.NAMES])
+
+
+def evaluate(args):
+    z, k = args
+    return probe.evaluate((vector(z, DRIVES[k]), 1.0, DURATION))
+
+
+def cost(records):
+    """Falls x 100, plus over the walks: spread / 0.5 ms + slide / 20 ms each, and the span's
+    shortfall / 0.02 m/s at either end."""
+    walked = [r for r in records if r.get('steps', 0) >= 8 and not r.get('fall')]
+    c = 100.0 * (len(records) - len(walked))
+    for r in walked:
+        c += r['period_spread'] / 5e-4 + r['slide_ms'] / 20.0
+    if walked:
+        speeds = [r['speed'] for r in walked]
+        c += (max(0.0, min(speeds) - SPAN[0]) + max(0.0, SPAN[1] - max(speeds))) / 0.02
+    return float(c)
+
+
+def start():
+    if len(sys.argv) > 4:
+        return np.array(json.loads(Path(sys.argv[4]).read_text())['best'])
+    from cpg_controller.params import load_cpg_params
+    p = load_cpg_params(ROOT / 'config' / 'pushoff' / 'cpg.yaml')
+    return np.array([getattr(getattr(p, n.split('.')[0]), n.split('.')[1]) for n in CONSTANTS])
+
+
+def main():
+    seed, generations, out = int(sys.argv[1]), int(sys.argv[2]), Path(sys.argv[3])
+    rng = np.random.default_rng(seed)
+    mean, sigma = np.clip(start(), LO, HI), 0.04 * (HI - LO)
+    best = (np.inf, None, None)
+    population, elite = 20, 5
+    with Pool(2) as pool:
+        for g in range(generations):
+            zs = np.clip(mean + sigma * rng.standard_normal((population, len(mean))), LO, HI)
+            zs[0] = mean if best[1] is None else best[1]
+            t0 = time.time()
+            flat = pool.map(evaluate, [(z, k) for z in zs for k in range(len(DRIVES))],
+                            chunksize=1)
+            records = [flat[i * len(DRIVES):(i + 1) * len(DRIVES)] for i in range(len(zs))]
+            costs = np.array([cost(rs) for rs in records])
+            order = np.argsort(costs, kind='stable')
+            if costs[order[0]] < best[0]:
+                best = (float(costs[order[0]]), zs[order[0]].copy(), records[order[0]])
+            top = zs[order[:elite]]
+            mean = top.mean(axis=0)
+            sigma = np.maximum(0.7 * sigma + 0.3 * top.std(axis=0), 0.005 * (HI - LO))
+            walks = ' '.join(f"{r['speed']:.2f}" if not r.get('fall') and r.get('steps', 0) >= 8
+                             else 'x' for r in best[2])
+            print(f'generation {g}: {time.time() - t0:.0f} s, best {best[0]:.1f}: {walks}; '
+                  f'generation median {np.median(costs):.0f}', flush=True)
+            out.write_text(json.dumps({'best': [float(v) for v in best[1]], 'names': CONSTANTS,
+                                       'drives': DRIVES, 'records': best[2], 'seed': seed,
+                                       'cost': best[0]}, default=str, indent=1) + '\n')
+
+
+if __name__ == '__main__':
+    main()
