@@ -1,27 +1,27 @@
-# CPG parameters of the push-off gaits (written by research/scripts/pushoff_config.py;
-# every key below, with its unit, allowed range and origin). Use it with
-# config/pushoff/walker.yaml (Coulomb friction 0.8: the push-off gaits slide at toe-off).
+# CPG parameters of the push-off gaits, written by research/scripts/pushoff_config.py
+# from research/data/pushoff/cpg_pushoff_robust.json:
+# every key, with its unit, allowed range, and the built-in value where it
+# differs. Use with config/pushoff/walker.yaml (Coulomb friction 0.8: the trailing toe slides
+# before it leaves) and config/pushoff/supervisor.yaml (`cpg-walker run --configs pushoff`).
 # The paper's twelve units and feedback with the built-in defaults' programs, the hip washout
-# off (washout_gain 0), and 19 constants found by a cross-entropy search for a toe-rocker
-# gait at 1.00 m/s (research/notes/orbits.md, piece 7): every step ends on the stance toe,
-# the CPG's push-off burst armed at the swing knee's lock. At u_e 0.475 the stiffness drive
-# u_s alone sets the speed, 0.84 m/s at u_s 0.85 to 1.14 m/s at 1.20 (step 0.70-0.76 m,
-# 1.20-1.50 Hz; research/notes/orbits.md, piece 8). The gait is marginally stable: many
-# drives next to walking ones fall.
+# off, and 19 constants found by cross-entropy searches (research/notes/orbits.md, pieces 7
+# and 8): every step ends on the stance toe, the CPG's push-off burst armed at the swing
+# knee's lock. u_s sets the speed, through cadence at a nearly constant step length; the gait
+# map over (u_e, u_s) is data/experiments/gait_map_pushoff.
 hip:
-  tau_rise: 0.13144027799505306           # s, [0.005, 2.0], built-in 0.14935
-  tau_adapt: 0.39432083398515916          # s, [0.01, 10.0], built-in 0.44805
+  tau_rise: 0.12622873941799223           # s, [0.005, 2.0], built-in 0.14935
+  tau_adapt: 0.3786862182539767           # s, [0.01, 10.0], built-in 0.44805
   adaptation: 2.5                         # -, [0.0, 10.0], beta, SP and T91
   mutual_inhibition: 1.4                  # -, [0.0, 10.0], w_fe > 1 + tau_r/tau_a (M11)
   left_right_inhibition: 0.1              # -, [0.0, 5.0], w_lr: anti-phase, near-sine
   tonic_weight: 1.0                       # -, [0.01, 10.0], c_hip, SP
-  output_gain: 1.2318390072388732         # rad, [0.0, 5.0], built-in 0.8945
+  output_gain: 1.1862124386657666         # rad, [0.0, 5.0], built-in 0.8945
   offset: 0.0                             # rad, [-0.6, 0.6], symmetric gait
-  rate_to_equilibrium: 0.012906099721013139  # s, [0.0, 0.5], built-in 0.0203612
+  rate_to_equilibrium: 0.01516127910292199  # s, [0.0, 0.5], built-in 0.0203612
   rate_to_neuron: 0.0                     # s/rad, [0.0, 5.0], derivative feedback on neurons
-  stiffness: 182.28248518641084           # N m/rad, [0.0, 1000.0], built-in 195.83
+  stiffness: 172.2522564343088            # N m/rad, [0.0, 1000.0], built-in 195.83
   reset_strength: 1.0                     # -, [0.0, 1.0], Taga-style phase reset, 1 = full
-  reset_phase: 0.2062726543647575         # rad, [-3.141592653589793, 3.141592653589793], built-in 0.242882
+  reset_phase: 0.2196939268624915         # rad, [-3.141592653589793, 3.141592653589793], built-in 0.242882
   washout_gain: 0.0                       # s/rad, [0.0, 10.0], built-in 3.0
   washout_reference_rate: 1.0             # -, [0.001, 1.0], a: 1 = previous step, < 1 = running mean
   equilibrium_min: -0.6                   # rad, [-1.5, 1.5], SP
@@ -37,14 +37,14 @@ knee:
   hip_coupling: 0.0                       # -, [-5.0, 5.0], hip -> knee (f->f, e->e), SP 1.0
   output_gain: 1.5                        # rad, [0.0, 5.0], g_knee, SP
   offset: 0.0                             # rad, [-0.5, 1.2], SI: extended = 0
-  flexion_drive: 0.5665482323006829       # -, [0.0, 10.0], built-in 0.4809
+  flexion_drive: 0.513167196063199        # -, [0.0, 10.0], built-in 0.4809
   extension_drive: 0.4809                 # -, [0.0, 10.0], equilibrium 0 after the gate
-  extension_delay: 0.06146060707198976    # s, [0.0, 2.0], built-in 0.1410496
-  extension_inter_leg_angle: 0.38599479717891344  # rad, [-1.0, 1.5], built-in 0.3921589
+  extension_delay: 0.06322339596609135    # s, [0.0, 2.0], built-in 0.1410496
+  extension_inter_leg_angle: 0.3934775634664963  # rad, [-1.0, 1.5], built-in 0.3921589
   extension_rate_to_equilibrium: 0.0      # s, [0.0, 0.5], extension damping k g (N m s/rad); 0: SI (speed_envelope.md)
   clearance_gain: 0.0                     # 1/m, [0.0, 100.0], SP: 10; SI walks without
   clearance_reference: 0.03               # m, [0.0, 0.3], SP
-  stiffness: 25.04814324379175            # N m/rad, [0.0, 500.0], built-in 21.461
+  stiffness: 25.353440333104032           # N m/rad, [0.0, 500.0], built-in 21.461
   equilibrium_min: 0.0                    # rad, [-0.5, 1.5], no hyperextension
   equilibrium_max: 1.2                    # rad, [0.0, 2.5], SP
   stiffness_min: 2.0                      # N m/rad, [0.0, 500.0], SP
@@ -57,25 +57,25 @@ ankle:
   tonic_weight: 1.0                       # -, [0.0, 10.0], SP
   hip_coupling: 1.0                       # -, [-5.0, 5.0], hip -> ankle (f->f, e->e), SP
   output_gain: 0.0                        # rad, [0.0, 2.0], SP 0.3; 0 reproduces SI
-  offset_stance: 0.02120245208404775      # rad, [-0.5, 0.5], built-in 0.0212156
-  offset_trailing: -0.1028287377264418    # rad, [-0.5, 0.5], built-in -0.0613977
+  offset_stance: 0.02797698007613638      # rad, [-0.5, 0.5], built-in 0.0212156
+  offset_trailing: -0.10620677996412195   # rad, [-0.5, 0.5], built-in -0.0613977
   offset_swing: 0.0                       # rad, [-0.5, 0.7], overridden by level_gain = 1
   drive_gain_stance: 0.0                  # rad, [-1.0, 1.0], d offset_stance / d u_e; 0: SI (speed_envelope.md)
   drive_gain_trailing: 0.0                # rad, [-1.0, 1.0], d offset_trailing / d u_e; 0: SI
-  stiffness_stance: 214.48853539957787    # N m/rad, [0.0, 2000.0], built-in 244.585
-  stiffness_trailing: 217.8072273506982   # N m/rad, [0.0, 2000.0], built-in 143.2335
-  stiffness_swing: 24.51590836915587      # N m/rad, [0.0, 500.0], built-in 23.3515
+  stiffness_stance: 226.45781360956846    # N m/rad, [0.0, 2000.0], built-in 244.585
+  stiffness_trailing: 220.0359374092119   # N m/rad, [0.0, 2000.0], built-in 143.2335
+  stiffness_swing: 23.88714814561703      # N m/rad, [0.0, 500.0], built-in 23.3515
   level_gain: 1.0                         # -, [0.0, 1.0], swing foot held level, SI
-  level_angle: 0.13470454397149492        # rad, [-0.5, 0.7], built-in 0.1550566
+  level_angle: 0.15490481194836347        # rad, [-0.5, 0.7], built-in 0.1550566
   clearance_gain: 0.0                     # 1/m, [0.0, 100.0], into the dorsiflexor
   rate_to_equilibrium: 0.0                # s, [0.0, 0.5], ankle derivative feedback
   rate_to_neuron: 0.05                    # s/rad, [0.0, 5.0], SP (0 effect if gain 0)
   touchdown_match_gain: 1.0               # -, [0.0, 1.0], SI: a_0 = ankle at strike
   touchdown_match_tau: 0.034              # s, [0.001, 1.0], SI smoothstep, 0.1135 s
-  push_off_offset: -0.06204093396623173   # rad, [-1.0, 0.0], built-in 0.0
-  push_off_stiffness: 17.895895722063443  # N m/rad, [0.0, 1000.0], built-in 0.0
-  push_off_height: 0.14477147981150704    # m, [0.0, 0.3], built-in 0.02
-  push_off_knee_angle: 0.006286290779233127  # rad, [0.0, 0.5], built-in 0.01
+  push_off_offset: -0.07305751089334052   # rad, [-1.0, 0.0], built-in 0.0
+  push_off_stiffness: 11.464753841177332  # N m/rad, [0.0, 1000.0], built-in 0.0
+  push_off_height: 0.13601672460340544    # m, [0.0, 0.3], built-in 0.02
+  push_off_knee_angle: 0.006387911069883989  # rad, [0.0, 0.5], built-in 0.01
   heel_off_push_offset: 0.0               # rad, [-1.0, 0.0], burst from the stance heel lift off; 0 = off (reference.py)
   heel_off_push_stiffness: 0.0            # N m/rad, [0.0, 1000.0], added to the stance ankle at full burst
   heel_off_push_rise_tau: 0.0             # s, [0.0, 1.0], first-order onset of that burst; 0 = a step
@@ -98,10 +98,10 @@ stiffness_units:
   hip_to_knee: 1.0                        # -, [0.0, 5.0], ipsilateral, SP
   hip_to_ankle: 1.0                       # -, [0.0, 5.0], ipsilateral, SP
 drive:
-  u_e_nominal: 0.475                      # -, [0.01, 5.0], built-in 0.5
+  u_e_nominal: 0.46                       # -, [0.01, 5.0], built-in 0.5
   u_e_min: 0.2                            # -, [0.01, 5.0], supervisor saturation, SP
   u_e_max: 1.0                            # -, [0.01, 5.0], supervisor saturation, SP
-  u_s_nominal: 1.0                        # -, [0.05, 10.0], SP
+  u_s_nominal: 0.95                       # -, [0.05, 10.0], built-in 1.0
   u_s_min: 0.5                            # -, [0.05, 10.0], supervisor saturation, SP
   u_s_max: 2.5                            # -, [0.05, 10.0], supervisor saturation, SP
   rhythm_exponent: 0.5                    # -, [0.0, 2.0], tau ~ u_s^-p: tracks sqrt(k)

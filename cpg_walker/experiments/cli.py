@@ -5,17 +5,22 @@ Subcommands (each reproducible; numbers land in data/experiments/):
     python -m cpg_walker.experiments gait-map [gait_map.py options]
         cpg_walker/experiments/gait_map.py with the CPG of config/cpg.yaml (gait_map.py walks
         the built-in defaults); writes into data/experiments/gait_map unless --out says otherwise.
-    python -m cpg_walker.experiments configure [--map DIR]
+    python -m cpg_walker.experiments configure [--map DIR] [--gains ...]
+            [--supervisor-out FILE --initial V,F --cpg-label FILE]
         reachable region, drive limits and feed-forward grid of config/supervisor.yaml from
-        a gait map; the analogue scenarios in config/scenarios/.
-    python -m cpg_walker.experiments in-process [NAME...]
+        a gait map; the analogue scenarios in config/scenarios/ (with --supervisor-out
+        and --initial: that supervisor file only, e.g. config/pushoff/supervisor.yaml).
+    python -m cpg_walker.experiments in-process [NAME...] [--configs pushoff]
         each scenario through cpg_walker.loop.closed_loop with the supervisor, one process.
-    python -m cpg_walker.experiments dds [NAME...]
+    python -m cpg_walker.experiments dds [NAME...] [--configs pushoff]
         each scenario as `cpg-walker run NAME --output-dir runs/experiments` over DDS.
-    python -m cpg_walker.experiments figures
+    python -m cpg_walker.experiments figures [--configs pushoff]
         `cpg-walker figures` from the latest DDS bags (Figs. 3, 5-8).
-    python -m cpg_walker.experiments table
+    python -m cpg_walker.experiments table [--configs pushoff]
         the README's results block from data/experiments/*.json.
+
+--configs pushoff: the push-off gaits' files (config/pushoff/), the paper's six scenarios,
+results in data/experiments/pushoff/ and the README's pushoff-results block.
 """
 
 import argparse
@@ -25,7 +30,7 @@ import sys
 from cpg_walker.experiments.configure import configure
 from cpg_walker.experiments.results import table
 from cpg_walker.experiments.runs import dds, figures, in_process
-from cpg_walker.experiments.settings import ALL, cpg_params, OUT
+from cpg_walker.experiments.settings import CONFIGURATIONS, cpg_params, OUT
 
 
 def gait_map(argv):
@@ -60,13 +65,20 @@ def main(argv=None):
     p.add_argument('--initial', default=None, metavar='V,F',
                    help='initial target speed (m/s) and step frequency (Hz); default the '
                         "steady_medium analogue's")
+    configs = dict(choices=sorted(CONFIGURATIONS), default='',
+                   help="'pushoff': config/pushoff/ and data/experiments/pushoff/ (default: "
+                        "the package's config/ and data/experiments/)")
     p = sub.add_parser('in-process', help='scenarios through closed_loop, one process')
-    p.add_argument('names', nargs='*', default=list(ALL))
+    p.add_argument('names', nargs='*', help='default: every scenario of the configuration')
+    p.add_argument('--configs', **configs)
     p = sub.add_parser('dds', help='scenarios as cpg-walker run over DDS')
-    p.add_argument('names', nargs='*', default=list(ALL))
+    p.add_argument('names', nargs='*', help='default: every scenario of the configuration')
     p.add_argument('--wall-limit', type=float, default=150.0)
-    sub.add_parser('figures', help='cpg-walker figures from the latest DDS bags')
-    sub.add_parser('table', help='README results block and data/experiments/results.json')
+    p.add_argument('--configs', **configs)
+    p = sub.add_parser('figures', help='cpg-walker figures from the latest DDS bags')
+    p.add_argument('--configs', **configs)
+    p = sub.add_parser('table', help='README results block and data/experiments/results.json')
+    p.add_argument('--configs', **configs)
     args = ap.parse_args(argv)
     return {'configure': configure, 'in-process': in_process, 'dds': dds,
             'figures': figures, 'table': table}[args.command](args)

@@ -4,7 +4,7 @@ data/experiments/results.json from the saved runs."""
 import json
 
 from cpg_walker.experiments import tables
-from cpg_walker.experiments.settings import ALL, OUT, ROOT
+from cpg_walker.experiments.settings import CONFIGURATIONS, ROOT
 
 
 PAPER = {
@@ -21,8 +21,8 @@ PAPER = {
 }
 
 
-def _load(kind, name):
-    path = OUT / kind / f'{name}.json'
+def _load(kind, name, conf=CONFIGURATIONS['']):
+    path = conf.out / kind / f'{name}.json'
     return json.loads(path.read_text()) if path.is_file() else None
 
 
@@ -32,9 +32,11 @@ def _outcome(m):
     return f"fell ({m['reason'][:60]})" if m['fell'] else 'walks'
 
 
-def comparison(kind):
-    """Facts about the three transition analogues of one kind of run (or None)."""
-    runs = [_load(kind, f'transition_analogue_method{m}') for m in (1, 2, 3)]
+def comparison(kind, conf=CONFIGURATIONS['']):
+    """Facts about the three transitions (the analogues with the package's config/, else
+    the paper's own) of one kind of run (or None)."""
+    stem = 'transition_method' if conf.name else 'transition_analogue_method'
+    runs = [_load(kind, f'{stem}{m}', conf) for m in (1, 2, 3)]
     if any(r is None or r['fell'] for r in runs):
         return None
     lengths = [r['step_length'] for r in runs]
@@ -47,10 +49,12 @@ def comparison(kind):
 
 
 def table(args):
-    """README results block, data/experiments/results.json from the saved runs."""
+    """README results block, data/experiments/results.json from the saved runs (of the
+    configuration args.configs: its block and its results folder)."""
+    conf = CONFIGURATIONS[getattr(args, 'configs', '')]
     rows, results = [], {}
-    for name in ALL:
-        dds_m, proc_m = _load('dds', name), _load('in_process', name)
+    for name in conf.scenarios:
+        dds_m, proc_m = _load('dds', name, conf), _load('in_process', name, conf)
         main_m = dds_m or proc_m
         rows.append({'experiment': name, 'paper': PAPER[name],
                      'target': main_m['target'] if main_m else None,
@@ -60,11 +64,11 @@ def table(args):
                      'outcome': f'DDS {_outcome(dds_m)}, in-process {_outcome(proc_m)}'})
         results[name] = {k: {key: v for key, v in m.items() if key != 'series'}
                          if m else None for k, m in (('dds', dds_m), ('in_process', proc_m))}
-    facts = {kind: comparison(kind) for kind in ('dds', 'in_process')}
+    facts = {kind: comparison(kind, conf) for kind in ('dds', 'in_process')}
     block = tables.results_table(rows) + '\n' + tables.comparison_text(facts)
-    (OUT / 'results.json').write_text(json.dumps({'runs': results, 'transitions': facts},
+    (conf.out / 'results.json').write_text(json.dumps({'runs': results, 'transitions': facts},
                                                  indent=1) + '\n')
     readme = ROOT / 'README.md'
-    readme.write_text(tables.replace_block(readme.read_text(), block))
+    readme.write_text(tables.replace_block(readme.read_text(), block, conf.marker))
     print(block)
     return 0

@@ -1,5 +1,6 @@
 """Where the experiments read and write, and the scenarios they run (cpg_walker.experiments)."""
 
+from dataclasses import dataclass
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]   # the checkout
@@ -20,3 +21,48 @@ def cpg_params():
     """The CPG parameters the nodes use (config/cpg.yaml)."""
     from cpg_controller.params import load_cpg_params
     return load_cpg_params(CPG_CONFIG)
+
+
+@dataclass(frozen=True)
+class Configuration:
+    """The files one set of experiments runs with and where its results go.
+
+    Attributes:
+        name: '' for the package's config/, else the directory's name in config/ (what
+            `cpg-walker run --configs` takes).
+        cpg, walker, supervisor: the node configuration files.
+        out: where the results (JSON per run, results.json, figures) are written.
+        runs: where the DDS runs' directories are made.
+        scenarios: the scenarios it runs (names in config/scenarios/).
+        marker: the README block its table goes in (<!-- MARKER:begin --> ... :end).
+    """
+
+    name: str
+    cpg: Path
+    walker: Path
+    supervisor: Path
+    out: Path
+    runs: Path
+    scenarios: tuple
+    marker: str
+
+    def cpg_params(self):
+        from cpg_controller.params import load_cpg_params
+        return load_cpg_params(self.cpg)
+
+    def walker_params(self):
+        """(WalkerParams, SimParams) of the walker file."""
+        from walker_sim.params import load_walker_config
+        return load_walker_config(self.walker)
+
+
+CONFIGURATIONS = {
+    '': Configuration('', CPG_CONFIG, ROOT / 'config' / 'walker.yaml', SUPERVISOR_CONFIG, OUT,
+                      RUNS, ALL, 'results'),
+    # The push-off gaits (config/pushoff/): the paper's experiments only, the analogues
+    # being scaled to the flat-foot gaits' region.
+    'pushoff': Configuration('pushoff', ROOT / 'config' / 'pushoff' / 'cpg.yaml',
+                             ROOT / 'config' / 'pushoff' / 'walker.yaml',
+                             ROOT / 'config' / 'pushoff' / 'supervisor.yaml', OUT / 'pushoff',
+                             RUNS / 'pushoff', PAPER_SCENARIOS, 'pushoff-results'),
+}

@@ -284,14 +284,16 @@ def comparison_text(facts):
     return '\n'.join(lines) + '\n'
 
 
-def replace_block(text, block):
-    """`text` with everything between the results markers replaced by `block`.
+def replace_block(text, block, marker='results'):
+    """`text` with everything between the markers <!-- MARKER:begin --> and
+    <!-- MARKER:end --> replaced by `block` (RESULTS_BEGIN, RESULTS_END by default).
 
     Raises:
         ValueError: the markers are missing or out of order.
     """
-    start, end = text.find(RESULTS_BEGIN), text.find(RESULTS_END)
+    begin, end_mark = f'<!-- {marker}:begin -->', f'<!-- {marker}:end -->'
+    start, end = text.find(begin), text.find(end_mark)
     if start < 0 or end < start:
-        raise ValueError(f'the results markers {RESULTS_BEGIN} ... {RESULTS_END} are missing')
-    head = text[:start + len(RESULTS_BEGIN)]
+        raise ValueError(f'the results markers {begin} ... {end_mark} are missing')
+    head = text[:start + len(begin)]
     return head + '\n' + block + text[end:]

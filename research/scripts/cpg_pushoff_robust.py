@@ -6,6 +6,10 @@ u_s 1.0), each point walked DURATION s from the stand-in gait (closed loop, Coul
 their speeds fall short of spanning 0.83-1.15 m/s.
 
     python research/scripts/cpg_pushoff_robust.py SEED GENERATIONS OUT.json [START.json]
+        [--wide]
+
+--wide: the 3 x 3 grid u_e 0.45 / 0.475 / 0.50 by u_s 0.85 / 1.00 / 1.15 and (0.475, 1.075),
+15 s walks (the second round, from the first round's best).
 
 Starts from config/pushoff/cpg.yaml's constants (the 1.00 m/s set, research/notes/orbits.md
 piece 7) or an earlier run's best.  Two worker processes.  Numbers: orbits.md, piece 8.
@@ -25,9 +29,16 @@ os.environ['CPG_BASE'] = 'programs'
 import cpg_pushoff_probe as probe  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
-DRIVES = [(0.475, u_s) for u_s in (0.85, 0.925, 1.0, 1.075, 1.15)] + [(0.45, 1.0), (0.50, 1.0)]
+WIDE = '--wide' in sys.argv
+if WIDE:
+    sys.argv.remove('--wide')
+    DRIVES = [(u_e, u_s) for u_e in (0.45, 0.475, 0.50) for u_s in (0.85, 1.0, 1.15)]
+    DRIVES.append((0.475, 1.075))
+else:
+    DRIVES = [(0.475, u_s) for u_s in (0.85, 0.925, 1.0, 1.075, 1.15)] + [(0.45, 1.0),
+                                                                         (0.50, 1.0)]
 SPAN = (0.83, 1.15)
-DURATION = 12.0
+DURATION = 15.0 if WIDE else 12.0
 CONSTANTS = [n for n in probe.NAMES if not n.startswith('drive.')]
 LO = np.array([probe.KNOBS[n][0] for n in CONSTANTS])
 HI = np.array([probe.KNOBS[n][1] for n in CONSTANTS])

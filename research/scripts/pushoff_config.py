@@ -1,9 +1,11 @@
-"""Write config/pushoff/cpg.yaml: the CPG push-off set searched at 1.00 m/s
-(research/data/pushoff/cpg_pushoff_1.00.json, research/notes/orbits.md piece 7) with its
-nominal drive set where the drive map (cpg_pushoff_drive_map.py, piece 8) walks the widest
-range of speeds by u_s alone.
+"""Write config/pushoff/cpg.yaml: a CPG push-off set with its nominal drive (what
+cpg_controller walks without a supervisor) inside the stable part of its gait map
+(data/experiments/gait_map_pushoff, research/notes/orbits.md piece 8).
 
-    python research/scripts/pushoff_config.py
+    python research/scripts/pushoff_config.py [BEST.json]
+
+BEST.json: a cpg_pushoff_robust.py result (its 19 constants); without it the set searched
+at 1.00 m/s (research/data/pushoff/cpg_pushoff_1.00.json, piece 7).
 """
 
 from pathlib import Path
@@ -12,17 +14,17 @@ import sys
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 ROOT = Path(__file__).resolve().parents[2]
-NOMINAL = (0.475, 1.0)   # u_e, u_s: the map's column walking 0.84-1.14 m/s by u_s
-HEADER = """CPG parameters of the push-off gaits (written by research/scripts/pushoff_config.py;
-every key below, with its unit, allowed range and origin). Use it with
-config/pushoff/walker.yaml (Coulomb friction 0.8: the push-off gaits slide at toe-off).
+NOMINAL = (0.46, 0.95)   # u_e, u_s: inside the stable part of the gait map, ~0.99 m/s
+HEADER = """CPG parameters of the push-off gaits, written by research/scripts/pushoff_config.py
+from {source}:
+every key, with its unit, allowed range, and the built-in value where it
+differs. Use with config/pushoff/walker.yaml (Coulomb friction 0.8: the trailing toe slides
+before it leaves) and config/pushoff/supervisor.yaml (`cpg-walker run --configs pushoff`).
 The paper's twelve units and feedback with the built-in defaults' programs, the hip washout
-off (washout_gain 0), and 19 constants found by a cross-entropy search for a toe-rocker
-gait at 1.00 m/s (research/notes/orbits.md, piece 7): every step ends on the stance toe,
-the CPG's push-off burst armed at the swing knee's lock. At u_e 0.475 the stiffness drive
-u_s alone sets the speed, 0.84 m/s at u_s 0.85 to 1.14 m/s at 1.20 (step 0.70-0.76 m,
-1.20-1.50 Hz; research/notes/orbits.md, piece 8). The gait is marginally stable: many
-drives next to walking ones fall.""".strip()
+off, and 19 constants found by cross-entropy searches (research/notes/orbits.md, pieces 7
+and 8): every step ends on the stance toe, the CPG's push-off burst armed at the swing
+knee's lock. u_s sets the speed, through cadence at a nearly constant step length; the gait
+map over (u_e, u_s) is data/experiments/gait_map_pushoff.""".strip()
 
 
 def main():
@@ -32,11 +34,18 @@ def main():
     os.environ['CPG_BASE'] = 'programs'
     import cpg_pushoff_probe as probe
     from cpg_controller.params import cpg_yaml, load_cpg_params
-    data = ROOT / 'research' / 'data' / 'pushoff' / 'cpg_pushoff_1.00.json'
-    cpg, _ = probe.params_of(np.array(json.loads(data.read_text())['best']))
+    if len(sys.argv) > 1:
+        import cpg_pushoff_robust as robust
+        z = np.array(json.loads(Path(sys.argv[1]).read_text())['best'])
+        cpg, _ = probe.params_of(robust.vector(z, NOMINAL))
+        source = Path(sys.argv[1]).resolve().relative_to(ROOT)
+    else:
+        data = ROOT / 'research' / 'data' / 'pushoff' / 'cpg_pushoff_1.00.json'
+        cpg, _ = probe.params_of(np.array(json.loads(data.read_text())['best']))
+        source = data.relative_to(ROOT)
     cpg = cpg.with_values(drive={'u_e_nominal': NOMINAL[0], 'u_s_nominal': NOMINAL[1]})
     out = ROOT / 'config' / 'pushoff' / 'cpg.yaml'
-    out.write_text(cpg_yaml(cpg, HEADER))
+    out.write_text(cpg_yaml(cpg, HEADER.format(source=source)))
     assert load_cpg_params(out) == cpg
     print(f'wrote {out}')
 

@@ -48,6 +48,32 @@ def test_results_block_is_replaced_between_the_markers_only():
         tables.replace_block('# no markers\n', 'x')
 
 
+def test_each_configuration_has_its_own_block_and_the_other_is_kept():
+    readme = (f'{tables.RESULTS_BEGIN}\nold\n{tables.RESULTS_END}\n'
+              '<!-- pushoff-results:begin -->\nold push-off\n<!-- pushoff-results:end -->\n')
+    out = tables.replace_block(readme, 'push-off table\n', 'pushoff-results')
+    assert out == (f'{tables.RESULTS_BEGIN}\nold\n{tables.RESULTS_END}\n'
+                   '<!-- pushoff-results:begin -->\npush-off table\n'
+                   '<!-- pushoff-results:end -->\n')
+    with pytest.raises(ValueError, match='pushoff-results'):
+        tables.replace_block(f'{tables.RESULTS_BEGIN}\n{tables.RESULTS_END}\n', 'x',
+                             'pushoff-results')
+
+
+def test_the_push_off_configuration_names_files_that_load_and_a_readme_block():
+    from cpg_walker.experiments.settings import CONFIGURATIONS, PAPER_SCENARIOS, ROOT
+    from gait_supervisor.config import load_supervisor_params
+    conf = CONFIGURATIONS['pushoff']
+    assert conf.scenarios == PAPER_SCENARIOS and conf.out != CONFIGURATIONS[''].out
+    assert conf.walker_params()[0].friction_coefficient == 0.8
+    assert conf.cpg_params().hip.washout_gain == 0.0
+    supervisor = load_supervisor_params(conf.supervisor)
+    # its region lies at the push-off gaits' speeds, above the flat-foot gaits' 0.71 m/s
+    assert min(v for v, _ in supervisor.reachable_region.vertices) > 0.75
+    readme = (ROOT / 'README.md').read_text()
+    assert tables.replace_block(readme, 'x\n', conf.marker) != readme
+
+
 def test_transition_metrics_of_a_first_order_rise():
     # 0.49 m/s until 20 s, then 0.49 + 0.09 (1 - 0.6^k) at the k-th step after it.
     period = 0.84

@@ -1,0 +1,239 @@
+# Gait supervisor (neural signal controller, DESIGN.md section 5).
+# Every value is validated at load; an error names this file, the key, the value and the
+# allowed range. Absent keys keep the defaults of gait_supervisor/params.py.
+# Region, drive limits and feed-forward are written by `python -m cpg_walker.experiments configure`
+# from the gait map data/experiments/gait_map_pushoff (config/pushoff/cpg.yaml); docs/experiments.md.
+
+leg_length: 0.8          # m, l in V/sqrt(g l); paper section 3.1
+gravity: 9.81            # m/s^2
+
+initial_target:          # chased until the first message on gait/desired_*
+  speed: 0.9500         # m/s, steady_medium: mid-envelope (docs/experiments.md)
+  step_frequency: 1.3000 # Hz
+
+target_limits:           # requests above these are rejected as absurd (not clipped)
+  max_speed: 3.0         # m/s
+  max_step_frequency: 4.0  # Hz
+
+gains:                   # discrete PD per heel strike; checked in-process, docs/experiments.md
+  speed_p: 0.0           # G_pe, u_e per m/s of speed error
+  speed_d: 0.0           # G_de, u_e per m/s of step-to-step speed change
+  frequency_p: 0.8       # G_ps, u_s per Hz of step frequency error
+  frequency_d: 0.2       # G_ds, u_s per Hz of step-to-step frequency change
+
+drive_limits:            # the box around the drive region below
+  u_e_min: 0.44
+  u_e_max: 0.51
+  u_s_min: 0.8
+  u_s_max: 1.075
+  u_e_max_change: 0.01   # per heel strike: a ramp, not a jump (docs/experiments.md)
+  u_s_max_change: 0.01
+
+washout:                 # zero on a periodic gait, damps left/right alternation (DESIGN.md 3)
+  enabled: false
+  speed_gain: 0.0        # u_e per m/s of V(n) - V(n-1), added for one step only
+  frequency_gain: 0.0    # u_s per Hz of f(n) - f(n-1)
+
+step_limits:             # measured steps outside these are discarded, not used
+  min_step_period: 0.2   # s; a second heel strike sooner than this is a duplicate
+  max_step_period: 3.0   # s
+  max_step_length: 1.5   # m
+  contact_timeout: 2.0   # s of sim time the hip may run ahead of foot_contacts before these
+                         # count as stale (phase fractions then left out), in one process;
+                         # the node judges by 5 s of wall time without a contacts message
+
+# The drive is kept inside this polygon [u_e, u_s] (counter-clockwise): around the stable
+# gaits of the map taken row by row (for each u_s the longest run of stable u_e), so that
+# every map point inside it walked stably.
+drive_region:
+  vertices:
+    - [0.4800, 0.8000]
+    - [0.5100, 0.8250]
+    - [0.4700, 0.8500]
+    - [0.5100, 0.8750]
+    - [0.4700, 0.9000]
+    - [0.4800, 0.9250]
+    - [0.4900, 0.9500]
+    - [0.5000, 0.9750]
+    - [0.4600, 1.0000]
+    - [0.4500, 1.0250]
+    - [0.4700, 1.0500]
+    - [0.4600, 1.0750]
+    - [0.4500, 1.0500]
+    - [0.4400, 1.0250]
+    - [0.4400, 1.0000]
+    - [0.4600, 0.9750]
+    - [0.4500, 0.9500]
+    - [0.4400, 0.9250]
+    - [0.4400, 0.9000]
+    - [0.4800, 0.8750]
+    - [0.4400, 0.8500]
+    - [0.4600, 0.8250]
+
+# Desired (speed, step frequency) outside this polygon are clipped into it with a warning
+# (a reachable speed is kept and the step frequency moved; beyond the reachable speeds, the
+# nearest boundary point). Vertices [speed m/s, step frequency Hz], counter-clockwise: the
+# measured gaits at the drive region's vertices.
+reachable_region:
+  vertices:
+    - [0.8038, 1.1673]
+    - [0.8487, 1.1847]
+    - [0.8831, 1.2271]
+    - [0.9260, 1.2373]
+    - [0.9510, 1.2820]
+    - [0.9713, 1.2982]
+    - [0.9869, 1.3126]
+    - [1.0024, 1.3257]
+    - [1.0326, 1.3727]
+    - [1.0574, 1.4018]
+    - [1.0697, 1.4055]
+    - [1.0953, 1.4344]
+    - [1.0793, 1.4230]
+    - [1.0630, 1.4110]
+    - [1.0392, 1.3883]
+    - [1.0114, 1.3513]
+    - [0.9888, 1.3355]
+    - [0.9632, 1.3184]
+    - [0.9285, 1.2913]
+    - [0.9265, 1.2516]
+    - [0.8542, 1.2324]
+    - [0.8376, 1.2011]
+
+# Nominal drive over a grid of desired gaits (rows: speeds m/s, columns: step frequencies Hz),
+# the gait map inverted by linear interpolation over its stable points; null = outside
+# their convex hull (the nearest measured cell is used there).
+feed_forward:
+  interpolation: scattered
+  speeds: [0.800, 0.805, 0.810, 0.815, 0.820, 0.825, 0.830, 0.835, 0.840, 0.845, 0.850, 0.855,
+           0.860, 0.865, 0.870, 0.875, 0.880, 0.885, 0.890, 0.895, 0.900, 0.905, 0.910,
+           0.915, 0.920, 0.925, 0.930, 0.935, 0.940, 0.945, 0.950, 0.955, 0.960, 0.965,
+           0.970, 0.975, 0.980, 0.985, 0.990, 0.995, 1.000, 1.005, 1.010, 1.015, 1.020,
+           1.025, 1.030, 1.035, 1.040, 1.045, 1.050, 1.055, 1.060, 1.065, 1.070, 1.075,
+           1.080, 1.085, 1.090, 1.095, 1.100]
+  step_frequencies: [1.16, 1.17, 1.18, 1.19, 1.20, 1.21, 1.22, 1.23, 1.24, 1.25, 1.26, 1.27,
+                     1.28, 1.29, 1.30, 1.31, 1.32, 1.33, 1.34, 1.35, 1.36,
+                     1.37, 1.38, 1.39, 1.40, 1.41, 1.42, 1.43, 1.44]
+  u_e:
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, 0.477, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, 0.484, 0.467, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, 0.474, 0.457, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, 0.480, 0.463, 0.447, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, 0.487, 0.470, 0.453, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, 0.493, 0.477, 0.457, 0.443, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, 0.500, 0.483, 0.461, 0.447, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, 0.490, 0.465, 0.452, 0.441, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, 0.494, 0.471, 0.458, 0.445, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, 0.499, 0.476, 0.464, 0.451, 0.440, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, 0.507, 0.482, 0.468, 0.456, 0.443, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, 0.490, 0.473, 0.459, 0.447, 0.440, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, 0.499, 0.479, 0.465, 0.451, 0.443, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, 0.508, 0.485, 0.470, 0.456, 0.447, 0.440, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, 0.491, 0.476, 0.459, 0.451, 0.444, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, 0.499, 0.482, 0.464, 0.456, 0.448, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, 0.508, 0.488, 0.469, 0.460, 0.451, 0.442, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, 0.494, 0.474, 0.463, 0.454, 0.445, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, 0.500, 0.481, 0.469, 0.458, 0.448, 0.440, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, 0.509, 0.488, 0.475, 0.463, 0.451, 0.442, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, 0.496, 0.480, 0.469, 0.454, 0.445, 0.440, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, 0.502, 0.486, 0.475, 0.457, 0.448, 0.440, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, 0.509, 0.492, 0.478, 0.461, 0.451, 0.442, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, 0.497, 0.480, 0.467, 0.457, 0.445, 0.440, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, 0.504, 0.483, 0.471, 0.463, 0.451, 0.440, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, 0.510, 0.488, 0.475, 0.468, 0.460, 0.444, 0.440, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, 0.495, 0.479, 0.471, 0.463, 0.451, 0.440, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, 0.502, 0.484, 0.473, 0.466, 0.456, 0.440, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, 0.508, 0.489, 0.478, 0.468, 0.461, 0.448, 0.440, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, 0.495, 0.483, 0.471, 0.465, 0.455, 0.440, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, 0.501, 0.488, 0.477, 0.469, 0.462, 0.444, 0.440, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, 0.507, 0.493, 0.483, 0.474, 0.469, 0.451, 0.440, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, 0.498, 0.489, 0.480, 0.473, 0.456, 0.440, 0.440, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, 0.506, 0.496, 0.486, 0.476, 0.464, 0.448, 0.440, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, 0.504, 0.494, 0.484, 0.472, 0.457, 0.440, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, 0.506, 0.501, 0.492, 0.481, 0.465, 0.446, 0.440, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, 0.504, 0.499, 0.490, 0.474, 0.453, 0.440, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.503, 0.497, 0.482, 0.462, 0.444, 0.440, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.500, 0.502, 0.494, 0.474, 0.452, 0.440, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.498, 0.500, 0.487, 0.464, 0.443, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.496, 0.496, 0.474, 0.451, 0.440, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.494, 0.495, 0.485, 0.460, 0.441, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.492, 0.494, 0.473, 0.450, 0.440, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.490, 0.485, 0.460, 0.440, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.488, 0.488, 0.473, 0.450, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.486, 0.486, 0.460, 0.440, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.484, 0.474, 0.449, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.482, 0.482, 0.461, 0.440, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.480, 0.474, 0.449, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.478, 0.460, 0.440, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.472, 0.449, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.474, 0.460, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.472, 0.447, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.459, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.468, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.459, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.458, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+  u_s:
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, 0.802, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, 0.804, 0.809, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, 0.811, 0.816, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, 0.812, 0.818, 0.823, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, 0.814, 0.820, 0.825, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, 0.816, 0.821, 0.825, 0.831, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, 0.818, 0.823, 0.825, 0.831, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, 0.825, 0.825, 0.832, 0.839, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, 0.825, 0.827, 0.833, 0.840, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, 0.826, 0.828, 0.835, 0.841, 0.849, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, 0.829, 0.830, 0.835, 0.842, 0.848, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, 0.832, 0.836, 0.842, 0.849, 0.858, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, 0.835, 0.838, 0.843, 0.849, 0.858, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, 0.839, 0.840, 0.845, 0.850, 0.858, 0.867, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, 0.842, 0.847, 0.850, 0.859, 0.867, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, 0.845, 0.848, 0.851, 0.860, 0.868, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, 0.848, 0.850, 0.853, 0.860, 0.868, 0.876, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, 0.852, 0.855, 0.861, 0.868, 0.876, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, 0.854, 0.857, 0.863, 0.869, 0.876, 0.885, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, 0.858, 0.860, 0.865, 0.871, 0.876, 0.884, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, 0.862, 0.867, 0.873, 0.876, 0.884, 0.896, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, 0.865, 0.869, 0.875, 0.876, 0.883, 0.892, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, 0.868, 0.871, 0.875, 0.877, 0.884, 0.891, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, 0.873, 0.875, 0.879, 0.885, 0.891, 0.904, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, 0.875, 0.875, 0.881, 0.888, 0.893, 0.900, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, 0.877, 0.877, 0.882, 0.890, 0.897, 0.900, 0.915, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, 0.880, 0.883, 0.890, 0.898, 0.903, 0.911, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, 0.883, 0.885, 0.890, 0.898, 0.906, 0.908, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, 0.886, 0.887, 0.892, 0.898, 0.907, 0.912, 0.923, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, 0.889, 0.894, 0.899, 0.909, 0.916, 0.919, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, 0.892, 0.896, 0.901, 0.910, 0.920, 0.919, 0.934, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, 0.895, 0.898, 0.904, 0.912, 0.922, 0.923, 0.930, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, 0.900, 0.907, 0.915, 0.924, 0.925, 0.927, 0.946, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, 0.904, 0.911, 0.918, 0.925, 0.930, 0.932, 0.942, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, 0.916, 0.923, 0.930, 0.935, 0.938, 0.938, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, 0.916, 0.928, 0.935, 0.941, 0.943, 0.941, 0.953, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, 0.929, 0.940, 0.946, 0.949, 0.946, 0.949, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.942, 0.952, 0.954, 0.952, 0.951, 0.965, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.937, 0.955, 0.963, 0.961, 0.957, 0.961, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.950, 0.967, 0.971, 0.965, 0.961, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.963, 0.978, 0.973, 0.967, 0.972, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.957, 0.975, 0.981, 0.974, 0.970, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.970, 0.988, 0.984, 0.977, 0.984, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.983, 0.994, 0.985, 0.980, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.978, 0.996, 0.997, 0.989, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.991, 1.007, 0.997, 0.991, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 1.004, 1.010, 0.999, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 0.998, 1.016, 1.010, 1.003, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 1.011, 1.022, 1.010, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 1.024, 1.021, 1.014, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 1.033, 1.022, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 1.032, 1.033, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 1.045, 1.032, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 1.044, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 1.052, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 1.056, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, 1.067, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
+    - [null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null, null]
