@@ -98,10 +98,10 @@ stiffness_units:
   hip_to_knee: 1.0                        # -, [0.0, 5.0], ipsilateral, SP
   hip_to_ankle: 1.0                       # -, [0.0, 5.0], ipsilateral, SP
 drive:
-  u_e_nominal: 0.46                       # -, [0.01, 5.0], built-in 0.5
+  u_e_nominal: 0.475                      # -, [0.01, 5.0], built-in 0.5
   u_e_min: 0.2                            # -, [0.01, 5.0], supervisor saturation, SP
   u_e_max: 1.0                            # -, [0.01, 5.0], supervisor saturation, SP
-  u_s_nominal: 0.95                       # -, [0.05, 10.0], built-in 1.0
+  u_s_nominal: 1.0                        # -, [0.05, 10.0], SP
   u_s_min: 0.5                            # -, [0.05, 10.0], supervisor saturation, SP
   u_s_max: 2.5                            # -, [0.05, 10.0], supervisor saturation, SP
   rhythm_exponent: 0.5                    # -, [0.0, 2.0], tau ~ u_s^-p: tracks sqrt(k)

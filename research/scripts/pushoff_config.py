@@ -14,7 +14,7 @@ import sys
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 ROOT = Path(__file__).resolve().parents[2]
-NOMINAL = (0.46, 0.95)   # u_e, u_s: inside the stable part of the gait map, ~0.99 m/s
+NOMINAL = (0.475, 1.0)   # u_e, u_s: the drives the region search walked lie around it
 HEADER = """CPG parameters of the push-off gaits, written by research/scripts/pushoff_config.py
 from {source}:
 every key, with its unit, allowed range, and the built-in value where it
