@@ -5,8 +5,9 @@ push-off gaits": 60 s from the stand-in gait, then kicks at 0.2 s after the 20th
 decay gives an estimate of the largest step-to-step multiplier) and step-downs of 0.5 and
 1 cm 10 cm before that heel strike's heel; survived = walking to 60 s.
 
-    python research/scripts/cpg_pushoff_gaits.py
+    python research/scripts/cpg_pushoff_gaits.py [--shipped]
 
+--shipped: config/pushoff/cpg.yaml instead, at three drives of its gait map (piece 8).
 About 15 s per set.  Numbers: research/notes/orbits.md, piece 7.
 """
 
@@ -58,16 +59,31 @@ def walk(cpg, drive, params, kick=None, duration=60.0):
                           tuple(events))
 
 
+def shipped_sets():
+    """name -> (CpgParams, drive) of config/pushoff/cpg.yaml at three drives of its map."""
+    from cpg_controller.params import load_cpg_params
+    cpg = load_cpg_params(Path(__file__).resolve().parents[2] / 'config' / 'pushoff'
+                          / 'cpg.yaml')
+    return {f'config/pushoff at {d}': (cpg, d) for d in ((0.47, 0.825), (0.46, 0.95),
+                                                         (0.475, 1.0), (0.46, 1.125))}
+
+
 def main():
     from walker_sim import pushoff_gaits as pg
     params = pg.walker_params()
     out = {}
-    for name, (cpg, drive) in cpg_sets().items():
+    shipped = '--shipped' in sys.argv
+    for name, (cpg, drive) in (shipped_sets() if shipped else cpg_sets()).items():
         base = walk(cpg, drive, params)
         last = base.last(20)
         rec = {'speed': base.speed(20), 'period_spread_s': base.period_spread(20),
                'steps': len(base.steps), 'fall': base.fall}
-        strike_x = [e.data[0] for e in base.events if e.kind == 'heel_strike'][KICK_STRIKE]
+        strikes = [e.data[0] for e in base.events if e.kind == 'heel_strike']
+        if len(strikes) <= KICK_STRIKE:
+            out[name] = rec
+            print(f'{name}: fell after {len(strikes)} heel strikes: {base.fall}')
+            continue
+        strike_x = strikes[KICK_STRIKE]
         small = walk(cpg, drive, params, scale_rates(1.001))
         rec['multiplier_estimate'] = decay_multiplier([s.period for s in small.steps],
                                                       KICK_STRIKE, upper=1e-3)
@@ -83,7 +99,8 @@ def main():
         print(f"{name}: {rec['speed']:.4f} m/s over the last {len(last)} steps, period spread "
               f"{1e3 * rec['period_spread_s']:.2f} ms, multiplier "
               f"~{rec['multiplier_estimate']:.2f}; {kicks}")
-    (DATA / 'cpg_pushoff_measured.json').write_text(json.dumps(out, indent=1, default=str) + '\n')
+    name = 'cpg_pushoff_shipped_measured.json' if shipped else 'cpg_pushoff_measured.json'
+    (DATA / name).write_text(json.dumps(out, indent=1, default=str) + '\n')
 
 
 if __name__ == '__main__':
