@@ -16,7 +16,6 @@ import os
 from multiprocessing import Pool
 from pathlib import Path
 import sys
-import time
 
 import numpy as np
 
@@ -55,35 +54,26 @@ def start():
 
 def main():
     seed, generations, out = int(sys.argv[1]), int(sys.argv[2]), Path(sys.argv[3])
-    rng = np.random.default_rng(seed)
     mean, sigma = np.clip(start(), LO, HI), 0.04 * (HI - LO)
-    best = (np.inf, None, None)
-    population, elite = 24, 6
+
+    def report(g, best, records, costs, seconds):
+        feasible = sum(all(r.get('feasible') for r in rs) for rs in records)
+        walks = '; '.join(f"{r.get('speed', float('nan')):.3f} m/s "
+                          f"{1e3 * r.get('period_spread', float('nan')):.1f} ms "
+                          f"{r.get('fall') or 'ok'}" for r in best[2])
+        print(f'generation {g}: {seconds:.0f} s, {feasible} feasible, best '
+              f'{best[0]:.1f}: {walks}', flush=True)
+        out.write_text(json.dumps({'best': [float(v) for v in best[1]], 'names': NAMES,
+                                   'records': best[2], 'targets': TARGETS, 'seed': seed,
+                                   'cost': best[0]}, default=str, indent=1) + '\n')
+
     with Pool(2) as pool:
-        for g in range(generations):
-            zs = np.clip(mean + sigma * rng.standard_normal((population, len(mean))), LO, HI)
-            zs[0] = mean if best[1] is None else best[1]
-            t0 = time.time()
+        def score(zs):
             flat = pool.map(evaluate, [(z, k) for z in zs for k in range(len(TARGETS))],
                             chunksize=1)
             records = [flat[i * len(TARGETS):(i + 1) * len(TARGETS)] for i in range(len(zs))]
-            costs = np.array([sum(r['cost'] for r in rs) for rs in records])
-            order = np.argsort(costs, kind='stable')
-            if costs[order[0]] < best[0]:
-                best = (float(costs[order[0]]), zs[order[0]].copy(), records[order[0]])
-            top = zs[order[:elite]]
-            mean = top.mean(axis=0)
-            sigma = np.maximum(0.7 * sigma + 0.3 * top.std(axis=0), 0.005 * (HI - LO))
-            feasible = sum(all(r.get('feasible') for r in rs) for rs in records)
-            walks = '; '.join(f"{r.get('speed', float('nan')):.3f} m/s "
-                              f"{1e3 * r.get('period_spread', float('nan')):.1f} ms "
-                              f"{r.get('fall') or 'ok'}" for r in best[2])
-            print(f'generation {g}: {time.time() - t0:.0f} s, {feasible} feasible, best '
-                  f'{best[0]:.1f}: {walks}', flush=True)
-            out.write_text(json.dumps({'best': [float(v) for v in best[1]], 'names': NAMES,
-                                       'records': best[2], 'targets': TARGETS, 'seed': seed,
-                                       'cost': best[0]}, default=str, indent=1) + '\n')
-
+            return np.array([sum(r['cost'] for r in rs) for rs in records]), records
+        probe.cross_entropy(score, mean, sigma, LO, HI, generations, 24, 6, seed, report)
 
 if __name__ == '__main__':
     main()

@@ -130,6 +130,29 @@ def start_vector():
     return x
 
 
+def cross_entropy(score, mean, sigma, lo, hi, generations, population, elite, seed, report):
+    """Minimise over the box [lo, hi] by the cross-entropy method: each generation draws
+    `population` points around the mean (the first: the mean, later the best so far),
+    score(points) -> (costs, records), the mean moves to the `elite` best and sigma towards
+    their spread; report(generation, best, records, costs, seconds) after each.  Returns
+    best = (cost, point, record)."""
+    rng = np.random.default_rng(seed)
+    best = (np.inf, None, None)
+    for g in range(generations):
+        xs = np.clip(mean + sigma * rng.standard_normal((population, len(mean))), lo, hi)
+        xs[0] = mean if best[1] is None else best[1]
+        t0 = time.time()
+        costs, records = score(xs)
+        order = np.argsort(costs, kind='stable')
+        if costs[order[0]] < best[0]:
+            best = (float(costs[order[0]]), xs[order[0]].copy(), records[order[0]])
+        top = xs[order[:elite]]
+        mean = top.mean(axis=0)
+        sigma = np.maximum(0.7 * sigma + 0.3 * top.std(axis=0), 0.005 * (hi - lo))
+        report(g, best, records, costs, time.time() - t0)
+    return best
+
+
 def main():
     target, seed, generations, out = (float(sys.argv[1]), int(sys.argv[2]),
                                       int(sys.argv[3]), sys.argv[4])
@@ -143,32 +166,23 @@ def main():
         x0 = start_vector()
     lo = np.array([KNOBS[k][0] for k in NAMES])
     hi = np.array([KNOBS[k][1] for k in NAMES])
-    rng = np.random.default_rng(seed)
     mean, sigma = np.clip(np.array(x0, float), lo, hi), 0.08 * (hi - lo)
-    best = (np.inf, None, None)
-    population, elite = 48, 8
-    with Pool(2) as pool:
-        for g in range(generations):
-            xs = np.clip(mean + sigma * rng.standard_normal((population, len(mean))), lo, hi)
-            xs[0] = mean if best[1] is None else best[1]
-            t0 = time.time()
-            records = pool.map(evaluate, [(x, target, duration) for x in xs], chunksize=2)
-            costs = np.array([r['cost'] for r in records])
-            order = np.argsort(costs, kind='stable')
-            if costs[order[0]] < best[0]:
-                best = (costs[order[0]], xs[order[0]].copy(), records[order[0]])
-            top = xs[order[:elite]]
-            mean = top.mean(axis=0)
-            sigma = np.maximum(0.7 * sigma + 0.3 * top.std(axis=0), 0.005 * (hi - lo))
-            r = best[2]
-            print(f"generation {g}: {time.time() - t0:.1f} s, "
-                  f"{sum(bool(x.get('feasible')) for x in records)} feasible, best cost "
-                  f"{best[0]:.2f}: {r.get('steps')} steps, {r.get('pushoff_steps')} push-off, "
-                  f"{r.get('speed', float('nan')):.3f} m/s, fall {r.get('fall')!r}", flush=True)
-            with open(out, 'w') as f:
-                json.dump({'best': [float(v) for v in best[1]], 'record': best[2],
-                           'names': NAMES, 'target': target, 'seed': seed}, f, default=str)
 
+    def report(g, best, records, costs, seconds):
+        r = best[2]
+        print(f"generation {g}: {seconds:.1f} s, "
+              f"{sum(bool(x.get('feasible')) for x in records)} feasible, best cost "
+              f"{best[0]:.2f}: {r.get('steps')} steps, {r.get('pushoff_steps')} push-off, "
+              f"{r.get('speed', float('nan')):.3f} m/s, fall {r.get('fall')!r}", flush=True)
+        with open(out, 'w') as f:
+            json.dump({'best': [float(v) for v in best[1]], 'record': best[2],
+                       'names': NAMES, 'target': target, 'seed': seed}, f, default=str)
+
+    with Pool(2) as pool:
+        def score(xs):
+            records = pool.map(evaluate, [(x, target, duration) for x in xs], chunksize=2)
+            return np.array([r['cost'] for r in records]), records
+        cross_entropy(score, mean, sigma, lo, hi, generations, 48, 8, seed, report)
 
 if __name__ == '__main__':
     main()

@@ -20,7 +20,6 @@ import os
 from multiprocessing import Pool
 from pathlib import Path
 import sys
-import time
 
 import numpy as np
 
@@ -78,33 +77,24 @@ def start():
 
 def main():
     seed, generations, out = int(sys.argv[1]), int(sys.argv[2]), Path(sys.argv[3])
-    rng = np.random.default_rng(seed)
     mean, sigma = np.clip(start(), LO, HI), 0.04 * (HI - LO)
-    best = (np.inf, None, None)
-    population, elite = 20, 5
+
+    def report(g, best, records, costs, seconds):
+        walks = ' '.join(f"{r['speed']:.2f}" if not r.get('fall') and r.get('steps', 0) >= 8
+                         else 'x' for r in best[2])
+        print(f'generation {g}: {seconds:.0f} s, best {best[0]:.1f}: {walks}; '
+              f'generation median {np.median(costs):.0f}', flush=True)
+        out.write_text(json.dumps({'best': [float(v) for v in best[1]], 'names': CONSTANTS,
+                                   'drives': DRIVES, 'records': best[2], 'seed': seed,
+                                   'cost': best[0]}, default=str, indent=1) + '\n')
+
     with Pool(2) as pool:
-        for g in range(generations):
-            zs = np.clip(mean + sigma * rng.standard_normal((population, len(mean))), LO, HI)
-            zs[0] = mean if best[1] is None else best[1]
-            t0 = time.time()
+        def score(zs):
             flat = pool.map(evaluate, [(z, k) for z in zs for k in range(len(DRIVES))],
                             chunksize=1)
             records = [flat[i * len(DRIVES):(i + 1) * len(DRIVES)] for i in range(len(zs))]
-            costs = np.array([cost(rs) for rs in records])
-            order = np.argsort(costs, kind='stable')
-            if costs[order[0]] < best[0]:
-                best = (float(costs[order[0]]), zs[order[0]].copy(), records[order[0]])
-            top = zs[order[:elite]]
-            mean = top.mean(axis=0)
-            sigma = np.maximum(0.7 * sigma + 0.3 * top.std(axis=0), 0.005 * (HI - LO))
-            walks = ' '.join(f"{r['speed']:.2f}" if not r.get('fall') and r.get('steps', 0) >= 8
-                             else 'x' for r in best[2])
-            print(f'generation {g}: {time.time() - t0:.0f} s, best {best[0]:.1f}: {walks}; '
-                  f'generation median {np.median(costs):.0f}', flush=True)
-            out.write_text(json.dumps({'best': [float(v) for v in best[1]], 'names': CONSTANTS,
-                                       'drives': DRIVES, 'records': best[2], 'seed': seed,
-                                       'cost': best[0]}, default=str, indent=1) + '\n')
-
+            return np.array([cost(rs) for rs in records]), records
+        probe.cross_entropy(score, mean, sigma, LO, HI, generations, 20, 5, seed, report)
 
 if __name__ == '__main__':
     main()

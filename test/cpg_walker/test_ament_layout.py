@@ -32,7 +32,8 @@ NODE_EXECUTABLES = {
     'bag_replay': 'cpg_walker.nodes.bag_replay_node:main',
 }
 CONSOLE_SCRIPTS = {**NODE_EXECUTABLES, 'cpg-walker': 'cpg_walker.cli:main'}
-SHARE_GLOBS = ('config/*.yaml', 'config/scenarios/*.yaml', 'launch/*.launch.py', 'reference/*')
+SHARE_GLOBS = ('config/*.yaml', 'config/scenarios/*.yaml', 'config/pushoff/*.yaml',
+               'launch/*.launch.py', 'reference/*')
 EXEC_DEPENDS = {
     'rclpy', 'std_msgs', 'sensor_msgs', 'geometry_msgs', 'nav_msgs', 'diagnostic_msgs',
     'visualization_msgs', 'rosgraph_msgs', 'python3-numpy', 'python3-scipy', 'python3-yaml',

@@ -41,15 +41,25 @@ def test_node_command_lines_pass_sim_time_and_doubles_with_a_decimal_point(tmp_p
 
 
 def test_a_configuration_directory_replaces_the_packages_files_node_by_node(tmp_path):
-    """--configs pushoff: the package's push-off walker and CPG files go to walker_sim and
-    cpg_controller; the supervisor keeps its own (the directory has none)."""
+    """--configs pushoff: the package's push-off walker, CPG and supervisor files go to
+    walker_sim, cpg_controller and gait_supervisor; a directory with only some of the files
+    leaves the others to the package's config/."""
     found = bringup.config_directory('pushoff')
-    assert set(found) == {'walker.yaml', 'cpg.yaml'}
+    assert set(found) == {'walker.yaml', 'cpg.yaml', 'supervisor.yaml'}
     specs = bringup.node_specs(Path('/x/s.yaml'), 5.0, tmp_path / 'bag', 'stop', found)
     argv = {s.name: bringup.command_line(s, tmp_path) for s in specs}
     assert f"params_file:={found['walker.yaml']}" in argv['walker_sim']
     assert f"config:={found['cpg.yaml']}" in argv['cpg_controller']
+    assert f"config:={found['supervisor.yaml']}" in argv['gait_supervisor']
+    (tmp_path / 'some').mkdir()
+    (tmp_path / 'some' / 'cpg.yaml').write_text(found['cpg.yaml'].read_text())
+    some = bringup.config_directory(str(tmp_path / 'some'))
+    assert set(some) == {'cpg.yaml'}
+    argv = {s.name: bringup.command_line(s, tmp_path)
+            for s in bringup.node_specs(Path('/x/s.yaml'), 5.0, tmp_path / 'bag', 'stop', some)}
+    assert f"config:={some['cpg.yaml']}" in argv['cpg_controller']
     assert not any(a.startswith('config:=') for a in argv['gait_supervisor'])
+    assert not any(a.startswith('params_file:=') for a in argv['walker_sim'])
     default = {s.name: bringup.command_line(s, tmp_path)
                for s in bringup.node_specs(Path('/x/s.yaml'), 5.0, tmp_path / 'bag')}
     assert not any(a.startswith('params_file:=') for a in default['walker_sim'])
