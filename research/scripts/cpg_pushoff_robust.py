@@ -11,8 +11,8 @@ their speeds fall short of spanning 0.83-1.15 m/s.
 --wide: the 3 x 3 grid u_e 0.45 / 0.475 / 0.50 by u_s 0.85 / 1.00 / 1.15 and (0.475, 1.075),
 15 s walks (the second round, from the first round's best).
 
-Starts from config/pushoff/cpg.yaml's constants (the 1.00 m/s set, research/notes/orbits.md
-piece 7) or an earlier run's best.  Two worker processes.  Numbers: orbits.md, piece 8.
+Starts from the 1.00 m/s set (research/notes/orbits.md piece 7) or an earlier run's best.
+Two worker processes.  Numbers: orbits.md, piece 8.
 """
 
 import json
@@ -68,10 +68,12 @@ def cost(records):
 
 
 def start():
+    """START.json's best, else the 1.00 m/s set's constants (data/pushoff/cpg_pushoff_1.00.json,
+    piece 7: the first round's start)."""
     if len(sys.argv) > 4:
         return np.array(json.loads(Path(sys.argv[4]).read_text())['best'])
-    from cpg_controller.params import load_cpg_params
-    p = load_cpg_params(ROOT / 'config' / 'pushoff' / 'cpg.yaml')
+    data = ROOT / 'research' / 'data' / 'pushoff' / 'cpg_pushoff_1.00.json'
+    p, _ = probe.params_of(np.array(json.loads(data.read_text())['best']))
     return np.array([getattr(getattr(p, n.split('.')[0]), n.split('.')[1]) for n in CONSTANTS])
 
 
