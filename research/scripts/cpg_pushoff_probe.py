@@ -40,6 +40,13 @@ KNOBS = {
     'drive.u_e': (0.3, 1.0), 'drive.u_s': (0.8, 1.6),
 }
 NAMES = list(KNOBS)
+
+
+def add_knobs(extra):
+    """More knobs ({'section.key': (low, high)}) for every vector of this module (before
+    any is made: params_of and evaluate read NAMES)."""
+    KNOBS.update(extra)
+    NAMES.extend(k for k in extra if k not in NAMES)
 FRICTION = 0.8
 _BASE = []
 

@@ -10,6 +10,10 @@ their speeds fall short of spanning 0.83-1.15 m/s.
 
 --wide: the 3 x 3 grid u_e 0.45 / 0.475 / 0.50 by u_s 0.85 / 1.00 / 1.15 and (0.475, 1.075),
 15 s walks (the second round, from the first round's best).
+--gains: also the ankle drive gains (ankle.drive_gain_stance, drive_gain_trailing: u_e moves
+the stance and trailing ankle offsets, as in config/cpg.yaml) as knobs, starting at
+config/cpg.yaml's 0.424 / -0.168, over u_e 0.40 / 0.475 / 0.55 by u_s 0.85 / 1.00 / 1.15 and
+(0.475, 1.075); the cost also asks for step lengths spanning 0.12 m (the third round).
 
 Starts from the 1.00 m/s set (research/notes/orbits.md piece 7) or an earlier run's best.
 Two worker processes.  Numbers: orbits.md, piece 8.
@@ -28,8 +32,17 @@ os.environ['CPG_BASE'] = 'programs'
 import cpg_pushoff_probe as probe  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
-WIDE = '--wide' in sys.argv
-if WIDE:
+GAINS = '--gains' in sys.argv
+WIDE = '--wide' in sys.argv or GAINS
+GAIN_START = {'ankle.drive_gain_stance': 0.424, 'ankle.drive_gain_trailing': -0.168}
+LENGTH_SPAN = 0.12   # m, with --gains
+if GAINS:
+    sys.argv.remove('--gains')
+    probe.add_knobs({'ankle.drive_gain_stance': (0.0, 0.8),
+                     'ankle.drive_gain_trailing': (-0.5, 0.0)})
+    DRIVES = [(u_e, u_s) for u_e in (0.40, 0.475, 0.55) for u_s in (0.85, 1.0, 1.15)]
+    DRIVES.append((0.475, 1.075))
+elif WIDE:
     sys.argv.remove('--wide')
     DRIVES = [(u_e, u_s) for u_e in (0.45, 0.475, 0.50) for u_s in (0.85, 1.0, 1.15)]
     DRIVES.append((0.475, 1.075))
@@ -64,6 +77,9 @@ def cost(records):
     if walked:
         speeds = [r['speed'] for r in walked]
         c += (max(0.0, min(speeds) - SPAN[0]) + max(0.0, SPAN[1] - max(speeds))) / 0.02
+        if GAINS:
+            lengths = [r['step_length'] for r in walked]
+            c += max(0.0, LENGTH_SPAN - (max(lengths) - min(lengths))) / 0.01
     return float(c)
 
 
@@ -71,10 +87,12 @@ def start():
     """START.json's best, else the 1.00 m/s set's constants (data/pushoff/cpg_pushoff_1.00.json,
     piece 7: the first round's start)."""
     if len(sys.argv) > 4:
-        return np.array(json.loads(Path(sys.argv[4]).read_text())['best'])
+        z = json.loads(Path(sys.argv[4]).read_text())['best']
+        return np.array(z + [GAIN_START[n] for n in CONSTANTS[len(z):]])
     data = ROOT / 'research' / 'data' / 'pushoff' / 'cpg_pushoff_1.00.json'
     p, _ = probe.params_of(np.array(json.loads(data.read_text())['best']))
-    return np.array([getattr(getattr(p, n.split('.')[0]), n.split('.')[1]) for n in CONSTANTS])
+    return np.array([GAIN_START[n] if n in GAIN_START else
+                     getattr(getattr(p, n.split('.')[0]), n.split('.')[1]) for n in CONSTANTS])
 
 
 def main():
