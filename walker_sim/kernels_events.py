@@ -148,7 +148,23 @@ def advance(P, a, q, qd, nsteps, h, eq, k, c, mode, anchors, offsets, tol):
                     first, t_first = gi, tau
         if first >= 0:
             qe, qde = rk4_step_from(P, a, q, qd, acc0, t_first, eq, k, c, mode, anchors)
-            _, nfe, lowe, _ = guards_at(P, a, qe, qde, eq, k, c, mode, anchors, offsets)
+            ge, nfe, lowe, _ = guards_at(P, a, qe, qde, eq, k, c, mode, anchors, offsets)
+            # A guard below zero at the located time but not at the step's end dipped and
+            # came back inside the step (a lifted toe that touches down again within it):
+            # it crossed first, so locate it in (0, t_first].
+            for _again in range(NG):
+                earlier = -1
+                for gi in range(NG):
+                    if gi != first and ge[gi] < 0.0 <= g0[gi]:
+                        tau = _locate(P, a, q, qd, t_first, eq, k, c, mode, anchors, offsets,
+                                      gi, g0[gi], ge[gi], tol)
+                        if tau < t_first:
+                            earlier, t_first = gi, tau
+                if earlier < 0:
+                    break
+                first = earlier
+                qe, qde = rk4_step_from(P, a, q, qd, acc0, t_first, eq, k, c, mode, anchors)
+                ge, nfe, lowe, _ = guards_at(P, a, qe, qde, eq, k, c, mode, anchors, offsets)
             return qe, qde, elapsed + t_first, first, min(low, lowe), nfe
         q, qd, g0, nf0, acc0 = q1, qd1, g1, nf1, acc1
         low = min(low, low1)

@@ -75,3 +75,24 @@ def test_the_shipped_push_off_configuration_walks_from_the_nodes_start():
     assert min(s.heel_off_lead for s in walk.last(10)) > 0.1
     assert walk.speed(10) == pytest.approx(1.0, rel=0.03)
     assert np.mean([s.length for s in walk.last(10)]) > 0.72
+
+
+def test_a_toe_that_dips_into_the_ground_within_one_step_is_located():
+    """At 0.732 s of this walk the trailing toe leaves at the stance foot's foot strike and
+    touches down again 2 us later, inside one 2 ms integration step whose end finds it
+    above the ground: the touchdown must still be located (before, the step's next event
+    found the toe 2.9 um deep, a 'ground penetration' fall), and no heel or toe may go
+    deeper than the penetration limit."""
+    from pathlib import Path
+
+    from cpg_controller.params import load_cpg_params
+    cpg = load_cpg_params(Path(__file__).resolve().parents[2] / 'config' / 'pushoff'
+                          / 'cpg.yaml')
+    loop = ClosedLoop(start=pg.start_state(), drive=(0.46, 1.125), cpg_params=cpg,
+                      walker_params=pg.walker_params())
+    touchdowns = []
+    while loop.walker.t < 0.75 and not loop.walker.fallen:
+        touchdowns += [e.time for e in loop.step().events if e.kind == 'touchdown']
+    assert any(0.732 < t < 0.7321 for t in touchdowns), touchdowns
+    assert 'penetration' not in (loop.walker.fallen or '')
+    assert loop.walker.min_clearance > -loop.walker.sim.penetration_limit
