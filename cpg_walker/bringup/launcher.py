@@ -114,20 +114,21 @@ def node_specs(scenario: Path, duration_s: float, bag: Path,
         configs.setdefault('cpg.yaml', data_file('config', 'cpg.yaml'))
     except PackageDataError as err:
         raise BringupError(str(err)) from None
-    given = {CONFIG_FILES[f]: str(path) for f, path in configs.items()}
-    own = lambda node: tuple((key, value) for (n, key), value in given.items()  # noqa: E731
-                             if n == node)
-    cpg = list(own(CONTROLLER))
+    own: dict[str, tuple] = {}   # node -> its (parameter, file) pairs
+    for file, path in configs.items():
+        node, key = CONFIG_FILES[file]
+        own[node] = own.get(node, ()) + ((key, str(path)),)
+    cpg = list(own.get(CONTROLLER, ()))
     cpg.append(('wait_for_drive', True))   # the supervisor's first drive, before stepping
     return [
         NodeSpec(RECORDER, 'cpg_walker.nodes.bag_recorder_node', (('output', str(bag)),)),
         NodeSpec('gait_supervisor', 'cpg_walker.nodes.gait_supervisor_node',
-                 own('gait_supervisor')),
+                 own.get('gait_supervisor', ())),
         NodeSpec('scenario_player', 'cpg_walker.nodes.scenario_player_node',
                  (('scenario', str(scenario)), ('on_end', 'idle'))),
         NodeSpec(SIMULATOR, 'cpg_walker.nodes.walker_sim_node',
                  (('max_sim_time', duration_s + MAX_SIM_TIME_MARGIN_S), ('on_fall', on_fall))
-                 + own(SIMULATOR), sim_time=False),
+                 + own.get(SIMULATOR, ()), sim_time=False),
         NodeSpec(CONTROLLER, 'cpg_walker.nodes.cpg_controller_node', tuple(cpg),
                  sim_time=False),   # timed by the stamps of the states it answers
     ]

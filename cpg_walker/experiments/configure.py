@@ -235,7 +235,7 @@ def configure(args):
     u_e, u_s, grid = read_map(Path(args.map) / 'gait_map.csv')
     region = region_from_map(u_e, u_s, grid)
     table = feed_forward(region)
-    out, initial = getattr(args, 'supervisor_out', None), getattr(args, 'initial', None)
+    out, initial = args.supervisor_out, args.initial
     if not (out and initial):
         scenarios, trans = analogue_scenarios(region)
     gains = tuple(float(g) for g in args.gains.split(','))
@@ -246,8 +246,8 @@ def configure(args):
         medium = tuple(float(v) for v in initial.split(','))
     else:
         medium = scenario_start(scenarios['steady_medium'])
-    label = getattr(args, 'cpg_label', 'config/cpg.yaml')
-    text = supervisor_yaml(region, table, gains, washout, rates, medium, source, label)
+    text = supervisor_yaml(region, table, gains, washout, rates, medium, source,
+                           args.cpg_label)
     if out:   # another configuration: its supervisor file only
         Path(out).write_text(text)
         print(json.dumps({'map': str(source), 'supervisor': str(out),

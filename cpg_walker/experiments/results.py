@@ -51,7 +51,7 @@ def comparison(kind, conf=CONFIGURATIONS['']):
 def table(args):
     """README results block, data/experiments/results.json from the saved runs (of the
     configuration args.configs: its block and its results folder)."""
-    conf = CONFIGURATIONS[getattr(args, 'configs', '')]
+    conf = CONFIGURATIONS[args.configs]
     rows, results = [], {}
     for name in conf.scenarios:
         dds_m, proc_m = _load('dds', name, conf), _load('in_process', name, conf)

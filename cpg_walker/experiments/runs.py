@@ -171,7 +171,7 @@ def figures(args):
     """`cpg-walker figures` on the latest DDS bag of each scenario of each figure set."""
     import shutil
     import tempfile
-    conf = CONFIGURATIONS[getattr(args, 'configs', '')]
+    conf = CONFIGURATIONS[args.configs]
     sets = PUSHOFF_FIGURE_SETS if conf.name == 'pushoff' else FIGURE_SETS
     exe = Path(sys.executable).parent / 'cpg-walker'
     conf.out.mkdir(parents=True, exist_ok=True)

@@ -68,11 +68,8 @@ def main():
                                    'cost': best[0]}, default=str, indent=1) + '\n')
 
     with Pool(2) as pool:
-        def score(zs):
-            flat = pool.map(evaluate, [(z, k) for z in zs for k in range(len(TARGETS))],
-                            chunksize=1)
-            records = [flat[i * len(TARGETS):(i + 1) * len(TARGETS)] for i in range(len(zs))]
-            return np.array([sum(r['cost'] for r in rs) for rs in records]), records
+        score = probe.pooled_score(pool, evaluate, len(TARGETS),
+                                   lambda rs: sum(r['cost'] for r in rs))
         probe.cross_entropy(score, mean, sigma, LO, HI, generations, 24, 6, seed, report)
 
 if __name__ == '__main__':

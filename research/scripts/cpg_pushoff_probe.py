@@ -160,6 +160,16 @@ def cross_entropy(score, mean, sigma, lo, hi, generations, population, elite, se
     return best
 
 
+def pooled_score(pool, evaluate, n, combine):
+    """score(points) for cross_entropy: each point evaluated at its n cases
+    (evaluate((point, k)) on the pool), combine(its n records) its cost."""
+    def score(points):
+        flat = pool.map(evaluate, [(z, k) for z in points for k in range(n)], chunksize=1)
+        records = [flat[i * n:(i + 1) * n] for i in range(len(points))]
+        return np.array([combine(rs) for rs in records]), records
+    return score
+
+
 def main():
     target, seed, generations, out = (float(sys.argv[1]), int(sys.argv[2]),
                                       int(sys.argv[3]), sys.argv[4])

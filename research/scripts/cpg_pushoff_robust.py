@@ -109,11 +109,7 @@ def main():
                                    'cost': best[0]}, default=str, indent=1) + '\n')
 
     with Pool(2) as pool:
-        def score(zs):
-            flat = pool.map(evaluate, [(z, k) for z in zs for k in range(len(DRIVES))],
-                            chunksize=1)
-            records = [flat[i * len(DRIVES):(i + 1) * len(DRIVES)] for i in range(len(zs))]
-            return np.array([cost(rs) for rs in records]), records
+        score = probe.pooled_score(pool, evaluate, len(DRIVES), cost)
         probe.cross_entropy(score, mean, sigma, LO, HI, generations, 20, 5, seed, report)
 
 if __name__ == '__main__':
