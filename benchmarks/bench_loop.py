@@ -1,19 +1,19 @@
 """Benchmark: the in-process closed loop (walker + CPG [+ supervisor]) at a 2 ms period.
 
 Runs cpg_walker.loop.closed_loop.run for --sim-time s of sim time with the project's config
-(config/walker.yaml, config/cpg.yaml), once at the nominal fixed drive and once with the gait
+(config/walker.yaml, config/cpg.yaml), at the nominal fixed drive and with the gait
 supervisor (config/supervisor.yaml) in the loop, --repeats times each, and prints the
 real-time factor (sim s per wall s) and the wall time per control period with the 1-minute
-load average; best and spread. Each run alternates with the same walk through the node
-route (the plain-value functions of walker_sim.messages, SensorAssembler.pack and
-messages.command_from_joint_state, as the loop did before its compiled glue), so that the
-ratio of the two is measured under the same load. --profile prints the cProfile top entries
-of one run.
+load average; best and spread. Each run alternates with the same walk period by period
+(ClosedLoop.step for every period, the loop before its fused quiet periods,
+cpg_walker.loop.fused), so that the ratio of the two is measured under the same load.
+--profile prints the cProfile top entries of one run.
 
-With mujoco installed (requirements-bench.txt), also steps benchmarks/planar_walker.xml, a
-planar seven-link walker of this project's own (hip slider x/y, body pitch, hips, knees,
-ankles; position-servo joints), at dt 2 ms with one Python write of the six joint targets
-per step, for the same sim time, and prints its real-time factor and the ratio.
+With mujoco installed (requirements-bench.txt), each supervised run also alternates with
+benchmarks/planar_walker.xml, a planar seven-link walker of this project's own (hip slider
+x/y, body pitch, hips, knees, ankles; position-servo joints), stepped at dt 2 ms with one
+Python write of the six joint targets per step for the same sim time; it prints the MuJoCo
+real-time factor and the ratio run for run.
 
     python benchmarks/bench_loop.py [--sim-time 20] [--repeats 3] [--profile]
 """
@@ -30,9 +30,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from cpg_controller.assembly import CONTACT_NAMES  # noqa: E402
 from cpg_controller.params import load_cpg_params  # noqa: E402
-from cpg_controller.signals import JOINT_NAMES  # noqa: E402
 from cpg_walker.loop import closed_loop  # noqa: E402
 from cpg_walker.loop.closed_loop import run  # noqa: E402
 from gait_supervisor.config import load_supervisor_params  # noqa: E402
@@ -54,41 +52,18 @@ def loop_args(supervised: bool) -> dict:
     return args
 
 
-class NodeRouteLoop(closed_loop.ClosedLoop):
-    """The loop as it was before its compiled glue: the nodes' plain-value functions."""
-
-    def _control(self):
-        state = self.walker.state
-        ns = closed_loop.stamp_ns(state.t)
-        m = closed_loop.messages
-        position, velocity, _ = m.joint_state_values(state, self.sim, self.command)
-        flags, _, normal = m.contact_values(state.mode, self.forces, state.stance_side)
-        odom = m.odometry_values(state.q, state.qd)
-        sensors = self.assembler.pack(
-            ns, JOINT_NAMES, position, velocity,
-            (odom.x, odom.y, *odom.quaternion_zw, odom.pitch_rate), CONTACT_NAMES, flags,
-            normal)
-        if self.last_ns is None:
-            cmd = self.cpg.output_packed(sensors, self.drive[1])
-        else:
-            dt = min((ns - self.last_ns) * 1e-9, self.cpg.params.timing.max_step)
-            cmd = self.cpg.step_packed(sensors, self.drive[0], self.drive[1], dt)
-        self.last_ns = ns
-        return m.command_from_joint_state(JOINT_NAMES, cmd.equilibrium.tolist(),
-                                          cmd.stiffness.tolist(), self.sim)
-
-
-def timed(sim_time: float, supervised: bool, node_route: bool = False):
+def timed(sim_time: float, supervised: bool, period_by_period: bool = False):
     """(sim s walked, wall s, control periods) of one run."""
     args = loop_args(supervised)
-    fast = closed_loop.ClosedLoop
-    closed_loop.ClosedLoop = NodeRouteLoop if node_route else fast
+    fused = closed_loop.fused_equivalent
+    if period_by_period:
+        closed_loop.fused_equivalent = lambda loop: False
     try:
         t0 = time.perf_counter()
         result = run(sim_time, record_every=0, **args)
         wall = time.perf_counter() - t0
     finally:
-        closed_loop.ClosedLoop = fast
+        closed_loop.fused_equivalent = fused
     if result.fell:
         raise SystemExit(f'the benchmark walk fell: {result.reason}')
     walked = float(result.final.walker.t)
@@ -121,36 +96,40 @@ def main() -> None:
     ap.add_argument('--profile', action='store_true', help='cProfile one supervised run')
     args = ap.parse_args()
     timed(3.0, True)  # load every compiled kernel (events included) before timing
-    best = {}
+    have_mujoco = mujoco_rtf(0.2) is not None
     for supervised in (False, True):
         label = 'with supervisor' if supervised else 'fixed drive    '
-        rtfs, olds = [], []
-        for _ in range(args.repeats):   # the node route alternating, under the same load
+        rtfs, olds, mjs = [], [], []
+        for _ in range(args.repeats):   # the others alternating, under the same load
             walked, wall, periods = timed(args.sim_time, supervised)
             rtfs.append(walked / wall)
             print(f'closed loop {label}: {walked:.1f} s sim in {wall:.3f} s wall, real-time '
                   f'factor {rtfs[-1]:.1f}, {wall / periods * 1e6:.1f} us per 2 ms period '
                   f'({load()})', flush=True)
-            walked, wall, periods = timed(args.sim_time, supervised, node_route=True)
+            walked, wall, periods = timed(args.sim_time, supervised, period_by_period=True)
             olds.append(walked / wall)
-            print(f'  the same through the node route (before): real-time factor '
+            print(f'  the same period by period (before): real-time factor '
                   f'{olds[-1]:.1f}, {wall / periods * 1e6:.1f} us per period', flush=True)
-        best[supervised] = max(rtfs)
+            if supervised and have_mujoco:
+                mjs.append(mujoco_rtf(args.sim_time))
+                print(f'  mujoco planar walker (benchmarks/planar_walker.xml), dt 2 ms, a '
+                      f'Python control write per step: real-time factor {mjs[-1]:.1f}, '
+                      f'ratio {rtfs[-1] / mjs[-1]:.2f} ({load()})', flush=True)
         ratios = ', '.join(f'{a / b:.2f}' for a, b in zip(rtfs, olds))
         print(f'closed loop {label}: real-time factor best {max(rtfs):.1f}, worst '
-              f'{min(rtfs):.1f} over {args.repeats} runs (node route: best {max(olds):.1f}, '
-              f'worst {min(olds):.1f}; speedup per pair {ratios})')
+              f'{min(rtfs):.1f} over {args.repeats} runs (period by period: best '
+              f'{max(olds):.1f}, worst {min(olds):.1f}; speedup per pair {ratios})')
+        if mjs:
+            pairs = ', '.join(f'{a / b:.2f}' for a, b in zip(rtfs, mjs))
+            print(f'mujoco planar walker: real-time factor best {max(mjs):.1f}, worst '
+                  f'{min(mjs):.1f}; the supervised loop against it run for run: {pairs} '
+                  f'(best against best {max(rtfs) / max(mjs):.2f})')
+    if not have_mujoco:
+        print('mujoco not installed (pip install -r requirements-bench.txt): no comparison')
     if args.profile:
         profile = cProfile.Profile()
         profile.runcall(run, args.sim_time / 2, record_every=0, **loop_args(True))
         pstats.Stats(profile).sort_stats('tottime').print_stats(25)
-    rtf = mujoco_rtf(args.sim_time)
-    if rtf is None:
-        print('mujoco not installed (pip install -r requirements-bench.txt): no comparison')
-    else:
-        print(f'mujoco planar walker (benchmarks/planar_walker.xml), dt 2 ms, a Python '
-              f'control write per step: real-time factor {rtf:.0f} ({load()}); the closed '
-              f'loop with supervisor reaches {best[True] / rtf:.3f} of it')
 
 
 if __name__ == '__main__':

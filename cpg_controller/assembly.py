@@ -241,6 +241,16 @@ class SensorAssembler:
         """
         return self._raw
 
+    @property
+    def packed(self) -> np.ndarray:
+        """The packed-sensor array that pack, pack_raw and build overwrite."""
+        return self._packed
+
+    @property
+    def waiting(self) -> bool:
+        """Whether a heel strike added by add_heel_strike is not consumed yet."""
+        return bool(self._pending)
+
     def pack_raw(self, stamp: int) -> np.ndarray:
         """Packed sensors of the values in `raw` at stamp (ns), as pack after its parsing.
 

@@ -257,6 +257,32 @@ class Cpg:
         check_packed_shape(sensors)
         return self._step_compiled(sensors, u_e, u_s, dt)
 
+    def kernel_arrays(self, u_e: float, u_s: float) -> tuple:
+        """The arrays of fast_kernels.cpg_step at drive (u_e, u_s), for a compiled caller
+        that steps the network itself (cpg_walker.loop.fused); call kernel_done after.
+
+        Returns:
+            (constants, sparse index, sparse values, b, x, memory, work, saved, out), as
+            step_packed passes them; x is the state's own array, memory holds its other part.
+
+        Raises:
+            CpgInputError: u_e or u_s outside its range; nothing changes then.
+        """
+        self.check_drive(u_e, u_s)
+        if u_e != self.constants.drive_u_e:
+            self.constants.set_drive(u_e)
+        self._sync_drive()
+        self._update_system(u_e, u_s)
+        core = self._core
+        core.load(self.state)
+        return (core.constants, self._sparse_index, self._sparse_values, core.b,
+                self.state.x, core.memory, self._work, core.saved, core.out)
+
+    def kernel_done(self) -> None:
+        """Take back the memory array a compiled caller of kernel_arrays has stepped."""
+        self._core.store(self.state)
+        self._unit_list = None
+
     def _step_compiled(self, packed: np.ndarray, u_e: float, u_s: float,
                        dt: float) -> JointCommands:
         core, st, previous = self._core, self.state, self.constants.drive_u_e

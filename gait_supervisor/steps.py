@@ -185,6 +185,34 @@ class StepMeter:
             raise MeasurementError(f'contact sample time {time!r} is not finite')
         self._contacts.add(float(time), left, right)
 
+    def add_samples(self, times, hip_x, left, right):
+        """add_hip_sample(t, x) then add_contacts(t, left, right) for each sample, in order,
+        of a run of samples with the same contacts (times s, hip_x m, sequences).
+
+        Raises:
+            MeasurementError: as the single-sample methods, at the first bad sample (the
+                ones before it are recorded).
+        """
+        times, hip_x = [float(t) for t in times], [float(x) for x in hip_x]
+        if not times:
+            return
+        ordered = all(a <= b for a, b in zip(times, times[1:]))
+        if (ordered and math.isfinite(times[0]) and math.isfinite(times[-1])
+                and all(map(math.isfinite, hip_x))
+                and not (self._hip and times[0] < self._hip[-1][0] - TIME_EPS)):
+            self._hip.extend(zip(times, hip_x))
+            self._contacts.add(times[0], left, right)
+            self._contacts.last_time = times[-1]
+            return
+        for time, x in zip(times, hip_x):
+            self.add_hip_sample(time, x)
+            self.add_contacts(time, left, right)
+
+    @property
+    def waiting(self):
+        """Whether a queued heel strike is not resolved yet."""
+        return bool(self._pending)
+
     def add_heel_strike(self, time, foot):
         """Queue a heel strike of ``foot`` at sim time ``time`` (s).
 

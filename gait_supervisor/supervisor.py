@@ -97,6 +97,16 @@ class GaitSupervisor:
         """Whether each foot touches the ground at sim time (s)."""
         self.meter.add_contacts(time, left, right)
 
+    def add_samples(self, times, hip_x, left, right):
+        """Hip positions (m) at sim times (s) with the same contacts all along (see
+        StepMeter.add_samples); raises MeasurementError."""
+        self.meter.add_samples(times, hip_x, left, right)
+
+    @property
+    def waiting(self):
+        """Whether a heel strike waits for the hip or contact data that resolve it."""
+        return self.meter.waiting
+
     def add_heel_strike(self, time, foot):
         """Queue a heel strike; True unless ignored as a duplicate or out of order."""
         return self.meter.add_heel_strike(time, foot)

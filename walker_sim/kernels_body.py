@@ -133,23 +133,45 @@ def joint_angles(q, qd):
 
 @njit(cache=True)
 def joint_torques(q, qd, eq, k, c):
-    """Spring-damper torques tau = k (eq - phi) - c phidot; the rigid stance knee gives 0."""
-    phi, phid = joint_angles(q, qd)
-    tau = k * (eq - phi) - c * phid
+    """Spring-damper torques tau = k (eq - phi) - c phidot; the rigid stance knee gives 0.
+
+    (joint_angles' values, element by element, without its arrays.)
+    """
+    phi = (q[TH1] - q[THB], 0.0, q[TH1F] - q[TH1],
+           q[TH2] - q[THB], q[TH2] - q[TH2S], q[TH2F] - q[TH2S])
+    phid = (qd[TH1] - qd[THB], 0.0, qd[TH1F] - qd[TH1],
+            qd[TH2] - qd[THB], qd[TH2] - qd[TH2S], qd[TH2F] - qd[TH2S])
+    tau = np.empty(6)
+    for i in range(6):
+        tau[i] = k[i] * (eq[i] - phi[i]) - c[i] * phid[i]
     tau[1] = 0.0
     return tau
+
+
+@njit(cache=True)
+def body_mass(P, b):
+    """Mass (kg) and CoM inertia (kg m^2) of body b, as body_masses gives them."""
+    if b == 0:
+        return P[P_ML], P[P_IL]
+    if b == 1:
+        return P[P_MT], P[P_MT] * P[P_LT] ** 2 / 12.0
+    if b == 2:
+        return P[P_MB], P[P_MB] * P[P_LB] ** 2 / 12.0
+    if b == 3:
+        return P[P_MS], P[P_MS] * P[P_LS] ** 2 / 12.0
+    lf = P[P_DH] + P[P_DT]
+    return P[P_MF], P[P_MF] * lf * lf / 12.0
 
 
 @njit(cache=True)
 def mass_and_forces(P, a, q, qd, eq, k, c):
     """M_q (eq. 6) and F_q (eq. 7) of the unconstrained 8-coordinate system."""
     pos, jac, conv = kinematics(a, q, qd)
-    m, inertia = body_masses(P)
     M = np.zeros((NQ, NQ))
     F = np.zeros(NQ)
     g = P[P_G]
     for b in range(6):
-        mb = m[b]
+        mb, inertia_b = body_mass(P, b)
         fx = -mb * conv[b, 0]
         fy = -mb * (g + conv[b, 1])
         M[XH, XH] += mb
@@ -165,7 +187,7 @@ def mass_and_forces(P, a, q, qd, eq, k, c):
             F[2 + i] += jx * fx + jy * fy
             for j in range(i, 6):
                 M[2 + i, 2 + j] += mb * (jx * jac[b, 0, j] + jy * jac[b, 1, j])
-        M[2 + b, 2 + b] += inertia[b]
+        M[2 + b, 2 + b] += inertia_b
     for r in range(NQ):  # symmetric fill
         for s_ in range(r):
             M[r, s_] = M[s_, r]

@@ -210,8 +210,10 @@ def solve_kkt(M, C, Phi, top, bottom):
     A = np.zeros((NQ + n, NQ + n))
     b = np.zeros(NQ + n)
     A[:NQ, :NQ] = M
-    A[:NQ, NQ:] = -C.T
-    A[NQ:, :NQ] = Phi
+    for r in range(n):
+        for i in range(NQ):
+            A[i, NQ + r] = -C[r, i]
+            A[NQ + r, i] = Phi[r, i]
     b[:NQ] = top
     b[NQ:] = bottom
     return solve_small(A, b)

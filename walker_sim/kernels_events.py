@@ -66,14 +66,26 @@ def rk4_step(P, a, q, qd, h, eq, k, c, mode, anchors):
 @njit(cache=True)
 def rk4_step_from(P, a, q, qd, a1, h, eq, k, c, mode, anchors):
     """RK4 step given the first stage's accelerations a1 = qdd(q, qd)."""
-    q2, v2 = q + 0.5 * h * qd, qd + 0.5 * h * a1
-    a2, _, _ = accelerations(P, a, q2, v2, eq, k, c, mode, anchors)
-    q3, v3 = q + 0.5 * h * v2, qd + 0.5 * h * a2
-    a3, _, _ = accelerations(P, a, q3, v3, eq, k, c, mode, anchors)
-    q4, v4 = q + h * v3, qd + h * a3
-    a4, _, _ = accelerations(P, a, q4, v4, eq, k, c, mode, anchors)
-    qn = q + h / 6.0 * (qd + 2.0 * v2 + 2.0 * v3 + v4)
-    vn = qd + h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
+    # Element by element: q + 0.5 h qd and so on, each value as the array expressions give
+    # it, in three reused pairs of arrays.
+    n, half, sixth = q.shape[0], 0.5 * h, h / 6.0
+    qs, vs = np.empty(n), np.empty(n)
+    q_sum, v_sum = np.empty(n), np.empty(n)
+    for i in range(n):
+        qs[i], vs[i] = q[i] + half * qd[i], qd[i] + half * a1[i]    # stage 2
+    a2, _, _ = accelerations(P, a, qs, vs, eq, k, c, mode, anchors)
+    for i in range(n):
+        q_sum[i], v_sum[i] = qd[i] + 2.0 * vs[i], a1[i] + 2.0 * a2[i]
+        qs[i], vs[i] = q[i] + half * vs[i], qd[i] + half * a2[i]    # stage 3
+    a3, _, _ = accelerations(P, a, qs, vs, eq, k, c, mode, anchors)
+    for i in range(n):
+        q_sum[i], v_sum[i] = q_sum[i] + 2.0 * vs[i], v_sum[i] + 2.0 * a3[i]
+        qs[i], vs[i] = q[i] + h * vs[i], qd[i] + h * a3[i]          # stage 4
+    a4, _, _ = accelerations(P, a, qs, vs, eq, k, c, mode, anchors)
+    qn, vn = np.empty(n), np.empty(n)
+    for i in range(n):
+        qn[i] = q[i] + sixth * (q_sum[i] + vs[i])
+        vn[i] = qd[i] + sixth * (v_sum[i] + a4[i])
     return project(P, a, qn, vn, mode, anchors)
 
 

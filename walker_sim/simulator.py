@@ -197,6 +197,29 @@ class Walker:
         return StepResult(self.state, forces, tuple(self._pending),
                           self.fallen is not None)
 
+    def quiet_arrays(self) -> tuple:
+        """What a compiled caller needs to integrate periods without an event as step does
+        (cpg_walker.loop.fused): (P, lever arms, mode array, anchors, guard offsets), the
+        side-to-leg index and joint damping of the mode, and whether a swing may start."""
+        m, anchors = self.mode.arrays()
+        idx, damp = self._leg_layout(self.mode, self.stance)
+        swing_check = (self.mode.foot2 == Foot.AIR and not self.swing_started
+                       and self._foot2_was_down)
+        return (self.model.P, self.model.arms, m, anchors, self._offsets), idx, damp, swing_check
+
+    def commit_quiet(self, t: float, q: np.ndarray, qd: np.ndarray, forces: np.ndarray,
+                     commands: JointCommands, lowest: float) -> None:
+        """Take the state after periods without an event, each ended by one kn.advance
+        call holding its command (commands: the last one), integrated elsewhere.
+
+        lowest: the lowest heel or toe height at any of their steps, m.
+        """
+        self.t, self.q, self.qd = t, q, qd
+        self.min_clearance = min(self.min_clearance, lowest)
+        self._cmd, self._pending, self._forces = commands, [], forces
+        if self.mode.foot2 != Foot.AIR:
+            self._foot2_was_down = True
+
     def _penetration_reason(self, q_before: np.ndarray, low: float) -> str:
         """Fall reason for a heel or toe below the ground: through the step's vertical face
         (it moved back across the edge below the upper level) or through the ground."""

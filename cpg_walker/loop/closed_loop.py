@@ -36,6 +36,7 @@ from cpg_controller.kinematics import pitch_from_quaternion
 from cpg_controller.network import Cpg, CpgState
 from cpg_controller.params import CpgParams
 from cpg_controller.signals import JOINT_NAMES
+from cpg_walker.loop import fused
 from cpg_walker.loop.kernels import clamped_commands, topic_values
 from walker_sim import messages
 from walker_sim.kernels import NF_SIZE, THB as _THB
@@ -50,6 +51,7 @@ NS = 1_000_000_000
 _FORCE_INDEX = np.arange(NF_SIZE, dtype=np.float64)  # forces whose values are their indices
 _SLOTS = {'left': np.arange(6), 'right': np.array([3, 4, 5, 0, 1, 2])}  # messages.leg_to_sides
 TICK_PERIOD = 0.01  # s of sim time between the scenario player's ticks (its default)
+QUIET_CHUNK = 2048  # periods at most per compiled call of run()
 
 
 def stamp_ns(t: float) -> int:
@@ -251,6 +253,40 @@ class ClosedLoop:
             self._supervise(result)
         return result
 
+    def step_quiet(self, n_max: int):
+        """Up to n_max control periods in one compiled call, stopping before the first
+        that is not quiet (an event, a heel strike to consume, ...): the loop ends as that
+        many step() calls would leave it. Returns a fused.QuietSpan (its count may be 0)."""
+        return fused.run_quiet(self, n_max)
+
+    def leg_slots(self) -> np.ndarray:
+        """Leg-label slot of each JOINT_NAMES joint for the walker's stance side."""
+        return _SLOTS[self.walker.stance]
+
+    def commit_quiet(self, t0: float, span, forces: np.ndarray, last_ns: int,
+                     equilibrium: np.ndarray, stiffness: np.ndarray, lowest: float) -> None:
+        """Take the periods fused.quiet_periods ran from sim time t0 (s): the walker's
+        and the loop's state, then the scenario's ticks and the supervisor's samples of
+        those periods, as step() would have given them."""
+        command = JointCommands(equilibrium, stiffness)
+        self.walker.commit_quiet(float(span.t[-1]), span.q[-1].copy(), span.qd[-1].copy(),
+                                 forces, command, lowest)
+        self.command, self.forces, self.last_ns = command, forces, last_ns
+        if self.player is not None:
+            starts = [t0] + span.t[:-1].tolist()
+            for j, start in enumerate(starts):
+                if (self._periods + j) % self._tick_every == 0:
+                    self._play(start)
+        self._periods += span.count
+        sup = self.supervisor
+        if sup is not None:
+            ns = np.rint(span.t * 1e9).astype(np.int64)   # stamp_ns of each period's end
+            seconds = ns // NS + (ns % NS) * 1e-9        # and its stamp_seconds
+            flags = self._contact_layout(self.walker.mode, self.walker.stance)[0]
+            sup.add_samples(seconds, span.q[:, 0], flags[0] > 0.5 or flags[1] > 0.5,
+                            flags[2] > 0.5 or flags[3] > 0.5)
+            self._apply(sup.poll())
+
     def _play(self, t: float) -> None:
         waypoint = self.player.tick(stamp_seconds(stamp_ns(t)))
         if waypoint is not None:
@@ -277,6 +313,9 @@ class ClosedLoop:
     def _apply(self, updates) -> None:
         for update in updates:
             self.drive = self._checked_drive((update.drive.u_e, update.drive.u_s))
+
+
+_FUSED_CONTROL, _FUSED_STEP = ClosedLoop._control, ClosedLoop.step  # what quiet_periods does
 
 
 @dataclasses.dataclass
@@ -358,7 +397,18 @@ def run(duration: float | None, record_every: int = 1, keep_snapshots: bool = Fa
     t_rec[0], q_rec[0], qd_rec[0] = loop.walker.t, loop.walker.q, loop.walker.qd
     rec = 1
     strikes, events, snapshots, reason = [], [], [], ''
-    for k in range(1, periods + 1):
+    quiet = fused_equivalent(loop)
+    k = 1
+    while k <= periods:
+        if quiet:
+            span = loop.step_quiet(min(periods - k + 1, QUIET_CHUNK))
+            for j in range(span.count):
+                if (k + j) % every == 0:
+                    t_rec[rec], q_rec[rec], qd_rec[rec] = span.t[j], span.q[j], span.qd[j]
+                    rec += 1
+            k += span.count
+            if k > periods or span.reason == fused.QUIET:
+                continue
         t0, x0 = loop.walker.t, float(loop.walker.q[0])
         try:
             result = loop.step()
@@ -382,8 +432,17 @@ def run(duration: float | None, record_every: int = 1, keep_snapshots: bool = Fa
         if result.fallen:
             reason = loop.walker.fallen
             break
+        k += 1
     return _result(strikes, t_rec[:rec], q_rec[:rec], qd_rec[:rec], events, reason,
                    snapshots, loop.snapshot())
+
+
+def fused_equivalent(loop: ClosedLoop) -> bool:
+    """Whether fused.quiet_periods computes this loop's periods: a ClosedLoop whose
+    _control and step are the ones of this module (a subclass that changes them runs
+    period by period)."""
+    cls = type(loop)
+    return cls._control is _FUSED_CONTROL and cls.step is _FUSED_STEP
 
 
 def _result(strikes, t, q, qd, events, reason, snapshots, final) -> RunResult:
