@@ -256,8 +256,9 @@ class ClosedLoop:
     def step_quiet(self, n_max: int):
         """Up to n_max control periods in one compiled call, stopping before the first
         that is not quiet (an event, a heel strike to consume, ...): the loop ends as that
-        many step() calls would leave it. Returns a fused.QuietSpan (its count may be 0)."""
-        return fused.run_quiet(self, n_max)
+        many step() calls would leave it. Returns a fused.QuietSpan (its count may be 0;
+        always 0 for a subclass that changes _control or step, see fused_equivalent)."""
+        return fused.run_quiet(self, n_max if fused_equivalent(self) else 0)
 
     def leg_slots(self) -> np.ndarray:
         """Leg-label slot of each JOINT_NAMES joint for the walker's stance side."""
@@ -402,10 +403,11 @@ def run(duration: float | None, record_every: int = 1, keep_snapshots: bool = Fa
     while k <= periods:
         if quiet:
             span = loop.step_quiet(min(periods - k + 1, QUIET_CHUNK))
-            for j in range(span.count):
-                if (k + j) % every == 0:
-                    t_rec[rec], q_rec[rec], qd_rec[rec] = span.t[j], span.q[j], span.qd[j]
-                    rec += 1
+            kept = slice((-k) % every, span.count, every)   # the j with (k + j) % every == 0
+            n = len(span.t[kept])
+            t_rec[rec:rec + n], q_rec[rec:rec + n] = span.t[kept], span.q[kept]
+            qd_rec[rec:rec + n] = span.qd[kept]
+            rec += n
             k += span.count
             if k > periods or span.reason == fused.QUIET:
                 continue

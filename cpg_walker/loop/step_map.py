@@ -115,7 +115,10 @@ def next_section(start: LoopState, max_time: float = 1.5, **loop_args) -> LoopSt
     try:
         loop = ClosedLoop(start, **loop_args)
         t_end = loop.walker.t + max_time
+        period = loop.sim.control_period
         while loop.walker.t < t_end:
+            # quiet periods hold no heel strike; the last two before t_end go one by one
+            loop.step_quiet(math.ceil((t_end - loop.walker.t) / period) - 2)
             result = loop.step()
             if result.fallen:
                 raise StepMapError(f'fell: {loop.walker.fallen}')

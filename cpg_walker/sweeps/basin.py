@@ -77,8 +77,11 @@ def push_point(impulse: float, after_strike: float, strike: int, duration: float
                     strikes, last = strikes + 1, event.time
     push(loop, impulse)
     out['pushed_at'] = loop.walker.t
-    for _ in range(int(round(duration / loop.sim.control_period))):
+    remaining = int(round(duration / loop.sim.control_period))
+    while remaining > 0:
+        remaining -= loop.step_quiet(remaining - 1).count   # quiet: no strike, no fall
         result = loop.step()
+        remaining -= 1
         out['strikes_after'] += sum(e.kind == 'heel_strike' for e in result.events)
         if result.fallen:
             out.update(reason=loop.walker.fallen, fell_at=loop.walker.t)

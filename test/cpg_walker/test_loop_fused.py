@@ -152,3 +152,29 @@ def test_samples_in_bulk_equal_samples_one_by_one():
     with pytest.raises(Exception, match='not finite'):
         bulk.add_samples([0.6, 0.602], [0.1, float('nan')], False, True)
     assert list(bulk._hip)[-1] == (0.6, 0.1)     # the good sample before the bad one
+
+
+def test_the_trajectory_is_sampled_alike_with_and_without_fusing(monkeypatch):
+    fast = closed_loop.run(3.0, record_every=7, **_configured())
+    with monkeypatch.context() as m:
+        m.setattr(closed_loop, 'fused_equivalent', lambda loop: False)
+        slow = closed_loop.run(3.0, record_every=7, **_configured())
+    assert len(fast.t) == 1500 // 7 + 1
+    assert np.array_equal(fast.t, slow.t) and np.array_equal(fast.q, slow.q)
+    assert np.array_equal(fast.qd, slow.qd)
+
+
+def test_the_step_map_and_the_push_grid_are_unchanged_by_fusing(monkeypatch):
+    from cpg_walker.loop.step_map import next_section
+    from cpg_walker.sweeps import basin
+    start = closed_loop.run(3.0).final
+    fast = next_section(start)
+    pushed = basin.push_point(-3.0, 0.1, 2, 1.0, 0.5, 1.0)
+    with monkeypatch.context() as m:
+        m.setattr(ClosedLoop, 'step_quiet', lambda self, n: fused.run_quiet(self, 0))
+        slow = next_section(start)
+        pushed_slow = basin.push_point(-3.0, 0.1, 2, 1.0, 0.5, 1.0)
+    assert fast.walker.t > start.walker.t
+    _assert_same_state(fast, slow)
+    assert repr(pushed) == repr(pushed_slow)   # NaN where it did not fall
+    assert pushed['survived'] and pushed['strikes_after'] >= 1
