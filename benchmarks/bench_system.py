@@ -17,6 +17,7 @@ a period's time goes, e.g. `python -m pstats DIR/cpg_controller.prof`, not for t
 
 import argparse
 import os
+import re
 import resource
 import signal
 import subprocess
@@ -112,6 +113,25 @@ def dds_run(sim_time, env, supervisor=True):
     return np.array(arrivals), cpu
 
 
+def transport_floor(env, rounds: int = 2000):
+    """Median round trip (us) of benchmarks/bench_dds_floor.py's bare ping-pong with the
+    lockstep's message pattern, on the same isolated domain; None if it did not finish."""
+    script = str(ROOT / 'benchmarks' / 'bench_dds_floor.py')
+    extra = ['--topics', '3', '--raw', '--rounds', str(rounds)]
+    echo = subprocess.Popen([sys.executable, script, '--role', 'echo', *extra], env=env,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        out = subprocess.run([sys.executable, script, '--role', 'ping', *extra], env=env,
+                             capture_output=True, text=True, timeout=300).stdout
+    except subprocess.TimeoutExpired:
+        return None
+    finally:
+        echo.terminate()
+        echo.wait(timeout=10)
+    match = re.search(r'round trip median\s+(\d+) us', out)
+    return float(match.group(1)) if match else None
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument('--sim-time', type=float, default=20.0, help='s of sim time')
@@ -145,6 +165,12 @@ def main() -> None:
     for name, seconds in cpu.items():
         print(f'  CPU {name:16s} {seconds:6.2f} s ({seconds / wall * 100:5.1f} % of wall, '
               f'{seconds / (len(arrivals) - 1) * 1e6:4.0f} us per period)')
+    floor = transport_floor(env)
+    if floor is not None:
+        print(f'  transport floor      {floor:.0f} us per round trip (bench_dds_floor.py: 3 '
+              f'JointState out, 1 back, raw bytes, median); the median cycle is '
+              f'{np.median(cycle) * 1e6 / floor:.1f} times it; the floor alone would allow a '
+              f'real-time factor of {2000.0 / floor:.1f}')
     from cpg_controller.params import load_cpg_params
     from cpg_walker.loop.closed_loop import run
     from gait_supervisor.config import load_supervisor_params

@@ -1,0 +1,142 @@
+"""A CPG push-off set whose gaits are period-one cycles: a cross-entropy search over the 19
+CPG constants of cpg_pushoff_probe.KNOBS, like cpg_pushoff_robust.py --wide (the 3 x 3 drive
+grid u_e 0.45 / 0.475 / 0.50 by u_s 0.85 / 1.00 / 1.15 and (0.475, 1.075), from the stand-in
+gait, Coulomb friction 0.8), but with walks of DURATION s judged over their last JUDGED s,
+long enough to see a cycle of many steps, and a cost that counts a stance heel landing again
+after its heel off. Each drive is walked twice: from the stand-in gait with one RK4 step
+per control period, and from walker_sim's 'orbit' start with two.
+
+Why: the shipped set's walks are not period-one. At (0.475, 1.0) from the 'orbit' start one
+step in 13 is 81 ms long, the stance heel coming down again after its heel off; a 12-15 s
+judging window sees such a cycle or not by chance. With two RK4 steps per period instead of
+one, the same walk falls at its 13th step (research/notes/orbits.md, piece 9).
+
+    python research/scripts/cpg_pushoff_clean.py SEED GENERATIONS OUT.json [START.json]
+
+START.json: an earlier search's best (cpg_pushoff_robust.py's or this script's); default
+data/pushoff/cpg_pushoff_robust.json (the shipped set). Two worker processes.
+"""
+
+import json
+import os
+from multiprocessing import Pool
+from pathlib import Path
+import sys
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+os.environ['CPG_BASE'] = 'programs'
+import cpg_pushoff_probe as probe  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+DRIVES = [(u_e, u_s) for u_e in (0.45, 0.475, 0.50) for u_s in (0.85, 1.0, 1.15)]
+DRIVES.append((0.475, 1.075))
+SPAN = (0.83, 1.15)       # m/s the walks' speeds should span
+DURATION = 36.0           # s walked per drive
+JUDGED = 16.0             # s at the end over which a walk is judged
+CONSTANTS = [n for n in probe.NAMES if not n.startswith('drive.')]
+LO = np.array([probe.KNOBS[n][0] for n in CONSTANTS])
+HI = np.array([probe.KNOBS[n][1] for n in CONSTANTS])
+
+
+def vector(z, drive):
+    values = dict(zip(CONSTANTS, z))
+    values['drive.u_e'], values['drive.u_s'] = drive
+    return np.array([values[n] for n in probe.NAMES])
+
+
+def walk_record(cpg, drive, case=0, duration=DURATION, judged=JUDGED):
+    """What one walk did over its last `judged` s: steps, speed, step length, period spread
+    (max - min, s), re-landings (stance heel offs after the first, per step), sliding (ms
+    per step), and its fall ('' if none). case 0: from the stand-in gait, one RK4 step per
+    control period; case 1: from walker_sim's 'orbit' start, two RK4 steps per period (the
+    same gait must not hang on the start or on the integration error)."""
+    from cpg_walker.loop.closed_loop import run
+    from walker_sim import pushoff_gaits as pg
+    from walker_sim.initial_states import initial_state
+    from walker_sim.params import SimParams
+    from walker_sim.simulator import Event
+    walker = pg.walker_params(friction=probe.FRICTION)
+    start = pg.start_state() if case == 0 else initial_state('orbit', walker)
+    try:
+        result = run(duration, record_every=0, start=start, drive=drive, cpg_params=cpg,
+                     walker_params=walker, sim=SimParams(substeps=1 + case))
+    except Exception as err:  # noqa: BLE001 - a rejected candidate is a fall
+        return {'fall': f'{type(err).__name__}: {err}', 'steps': 0}
+    times = result.strike_time
+    record = {'fall': result.reason if result.fell else '', 'steps': max(0, len(times) - 1)}
+    keep = np.flatnonzero(times >= times[-1] - judged) if len(times) else []
+    if result.fell or len(keep) < 6:
+        return record
+    first, last = keep[0], keep[-1]
+    periods = np.diff(times[first:last + 1])
+    hip = result.strike_hip_x[first:last + 1]
+    sides = result.strike_side
+    offs = 0
+    for t, kind, side in result.events:
+        if kind == 'heel_off' and times[first] <= t < times[last]:
+            offs += side == sides[int(np.searchsorted(times, t, side='right')) - 1]
+    strikes = iter(result.strike_heel_x)
+    events = [Event(t, kind, side, (next(strikes),) if kind == 'heel_strike' else ())
+              for t, kind, side in result.events]
+    slide = sum(s.slide_time for s in pg.steps_of(events)[first:last])
+    n = len(periods)
+    record.update(speed=float((hip[-1] - hip[0]) / (times[last] - times[first])),
+                  step_length=float(np.mean(np.diff(hip))), period=float(np.mean(periods)),
+                  period_spread=float(np.ptp(periods)), relandings=float(max(0.0, offs - n) / n),
+                  slide_ms=1e3 * slide / n, judged_steps=n)
+    return record
+
+
+CASES = [(k, case) for case in (0, 1) for k in range(len(DRIVES))]
+
+
+def evaluate(args):
+    z, i = args
+    k, case = CASES[i]
+    cpg, drive = probe.params_of(vector(z, DRIVES[k]))
+    return walk_record(cpg, drive, case)
+
+
+def cost(records):
+    """Falls x 100, plus over the walks: spread / 0.5 ms + re-landings per step x 20 +
+    slide / 20 ms, and the speed span's shortfall / 0.02 m/s at either end."""
+    walked = [r for r in records if not r.get('fall') and 'speed' in r]
+    c = 100.0 * (len(records) - len(walked))
+    for r in walked:
+        c += r['period_spread'] / 5e-4 + 20.0 * r['relandings'] + r['slide_ms'] / 20.0
+    if walked:
+        speeds = [r['speed'] for r in walked]
+        c += (max(0.0, min(speeds) - SPAN[0]) + max(0.0, SPAN[1] - max(speeds))) / 0.02
+    return float(c)
+
+
+def start(path):
+    z = json.loads(Path(path).read_text())['best']
+    return np.array(z[:len(CONSTANTS)], float)
+
+
+def main():
+    seed, generations, out = int(sys.argv[1]), int(sys.argv[2]), Path(sys.argv[3])
+    path = (sys.argv[4] if len(sys.argv) > 4 else
+            ROOT / 'research' / 'data' / 'pushoff' / 'cpg_pushoff_robust.json')
+    mean, sigma = np.clip(start(path), LO, HI), 0.03 * (HI - LO)
+
+    def report(g, best, records, costs, seconds):
+        walks = ' '.join(f"{r['speed']:.2f}/{1e3 * r['period_spread']:.0f}"
+                         if 'speed' in r and not r.get('fall') else 'x' for r in best[2])
+        print(f'generation {g}: {seconds:.0f} s, best {best[0]:.1f}: {walks}; '
+              f'generation median {np.median(costs):.0f}', flush=True)
+        out.write_text(json.dumps({'best': [float(v) for v in best[1]], 'names': CONSTANTS,
+                                   'drives': DRIVES, 'records': best[2], 'seed': seed,
+                                   'cost': best[0], 'duration': DURATION, 'judged': JUDGED},
+                                  default=str, indent=1) + '\n')
+
+    with Pool(2) as pool:
+        score = probe.pooled_score(pool, evaluate, len(CASES), cost)
+        probe.cross_entropy(score, mean, sigma, LO, HI, generations, 20, 5, seed, report)
+
+
+if __name__ == '__main__':
+    main()
