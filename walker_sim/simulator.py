@@ -152,8 +152,12 @@ class Walker:
         eq, k, c = self._leg_arrays(self._cmd)
         return self.model.accelerations(self.q, self.qd, eq, k, c, self.mode)[1]
 
-    def step(self, commands: JointCommands) -> StepResult:
-        """Advance one control period holding `commands` (zero-order hold)."""
+    def step(self, commands: JointCommands, first: Optional[tuple] = None) -> StepResult:
+        """Advance one control period holding `commands` (zero-order hold).
+
+        first: the result of the period's first kn.advance call if a compiled caller has
+            made it already (with the arguments this method would pass; see quiet_arrays).
+        """
         if self.fallen:
             raise SimulationEnded(f'the walker has fallen ({self.fallen}); reset first')
         self._cmd = commands
@@ -168,9 +172,12 @@ class Walker:
             eq, k, c = self._leg_arrays(commands)
             m, anchors = self.mode.arrays()
             try:
-                q, qd, dt, gi, low, nf = kn.advance(
-                    self.model.P, self.model.arms, self.q, self.qd, n, rem / n, eq, k, c, m,
-                    anchors, self._offsets, self.sim.event_time_tol)
+                if first is not None:
+                    (q, qd, dt, gi, low, nf), first = first, None
+                else:
+                    q, qd, dt, gi, low, nf = kn.advance(
+                        self.model.P, self.model.arms, self.q, self.qd, n, rem / n, eq, k, c,
+                        m, anchors, self._offsets, self.sim.event_time_tol)
             except np.linalg.LinAlgError:
                 # Redundant contacts (e.g. both feet flat under parallel legs with knee 2
                 # locked) leave the contact forces undetermined.

@@ -151,6 +151,7 @@ class ClosedLoop:
         self._max_step = self.cpg.params.timing.max_step
         self._max_eq, self._max_k = self.sim.max_equilibrium, self.sim.max_stiffness
         self._periods = 0
+        self.handoff = None   # a period fused.quiet_periods began (its CPG step done)
         start = orbit_state() if start is None else start
         if isinstance(start, LoopState):
             self._resume(start)
@@ -188,7 +189,13 @@ class ClosedLoop:
         return u_e, u_s
 
     def snapshot(self) -> LoopState:
-        """The loop's state now; ClosedLoop(snapshot) continues the same run."""
+        """The loop's state now; ClosedLoop(snapshot) continues the same run.
+
+        Raises:
+            RuntimeError: a period handed over by step_quiet waits for step().
+        """
+        if self.handoff is not None:
+            raise RuntimeError('a control period is half done: call step() first')
         return LoopState(self.walker.state, self.cpg.state.copy(), self.forces.copy(),
                          self.command, self.assembler.last_strike_ns,
                          tuple((ns, ('left', 'right')[leg])
@@ -242,8 +249,12 @@ class ClosedLoop:
         """
         if self.player is not None and self._periods % self._tick_every == 0:
             self._play(self.walker.t)
-        command = self._control()
-        result = self.walker.step(command)
+        first, handoff, self.handoff = None, self.handoff, None
+        if handoff is None:
+            command = self._control()
+        else:   # the CPG stepped in fused.quiet_periods, which began the integration too
+            command, first, self.last_ns = handoff.command, handoff.first, handoff.stamp
+        result = self.walker.step(command, first)
         self.command, self.forces = command, result.forces
         self._periods += 1
         for event in result.events:
@@ -257,8 +268,16 @@ class ClosedLoop:
         """Up to n_max control periods in one compiled call, stopping before the first
         that is not quiet (an event, a heel strike to consume, ...): the loop ends as that
         many step() calls would leave it. Returns a fused.QuietSpan (its count may be 0;
-        always 0 for a subclass that changes _control or step, see fused_equivalent)."""
+        always 0 for a subclass that changes _control or step, see fused_equivalent).
+
+        The period that stopped it may be handed over half done (its CPG step and the start
+        of its integration made): the next step() finishes it, and snapshot() refuses until
+        then."""
         return fused.run_quiet(self, n_max if fused_equivalent(self) else 0)
+
+    def hand_over(self, handoff) -> None:
+        """Take a period fused.quiet_periods began (a fused.Handoff): step() finishes it."""
+        self.handoff = handoff
 
     def leg_slots(self) -> np.ndarray:
         """Leg-label slot of each JOINT_NAMES joint for the walker's stance side."""

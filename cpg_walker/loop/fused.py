@@ -9,9 +9,11 @@ the walker's integration to the end of the period, calling the very kernels the 
 calls, in the same order, with the same arguments. Its results are bit-identical
 (test/cpg_walker/test_loop_fused.py).
 
-A period that is not quiet is given back untouched: the kernel stops before it (at the
-first guard crossing, a penetration, a possible start of a swing, a CPG or command check
-that fails) and the caller runs it through ClosedLoop.step, which handles it as always.
+A period that is not quiet stops the kernel, and ClosedLoop.step runs it. If its own
+integration stopped it (a guard crossing, a penetration, a possible start of a swing), the
+kernel hands it over half done: its CPG step and its first kn.advance call are made, and
+step() goes on from there (the event, the rest of the period) as always. If a check stopped
+it (the CPG's sensors or status, the command, the timing), it is left untouched.
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ from numba import njit
 from cpg_controller import fast_kernels as fk
 from cpg_walker.loop.kernels import clamped_commands, topic_values
 from walker_sim import kernels as kn
+from walker_sim.simulator import JointCommands
 
 __all__ = ['QuietSpan', 'QUIET', 'quiet_periods', 'run_quiet']
 
@@ -34,6 +37,7 @@ __all__ = ['QuietSpan', 'QUIET', 'quiet_periods', 'run_quiet']
 QUIET = FULL  # every requested period was quiet
 REASONS = ('full', 'event', 'penetration', 'swing may start', 'cpg status', 'command',
            'timing', 'singular constraints', 'not quiet')
+HANDED_OVER = (EVENT, PENETRATION, SWING)  # the reasons that hand the period over
 SWING_MARGIN = 1e-9  # m: a swing foot this close to the clearance goes through Python
 _OK = fk.OK
 _R_PITCH = fk.R_PITCH
@@ -51,8 +55,13 @@ def _swing_height(P, a, q):
 
 
 @njit(cache=True)
-def quiet_periods(n_max, timing, walker, layout, assembler, cpg, drive, state, out):
+def quiet_periods(n_max, timing, walker, layout, assembler, cpg, drive, state, out, handoff):
     """Run up to n_max quiet control periods; returns (periods done, reason code).
+
+    A period stopped by its integration (EVENT, PENETRATION, SWING) is handed over: its CPG
+    step stays done and `handoff` receives what Walker.step needs to go on with it (the first
+    kn.advance call's q, qd, forces and (time advanced, guard, lowest height), the command
+    and the period's stamp); any other stop leaves the period untouched.
 
     Each argument but n_max is a tuple of arrays and numbers:
         timing: (control period s, integration step s, event tolerance s, penetration
@@ -69,6 +78,7 @@ def quiet_periods(n_max, timing, walker, layout, assembler, cpg, drive, state, o
             forces, last CPG stamp ns (1,), command (12: equilibria then stiffnesses),
             lowest heel or toe height seen (1,), periods done (1,).
         out: (t, q, qd) at the end of each period, (n_max,), (n_max, 8), (n_max, 8).
+        handoff: (q (8,), qd (8,), forces, (3,), command (12,), stamp ns (1,)).
     """
     period, h_sim, tol, pen_limit, max_step, max_eq, max_k, swing_check, clear = timing
     P, arms, mode, anchors, offsets = walker
@@ -112,7 +122,7 @@ def quiet_periods(n_max, timing, walker, layout, assembler, cpg, drive, state, o
             eq_leg[i] = eq[leg_index[i]]
             k_leg[i] = k[leg_index[i]]
         n = max(1, math.ceil(rem / h_sim - 1e-9))
-        q1, qd1, _, gi, lowest, nf = kn.advance(P, arms, q, qd, n, rem / n, eq_leg, k_leg,
+        q1, qd1, adv_dt, gi, lowest, nf = kn.advance(P, arms, q, qd, n, rem / n, eq_leg, k_leg,
                                                 damp, mode, anchors, offsets, tol)
         reason = FULL
         if gi >= 0:
@@ -121,9 +131,15 @@ def quiet_periods(n_max, timing, walker, layout, assembler, cpg, drive, state, o
             reason = PENETRATION
         elif swing_check and _swing_height(P, arms, q1) > clear - SWING_MARGIN:
             reason = SWING
-        if reason != FULL:
-            x[:] = x_keep
-            mem[:] = mem_keep
+        if reason != FULL:   # handed over, CPG stepped: Walker.step goes on from q1, qd1
+            h_q, h_qd, h_nf, h_scalars, h_command, h_ns = handoff
+            h_q[:] = q1
+            h_qd[:] = qd1
+            h_nf[:] = nf
+            h_scalars[0], h_scalars[1], h_scalars[2] = adv_dt, gi, lowest
+            h_command[:6] = eq
+            h_command[6:] = k
+            h_ns[0] = ns
             return j, reason
         q[:] = q1
         qd[:] = qd1
@@ -165,13 +181,15 @@ class _Buffers:
         self.x_keep, self.mem_keep = np.empty(30), np.empty(fk.N_MEMORY)
         self.t, self.last_ns, self.low = np.empty(1), np.empty(1, np.int64), np.empty(1)
         self.done, self.command = np.zeros(1, np.int64), np.empty(12)
+        self.handoff = (np.empty(8), np.empty(8), np.empty(kn.NF_SIZE), np.empty(3),
+                        np.empty(12), np.empty(1, np.int64))
 
 
 def eligible(loop) -> bool:
     """Whether the loop's next period may run through quiet_periods: the CPG has answered
     once, no heel strike waits for the CPG or the supervisor, the walker stands."""
     sup = loop.supervisor
-    return (loop.last_ns is not None and loop.walker.fallen is None
+    return (loop.last_ns is not None and loop.walker.fallen is None and loop.handoff is None
             and not loop.assembler.waiting and (sup is None or not sup.waiting))
 
 
@@ -204,7 +222,7 @@ def run_quiet(loop, n_max: int) -> QuietSpan:
     try:
         layout = (leg_index, damp, loop.leg_slots(), flags, normal_index)
         count, reason = quiet_periods(n_max, timing, walker, layout, assembler, arrays,
-                                      (u_e, u_s), state, buf.out)
+                                      (u_e, u_s), state, buf.out, buf.handoff)
     except np.linalg.LinAlgError:  # inside a period's integration, after its CPG step
         count, reason = int(buf.done[0]), LINALG
         arrays[4][:] = buf.x_keep
@@ -216,4 +234,19 @@ def run_quiet(loop, n_max: int) -> QuietSpan:
     if count:
         loop.commit_quiet(t0, span, forces, int(buf.last_ns[0]), buf.command[:6].copy(),
                           buf.command[6:].copy(), float(buf.low[0]))
+    if reason in HANDED_OVER:
+        q1, qd1, nf, (dt, gi, lowest), command, ns = buf.handoff
+        loop.hand_over(Handoff(JointCommands(command[:6].copy(), command[6:].copy()),
+                               int(ns[0]), (q1.copy(), qd1.copy(), float(dt), int(gi),
+                                            float(lowest), nf.copy())))
     return span
+
+
+@dataclasses.dataclass(frozen=True)
+class Handoff:
+    """A period quiet_periods began and handed over: the CPG's command for it, its stamp
+    (ns), and the first kn.advance result of its integration (Walker.step's `first`)."""
+
+    command: JointCommands
+    stamp: int
+    first: tuple

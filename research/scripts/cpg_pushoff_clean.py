@@ -12,6 +12,11 @@ judging window sees such a cycle or not by chance. With two RK4 steps per period
 one, the same walk falls at its 13th step (research/notes/orbits.md, piece 9).
 
     python research/scripts/cpg_pushoff_clean.py SEED GENERATIONS OUT.json [START.json]
+    python research/scripts/cpg_pushoff_clean.py --check SET.json
+
+--check prints, per drive, speed / period spread (ms) / re-landings per step (or x and the
+steps made before a fall) from the stand-in gait and from the 'orbit' start, each with 1, 2
+and 4 RK4 steps per control period.
 
 START.json: an earlier search's best (cpg_pushoff_robust.py's or this script's); default
 data/pushoff/cpg_pushoff_robust.json (the shipped set). Two worker processes.
@@ -46,12 +51,13 @@ def vector(z, drive):
     return np.array([values[n] for n in probe.NAMES])
 
 
-def walk_record(cpg, drive, case=0, duration=DURATION, judged=JUDGED):
+def walk_record(cpg, drive, case=0, duration=DURATION, judged=JUDGED, substeps=None):
     """What one walk did over its last `judged` s: steps, speed, step length, period spread
     (max - min, s), re-landings (stance heel offs after the first, per step), sliding (ms
     per step), and its fall ('' if none). case 0: from the stand-in gait, one RK4 step per
     control period; case 1: from walker_sim's 'orbit' start, two RK4 steps per period (the
-    same gait must not hang on the start or on the integration error)."""
+    same gait must not hang on the start or on the integration error); substeps: RK4 steps
+    per period instead of the case's."""
     from cpg_walker.loop.closed_loop import run
     from walker_sim import pushoff_gaits as pg
     from walker_sim.initial_states import initial_state
@@ -61,7 +67,8 @@ def walk_record(cpg, drive, case=0, duration=DURATION, judged=JUDGED):
     start = pg.start_state() if case == 0 else initial_state('orbit', walker)
     try:
         result = run(duration, record_every=0, start=start, drive=drive, cpg_params=cpg,
-                     walker_params=walker, sim=SimParams(substeps=1 + case))
+                     walker_params=walker,
+                     sim=SimParams(substeps=substeps or 1 + case))
     except Exception as err:  # noqa: BLE001 - a rejected candidate is a fall
         return {'fall': f'{type(err).__name__}: {err}', 'steps': 0}
     times = result.strike_time
@@ -112,12 +119,30 @@ def cost(records):
     return float(c)
 
 
+def check(path, substeps=(1, 2, 4)):
+    """Print each drive's walks from both starts at each number of RK4 steps per period."""
+    z = start(path)
+    for drive in DRIVES:
+        cpg, _ = probe.params_of(vector(z, drive))
+        cells = []
+        for case in (0, 1):
+            for n in substeps:
+                r = walk_record(cpg, drive, case, substeps=n)
+                cells.append(f"{r['speed']:.3f}/{1e3 * r['period_spread']:.0f}"
+                             f"/{r['relandings']:.1f}" if 'speed' in r else
+                             f"x{r['steps']}")
+        print(drive, ' '.join(cells), flush=True)
+
+
 def start(path):
     z = json.loads(Path(path).read_text())['best']
     return np.array(z[:len(CONSTANTS)], float)
 
 
 def main():
+    if sys.argv[1] == '--check':
+        check(sys.argv[2])
+        return
     seed, generations, out = int(sys.argv[1]), int(sys.argv[2]), Path(sys.argv[3])
     path = (sys.argv[4] if len(sys.argv) > 4 else
             ROOT / 'research' / 'data' / 'pushoff' / 'cpg_pushoff_robust.json')

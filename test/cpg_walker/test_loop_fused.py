@@ -107,15 +107,14 @@ def test_a_span_stops_before_the_first_period_with_an_event():
         periods += 1
     span = loop.step_quiet(1000)
     assert span.count == periods and span.reason == fused.EVENT
-    _assert_same_state(loop.snapshot(), _before_last(probe, periods + 1))
-    assert loop.step().events       # the period left over holds the event
-
-
-def _before_last(probe, periods):
-    again = ClosedLoop()
-    for _ in range(periods):
-        again.step()
-    return again.snapshot()
+    # the event's period is handed over half done: its CPG step and the integration to
+    # the event are made, step() finishes it
+    assert loop.handoff is not None and loop.step_quiet(10).count == 0
+    with pytest.raises(RuntimeError, match='half done'):
+        loop.snapshot()
+    result = loop.step()
+    assert result.events and loop.handoff is None
+    _assert_same_state(loop.snapshot(), probe.snapshot())
 
 
 def test_a_waiting_heel_strike_keeps_the_period_out_of_the_fused_path():
