@@ -5,6 +5,8 @@ from dataclasses import dataclass
 import enum
 import math
 
+import numpy as np
+
 from gait_supervisor.errors import MeasurementError
 
 HIP_BUFFER = 5000          # samples kept (10 s at the 2 ms control period)
@@ -193,18 +195,18 @@ class StepMeter:
             MeasurementError: as the single-sample methods, at the first bad sample (the
                 ones before it are recorded).
         """
-        times, hip_x = [float(t) for t in times], [float(x) for x in hip_x]
-        if not times:
+        times = np.asarray(times, dtype=float).reshape(-1)
+        hip_x = np.asarray(hip_x, dtype=float).reshape(-1)
+        if not len(times):
             return
-        ordered = all(a <= b for a, b in zip(times, times[1:]))
-        if (ordered and math.isfinite(times[0]) and math.isfinite(times[-1])
-                and all(map(math.isfinite, hip_x))
+        if (len(hip_x) == len(times) and np.isfinite(times).all()
+                and np.isfinite(hip_x).all() and (np.diff(times) >= 0.0).all()
                 and not (self._hip and times[0] < self._hip[-1][0] - TIME_EPS)):
-            self._hip.extend(zip(times, hip_x))
-            self._contacts.add(times[0], left, right)
-            self._contacts.last_time = times[-1]
+            self._hip.extend(zip(times.tolist(), hip_x.tolist()))
+            self._contacts.add(float(times[0]), left, right)
+            self._contacts.last_time = float(times[-1])
             return
-        for time, x in zip(times, hip_x):
+        for time, x in zip(times.tolist(), hip_x.tolist()):
             self.add_hip_sample(time, x)
             self.add_contacts(time, left, right)
 
