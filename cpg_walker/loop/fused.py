@@ -197,7 +197,8 @@ def run_quiet(loop, n_max: int) -> QuietSpan:
     """Run up to n_max quiet periods of a ClosedLoop in one compiled call.
 
     The loop ends exactly as n ClosedLoop.step calls would leave it; the first period that
-    is not quiet is left for ClosedLoop.step (span.reason says why it stopped).
+    is not quiet is left for ClosedLoop.step (span.reason says why it stopped), handed over
+    half done (loop.handoff) when its integration stopped the kernel.
     """
     if not eligible(loop) or n_max < 1:
         empty = np.empty(0)
