@@ -13,6 +13,11 @@ one, the same walk falls at its 13th step (research/notes/orbits.md, piece 9).
 
     python research/scripts/cpg_pushoff_clean.py SEED GENERATIONS OUT.json [START.json]
     python research/scripts/cpg_pushoff_clean.py --check SET.json
+    python research/scripts/cpg_pushoff_clean.py SEED GENERATIONS OUT.json [START.json] --random
+
+--random: new drives every generation (RANDOM_DRIVES drawn from REGION, each with a random
+start and 1 or 2 RK4 steps per period), so that the set is chosen for the region and not for
+a fixed handful of drives; the result is the search's mean.
 
 --check prints, per drive, speed / period spread (ms) / re-landings per step (or x and the
 steps made before a fall) from the stand-in gait and from the 'orbit' start, each with 1, 2
@@ -106,13 +111,18 @@ def evaluate(args):
     return walk_record(cpg, drive, case)
 
 
+WALK_CAP = 60.0   # a walk costs at most this much, a fall 100: walking always scores better
+
+
 def cost(records):
     """Falls x 100, plus over the walks: spread / 0.5 ms + re-landings per step x 20 +
-    slide / 20 ms, and the speed span's shortfall / 0.02 m/s at either end."""
+    slide / 20 ms, each walk's at most WALK_CAP (only with --random, whose runs are later than
+    the fixed-drive round's), and the speed span's shortfall / 0.02 m/s at either end."""
     walked = [r for r in records if not r.get('fall') and 'speed' in r]
     c = 100.0 * (len(records) - len(walked))
     for r in walked:
-        c += r['period_spread'] / 5e-4 + 20.0 * r['relandings'] + r['slide_ms'] / 20.0
+        one = r['period_spread'] / 5e-4 + 20.0 * r['relandings'] + r['slide_ms'] / 20.0
+        c += min(one, WALK_CAP) if CAPPED else one
     if walked:
         speeds = [r['speed'] for r in walked]
         c += (max(0.0, min(speeds) - SPAN[0]) + max(0.0, SPAN[1] - max(speeds))) / 0.02
@@ -134,6 +144,52 @@ def check(path, substeps=(1, 2, 4)):
         print(drive, ' '.join(cells), flush=True)
 
 
+REGION = ((0.44, 0.51), (0.80, 1.15))   # the drive region --random draws from
+RANDOM_DRIVES = 16                      # drives per generation with --random
+CAPPED = '--random' in sys.argv
+
+
+def random_cases(rng):
+    """RANDOM_DRIVES drives drawn uniformly from REGION, each with a random start (0: the
+    stand-in gait, 1: 'orbit') and 1 or 2 RK4 steps per period."""
+    (e0, e1), (s0, s1) = REGION
+    return [((float(rng.uniform(e0, e1)), float(rng.uniform(s0, s1))), int(rng.integers(2)),
+             int(rng.integers(1, 3))) for _ in range(RANDOM_DRIVES)]
+
+
+def evaluate_random(args):
+    z, (drive, case, substeps) = args
+    cpg, _ = probe.params_of(vector(z, drive))
+    return walk_record(cpg, drive, case, substeps=substeps)
+
+
+def search_random(seed, generations, out, mean):
+    """Cross-entropy over the constants with new random drives every generation, the same
+    for every candidate of it; the mean is the result (a best-so-far would be the one that
+    drew the easiest drives)."""
+    rng = np.random.default_rng(seed)
+    sigma, population, elite = 0.03 * (HI - LO), 20, 5
+    with Pool(2) as pool:
+        for g in range(generations):
+            cases = random_cases(rng)
+            xs = np.clip(mean + sigma * rng.standard_normal((population, len(mean))), LO, HI)
+            xs[0] = mean
+            flat = pool.map(evaluate_random, [(z, c) for z in xs for c in cases], chunksize=1)
+            records = [flat[i * len(cases):(i + 1) * len(cases)] for i in range(population)]
+            costs = np.array([cost(r) for r in records])
+            walked = [sum(1 for r in rs if not r.get('fall') and 'speed' in r) for rs in records]
+            print(f'generation {g}: mean walks {walked[0]}/{len(cases)} (cost {costs[0]:.0f}), '
+                  f'best {walked[int(np.argmin(costs))]}/{len(cases)} (cost {costs.min():.0f}),'
+                  f' median cost {np.median(costs):.0f}', flush=True)
+            top = xs[np.argsort(costs, kind='stable')[:elite]]
+            mean = top.mean(axis=0)
+            sigma = np.maximum(0.7 * sigma + 0.3 * top.std(axis=0), 0.005 * (HI - LO))
+            out.write_text(json.dumps({'best': [float(v) for v in mean], 'names': CONSTANTS,
+                                       'generation': g, 'seed': seed, 'random': True,
+                                       'last_cases': cases, 'last_records': records[0]},
+                                      default=str, indent=1) + '\n')
+
+
 def start(path):
     z = json.loads(Path(path).read_text())['best']
     return np.array(z[:len(CONSTANTS)], float)
@@ -143,10 +199,16 @@ def main():
     if sys.argv[1] == '--check':
         check(sys.argv[2])
         return
+    random = '--random' in sys.argv
+    if random:
+        sys.argv.remove('--random')
     seed, generations, out = int(sys.argv[1]), int(sys.argv[2]), Path(sys.argv[3])
     path = (sys.argv[4] if len(sys.argv) > 4 else
             ROOT / 'research' / 'data' / 'pushoff' / 'cpg_pushoff_robust.json')
     mean, sigma = np.clip(start(path), LO, HI), 0.03 * (HI - LO)
+    if random:
+        search_random(seed, generations, out, mean)
+        return
 
     def report(g, best, records, costs, seconds):
         walks = ' '.join(f"{r['speed']:.2f}/{1e3 * r['period_spread']:.0f}"

@@ -2,10 +2,11 @@
 cpg_controller walks without a supervisor) inside the stable part of its gait map
 (data/experiments/gait_map_pushoff, research/notes/orbits.md piece 8).
 
-    python research/scripts/pushoff_config.py [BEST.json]
+    python research/scripts/pushoff_config.py [BEST.json] [--out PATH]
 
-BEST.json: a cpg_pushoff_robust.py result (its 19 constants); without it the set searched
-at 1.00 m/s (research/data/pushoff/cpg_pushoff_1.00.json, piece 7).
+BEST.json: a cpg_pushoff_robust.py or cpg_pushoff_clean.py result (its 19 constants);
+without it the set searched at 1.00 m/s (research/data/pushoff/cpg_pushoff_1.00.json,
+piece 7). --out: write PATH instead of config/pushoff/cpg.yaml.
 """
 
 from pathlib import Path
@@ -34,6 +35,11 @@ def main():
     os.environ['CPG_BASE'] = 'programs'
     import cpg_pushoff_probe as probe
     from cpg_controller.params import cpg_yaml, load_cpg_params
+    out = ROOT / 'config' / 'pushoff' / 'cpg.yaml'
+    if '--out' in sys.argv:
+        at = sys.argv.index('--out')
+        out = Path(sys.argv[at + 1]).resolve()
+        del sys.argv[at:at + 2]
     if len(sys.argv) > 1:
         import cpg_pushoff_robust as robust
         z = np.array(json.loads(Path(sys.argv[1]).read_text())['best'])
@@ -44,7 +50,6 @@ def main():
         cpg, _ = probe.params_of(np.array(json.loads(data.read_text())['best']))
         source = data.relative_to(ROOT)
     cpg = cpg.with_values(drive={'u_e_nominal': NOMINAL[0], 'u_s_nominal': NOMINAL[1]})
-    out = ROOT / 'config' / 'pushoff' / 'cpg.yaml'
     out.write_text(cpg_yaml(cpg, HEADER.format(source=source)))
     assert load_cpg_params(out) == cpg
     print(f'wrote {out}')
