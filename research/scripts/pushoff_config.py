@@ -44,7 +44,8 @@ def main():
         import cpg_pushoff_robust as robust
         z = np.array(json.loads(Path(sys.argv[1]).read_text())['best'])
         cpg, _ = probe.params_of(robust.vector(z, NOMINAL))
-        source = Path(sys.argv[1]).resolve().relative_to(ROOT)
+        source = Path(sys.argv[1]).resolve()
+        source = source.relative_to(ROOT) if source.is_relative_to(ROOT) else source
     else:
         data = ROOT / 'research' / 'data' / 'pushoff' / 'cpg_pushoff_1.00.json'
         cpg, _ = probe.params_of(np.array(json.loads(data.read_text())['best']))
