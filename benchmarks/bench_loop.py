@@ -20,6 +20,7 @@ real-time factor and the ratio run for run.
 
 import argparse
 import cProfile
+import gc
 import math
 import os
 import pstats
@@ -59,6 +60,7 @@ def timed(sim_time: float, supervised: bool, period_by_period: bool = False):
     if period_by_period:
         closed_loop.fused_equivalent = lambda loop: False
     try:
+        gc.collect()   # every run starts from a collected heap
         t0 = time.perf_counter()
         result = run(sim_time, record_every=0, **args)
         wall = time.perf_counter() - t0
@@ -80,6 +82,7 @@ def mujoco_rtf(sim_time: float) -> float | None:
     model.opt.timestep = 0.002
     data = mujoco.MjData(model)
     steps = int(round(sim_time / model.opt.timestep))
+    gc.collect()
     t0 = time.perf_counter()
     for k in range(steps):
         phase = 2.0 * math.pi * 1.1 * data.time
