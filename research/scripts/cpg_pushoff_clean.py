@@ -45,15 +45,8 @@ DRIVES.append((0.475, 1.075))
 SPAN = (0.83, 1.15)       # m/s the walks' speeds should span
 DURATION = 36.0           # s walked per drive
 JUDGED = 16.0             # s at the end over which a walk is judged
-CONSTANTS = [n for n in probe.NAMES if not n.startswith('drive.')]
-LO = np.array([probe.KNOBS[n][0] for n in CONSTANTS])
-HI = np.array([probe.KNOBS[n][1] for n in CONSTANTS])
-
-
-def vector(z, drive):
-    values = dict(zip(CONSTANTS, z))
-    values['drive.u_e'], values['drive.u_s'] = drive
-    return np.array([values[n] for n in probe.NAMES])
+CONSTANTS, LO, HI = probe.constant_box()
+vector = probe.with_drive
 
 
 def walk_record(cpg, drive, case=0, duration=DURATION, judged=JUDGED, substeps=None):

@@ -83,6 +83,20 @@ def mapped(program, trigger_height=0.15, trigger_knee=0.01):
             getattr(getattr(carried, k.split('.')[0]), k.split('.')[1]) for k in NAMES]
 
 
+def constant_box():
+    """(names, low, high) of the knobs that are not the drive (NAMES' order)."""
+    names = [n for n in NAMES if not n.startswith('drive.')]
+    return (names, np.array([KNOBS[n][0] for n in names]),
+            np.array([KNOBS[n][1] for n in names]))
+
+
+def with_drive(z, drive):
+    """A vector in NAMES' order of constants z (constant_box's order) at drive (u_e, u_s)."""
+    values = dict(zip(constant_box()[0], z))
+    values['drive.u_e'], values['drive.u_s'] = drive
+    return np.array([values[n] for n in NAMES])
+
+
 def params_of(x):
     """(CpgParams, drive) of a vector in NAMES' order."""
     sections = {}

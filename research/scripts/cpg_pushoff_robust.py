@@ -51,15 +51,8 @@ else:
                                                                          (0.50, 1.0)]
 SPAN = (0.83, 1.15)
 DURATION = 15.0 if WIDE else 12.0
-CONSTANTS = [n for n in probe.NAMES if not n.startswith('drive.')]
-LO = np.array([probe.KNOBS[n][0] for n in CONSTANTS])
-HI = np.array([probe.KNOBS[n][1] for n in CONSTANTS])
-
-
-def vector(z, drive):
-    values = dict(zip(CONSTANTS, z))
-    values['drive.u_e'], values['drive.u_s'] = drive
-    return np.array([values[n] for n in probe.NAMES])
+CONSTANTS, LO, HI = probe.constant_box()
+vector = probe.with_drive
 
 
 def evaluate(args):
