@@ -8,6 +8,10 @@
    worker: wall time per task with the client alone, and through run_sweep with its CSV
    store (a row written and fsync'ed per point) and progress line.
 
+3. Ceiling: the same points run one after another in a plain process (no dask), alone and
+   as two such processes side by side: what two cores give two processes on this machine,
+   the bound on the speedup of 1.
+
 Every number is printed with the 1-minute load average when it was taken; --repeats runs
 give the best and the spread.
 
@@ -18,6 +22,7 @@ import argparse
 import io
 import logging
 import os
+import subprocess
 import sys
 import tempfile
 import time
@@ -43,6 +48,34 @@ def timed_points(client, tasks) -> float:
     if bad:
         raise SystemExit(f'a benchmark point failed: {bad[0]}')
     return wall, sum(r['sim_time'] for r in records)
+
+
+CEILING_SCRIPT = """
+import sys, time
+from cpg_walker.sweeps import execute, gait_map
+points, duration = int(sys.argv[1]), float(sys.argv[2])
+half = (points + 1) // 2
+u_e = [round(0.40 + 0.10 * k / max(1, half - 1), 6) for k in range(half)]
+tasks = gait_map.tasks(u_e, [0.95, 1.05], duration)[:points]
+execute(gait_map.tasks([0.5], [1.0], 0.1)[0])
+t0 = time.perf_counter()
+for task in tasks:
+    execute(task)
+print(time.perf_counter() - t0)
+"""
+
+
+def ceiling(points: int, duration: float) -> tuple[float, float]:
+    """(s for the points in one plain process alone, mean s in each of two run side by side):
+    what two cores give two processes here, with no scheduler at all."""
+    env = dict(os.environ, PYTHONPATH=str(Path(__file__).resolve().parents[1]))
+    cmd = [sys.executable, '-c', CEILING_SCRIPT, str(points), str(duration)]
+    alone = float(subprocess.run(cmd, env=env, capture_output=True, text=True,
+                                 check=True).stdout)
+    both = [subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, text=True)
+            for _ in range(2)]
+    side = [float(p.communicate()[0]) for p in both]
+    return alone, sum(side) / 2
 
 
 def spread(values) -> str:
@@ -102,6 +135,10 @@ def main() -> None:
     per_repeat = ', '.join(f'{s:.2f}' for s in speedups)
     print(f'speedup 1 -> 2 workers (best time against best time): '
           f'{min(walls[1]) / min(walls[2]):.2f}x; per repeat {per_repeat} ({load()})')
+    alone, side = ceiling(args.points, args.duration)
+    print(f'ceiling without dask: the same {args.points} points in one plain process '
+          f'{alone:.3f} s, in each of two side by side {side:.3f} s: two processes give '
+          f'{2 * alone / side:.2f}x ({load()})')
     # The whole layer: run_sweep with its store and progress, one worker, empty tasks.
     with tempfile.TemporaryDirectory() as out:
         per = []
