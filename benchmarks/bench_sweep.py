@@ -89,7 +89,10 @@ def main() -> None:
     ap.add_argument('--trivial', type=int, default=500, help='empty tasks for the overhead')
     ap.add_argument('--repeats', type=int, default=3)
     args = ap.parse_args()
+    import dask
     from dask.distributed import Client, LocalCluster
+
+    from cpg_walker.sweeps.runner import WORKER_CONFIG
 
     # Drives inside the built-in defaults' stable region (research/notes/gait_map.md): every point
     # walks the whole duration, so the points cost alike.
@@ -101,9 +104,10 @@ def main() -> None:
     try:
         for workers in (1, 2):
             t0 = time.perf_counter()
-            clusters[workers] = LocalCluster(n_workers=workers, threads_per_worker=1,
-                                             processes=True, dashboard_address=':0',
-                                             silence_logs=logging.ERROR)
+            with dask.config.set(WORKER_CONFIG):   # as run_sweep's own clusters
+                clusters[workers] = LocalCluster(n_workers=workers, threads_per_worker=1,
+                                                 processes=True, dashboard_address=':0',
+                                                 silence_logs=logging.ERROR)
             client = clients[workers] = Client(clusters[workers])
             print(f'{workers} worker(s): cluster start {time.perf_counter() - t0:.2f} s')
             # Warm every worker: imports and the numba cache, as a long sweep amortises.

@@ -91,10 +91,23 @@ def _client(workers: Optional[int], scheduler: Optional[str], processes: bool):
             return Client(scheduler, timeout='20s'), None
         except (OSError, TimeoutError) as err:
             raise SweepError(f'cannot reach the scheduler {scheduler}: {err}') from None
-    cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
-                           processes=processes, dashboard_address=':0',
-                           silence_logs=logging.ERROR)
+    import dask
+    with dask.config.set(WORKER_CONFIG):
+        cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1,
+                               processes=processes, dashboard_address=':0',
+                               silence_logs=logging.ERROR)
     return Client(cluster), cluster
+
+
+# A worker's event loop wakes up for its statistical profiler every 10 ms, its tick every
+# 20 ms and its memory monitor every 100 ms by default, and each wake-up takes the GIL from
+# the task: a 1-worker cluster walked the benchmark's points 10 % slower than a plain
+# process (benchmarks/bench_sweep.py, 1.846 against 1.669 s); without the profiler and with
+# slower ticks, as fast. Workers of an existing cluster (--scheduler) keep their own config.
+WORKER_CONFIG = {'distributed.worker.profile.enabled': False,
+                 'distributed.admin.tick.interval': '200ms',
+                 'distributed.worker.memory.monitor-interval': '1s',
+                 'distributed.admin.system-monitor.interval': '2s'}
 
 
 def run_sweep(tasks: Sequence[Task], store: ResultStore, *, workers: Optional[int] = None,
