@@ -50,13 +50,21 @@ def timed_points(client, tasks) -> float:
     return wall, sum(r['sim_time'] for r in records)
 
 
+def benchmark_tasks(points: int, duration: float) -> list:
+    """The gait-map points of the speedup runs: drives inside the built-in defaults' stable
+    region (research/notes/gait_map.md), so that every point walks the whole duration and
+    the points cost alike."""
+    half = (points + 1) // 2
+    u_e = [round(0.40 + 0.10 * k / max(1, half - 1), 6) for k in range(half)]
+    return gait_map.tasks(u_e, [0.95, 1.05], duration)[:points]
+
+
 CEILING_SCRIPT = """
 import sys, time
+sys.path.insert(0, sys.argv[3])
+from bench_sweep import benchmark_tasks
 from cpg_walker.sweeps import execute, gait_map
-points, duration = int(sys.argv[1]), float(sys.argv[2])
-half = (points + 1) // 2
-u_e = [round(0.40 + 0.10 * k / max(1, half - 1), 6) for k in range(half)]
-tasks = gait_map.tasks(u_e, [0.95, 1.05], duration)[:points]
+tasks = benchmark_tasks(int(sys.argv[1]), float(sys.argv[2]))
 execute(gait_map.tasks([0.5], [1.0], 0.1)[0])
 t0 = time.perf_counter()
 for task in tasks:
@@ -69,7 +77,8 @@ def ceiling(points: int, duration: float) -> tuple[float, float]:
     """(s for the points in one plain process alone, mean s in each of two run side by side):
     what two cores give two processes here, with no scheduler at all."""
     env = dict(os.environ, PYTHONPATH=str(Path(__file__).resolve().parents[1]))
-    cmd = [sys.executable, '-c', CEILING_SCRIPT, str(points), str(duration)]
+    cmd = [sys.executable, '-c', CEILING_SCRIPT, str(points), str(duration),
+           str(Path(__file__).resolve().parent)]
     alone = float(subprocess.run(cmd, env=env, capture_output=True, text=True,
                                  check=True).stdout)
     both = [subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, text=True)
@@ -94,11 +103,7 @@ def main() -> None:
 
     from cpg_walker.sweeps.runner import WORKER_CONFIG
 
-    # Drives inside the built-in defaults' stable region (research/notes/gait_map.md): every point
-    # walks the whole duration, so the points cost alike.
-    half = (args.points + 1) // 2
-    u_e = [round(0.40 + 0.10 * k / max(1, half - 1), 6) for k in range(half)]
-    tasks = gait_map.tasks(u_e, [0.95, 1.05], args.duration)[:args.points]
+    tasks = benchmark_tasks(args.points, args.duration)
     walls = {1: [], 2: []}
     clusters, clients = {}, {}
     try:

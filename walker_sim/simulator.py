@@ -196,7 +196,7 @@ class Walker:
                 break
         if self.mode.foot2 != Foot.AIR:
             self._foot2_was_down = True
-        elif not self.fallen and not self.swing_started and self._foot2_was_down:
+        elif self._swing_may_start():
             # A swing is a lift of a foot that was on the ground (not a drop from the air).
             heights = self.model.heights(self.q)
             self.swing_started = bool(min(heights[2], heights[3]) > self.sim.swing_clearance)
@@ -210,9 +210,14 @@ class Walker:
         side-to-leg index and joint damping of the mode, and whether a swing may start."""
         m, anchors = self.mode.arrays()
         idx, damp = self._leg_layout(self.mode, self.stance)
-        swing_check = (self.mode.foot2 == Foot.AIR and not self.swing_started
-                       and self._foot2_was_down)
-        return (self.model.P, self.model.arms, m, anchors, self._offsets), idx, damp, swing_check
+        return ((self.model.P, self.model.arms, m, anchors, self._offsets), idx, damp,
+                self._swing_may_start())
+
+    def _swing_may_start(self) -> bool:
+        """Whether the end of a period may start the swing: foot 2 in the air after having
+        been down, no swing yet, not fallen."""
+        return (self.mode.foot2 == Foot.AIR and not self.swing_started
+                and self._foot2_was_down and not self.fallen)
 
     def commit_quiet(self, t: float, q: np.ndarray, qd: np.ndarray, forces: np.ndarray,
                      commands: JointCommands, lowest: float) -> None:

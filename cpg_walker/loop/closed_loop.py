@@ -23,9 +23,7 @@ With a scenario, the scenario player's targets reach the supervisor at the playe
 
 from __future__ import annotations
 
-import dataclasses
 import math
-from typing import Optional
 
 import numpy as np
 
@@ -33,11 +31,13 @@ from cpg_controller.assembly import SensorAssembler
 from cpg_controller.errors import CpgError
 from cpg_controller.fast_kernels import R_PITCH as _R_PITCH
 from cpg_controller.kinematics import pitch_from_quaternion
-from cpg_controller.network import Cpg, CpgState
+from cpg_controller.network import Cpg
 from cpg_controller.params import CpgParams
 from cpg_controller.signals import JOINT_NAMES
 from cpg_walker.loop import fused
 from cpg_walker.loop.kernels import clamped_commands, topic_values
+from cpg_walker.loop.records import (  # noqa: F401 - re-exported
+    LoopState, NS, RunResult, rebased, result_of, stamp_ns, stamp_seconds, steady_metrics)
 from walker_sim import messages
 from walker_sim.kernels import NF_SIZE, THB as _THB
 from walker_sim.errors import WalkerError
@@ -46,71 +46,12 @@ from walker_sim.simulator import JointCommands, Walker, WalkerState
 from walker_sim.standin import orbit_state
 
 __all__ = ['ClosedLoop', 'LoopState', 'RunResult', 'rebased', 'run', 'steady_metrics']
+# (LoopState, RunResult, rebased, steady_metrics and the stamps live in loop.records)
 
-NS = 1_000_000_000
 _FORCE_INDEX = np.arange(NF_SIZE, dtype=np.float64)  # forces whose values are their indices
 _SLOTS = {'left': np.arange(6), 'right': np.array([3, 4, 5, 0, 1, 2])}  # messages.leg_to_sides
 TICK_PERIOD = 0.01  # s of sim time between the scenario player's ticks (its default)
 QUIET_CHUNK = 2048  # periods at most per compiled call of run()
-
-
-def stamp_ns(t: float) -> int:
-    """Integer nanoseconds of a sim time (s), rounded as walker_sim stamps its messages."""
-    return int(round(t * 1e9))
-
-
-def stamp_seconds(ns: int) -> float:
-    """Float seconds of a stamp, as the supervisor converts builtin_interfaces/Time."""
-    return ns // NS + (ns % NS) * 1e-9
-
-
-@dataclasses.dataclass(frozen=True)
-class LoopState:
-    """Everything the loop carries between control periods (for resuming a run).
-
-    Attributes:
-        walker: the simulator's state at the end of the last period.
-        cpg: the CPG's state (a copy).
-        forces: named contact forces at `walker` (kernels.NF_*), N.
-        command: the command held over the last period.
-        last_strike_ns: stamp of the CPG's latest consumed heel strike, ns (or None).
-        pending: heel strikes (stamp ns, side) not yet seen by the CPG.
-        last_ns: stamp of the CPG's last step, ns (None before its first answer).
-        drive: (u_e, u_s) for the next CPG step (-).
-    """
-
-    walker: WalkerState
-    cpg: CpgState
-    forces: np.ndarray
-    command: JointCommands
-    last_strike_ns: Optional[int]
-    pending: tuple
-    last_ns: Optional[int]
-    drive: tuple
-
-
-def rebased(state: LoopState, params: WalkerParams | None = None,
-            drive=None) -> LoopState:
-    """The same loop state moved to sim time 0 and to stance heel 1 at 0 along the ground.
-
-    Time moves by the whole nanoseconds of the walker's time, so every stamp difference the
-    CPG sees is kept; the walker moves along the ground line (anchors included).
-
-    Args:
-        state: a LoopState.
-        params: walker parameters (the slope), defaults when None.
-        drive: a new (u_e, u_s) to continue with, or None to keep the state's.
-    """
-    from walker_sim.initial_states import shifted_along_ground
-    params = params if params is not None else WalkerParams()
-    offset = stamp_ns(state.walker.t)
-    w = shifted_along_ground(state.walker, params, -state.walker.mode.anchors[0])
-    w = dataclasses.replace(w, t=state.walker.t - offset * 1e-9)
-    shift = (lambda ns: None if ns is None else ns - offset)  # noqa: E731
-    return dataclasses.replace(
-        state, walker=w, last_strike_ns=shift(state.last_strike_ns),
-        pending=tuple((ns - offset, side) for ns, side in state.pending),
-        last_ns=shift(state.last_ns), drive=state.drive if drive is None else tuple(drive))
 
 
 class ClosedLoop:
@@ -338,61 +279,6 @@ class ClosedLoop:
 _FUSED_CONTROL, _FUSED_STEP = ClosedLoop._control, ClosedLoop.step  # what quiet_periods does
 
 
-@dataclasses.dataclass
-class RunResult:
-    """A closed-loop run: per-step metrics, the sampled trajectory, events and the outcome.
-
-    Attributes:
-        strike_time: heel-strike times, s.
-        strike_side: 'left' / 'right' per heel strike.
-        strike_hip_x: hip x at each heel strike, m (linear between the two period ends
-            around it, as the supervisor measures it).
-        strike_heel_x: the striking heel's position along the ground, m.
-        step_length, step_period, step_frequency, speed: per step (heel strike i to
-            i + 1), m, s, Hz, m/s; the first strike of a run starts the first step.
-        step_drive: (u_e, u_s) in effect at the end of each step.
-        t, q, qd: trajectory sampled every `record_every` periods, s, (n, 8), (n, 8).
-        events: (time s, kind, side) of every event.
-        fell: True when the walker fell (or a core failed); reason says why.
-        snapshots: LoopState at the end of each period containing a heel strike.
-        final: LoopState at the end of the run.
-    """
-
-    strike_time: np.ndarray
-    strike_side: list
-    strike_hip_x: np.ndarray
-    strike_heel_x: np.ndarray
-    step_drive: np.ndarray
-    t: np.ndarray
-    q: np.ndarray
-    qd: np.ndarray
-    events: list
-    fell: bool
-    reason: str
-    snapshots: list
-    final: LoopState
-
-    @property
-    def step_period(self) -> np.ndarray:
-        """s per step."""
-        return np.diff(self.strike_time)
-
-    @property
-    def step_length(self) -> np.ndarray:
-        """m of hip travel per step."""
-        return np.diff(self.strike_hip_x)
-
-    @property
-    def step_frequency(self) -> np.ndarray:
-        """Hz per step."""
-        return 1.0 / self.step_period
-
-    @property
-    def speed(self) -> np.ndarray:
-        """m/s per step."""
-        return self.step_length / self.step_period
-
-
 def run(duration: float | None, record_every: int = 1, keep_snapshots: bool = False,
         **loop_args) -> RunResult:
     """Run the closed loop for `duration` s of sim time (or to the scenario's end).
@@ -454,7 +340,7 @@ def run(duration: float | None, record_every: int = 1, keep_snapshots: bool = Fa
             reason = loop.walker.fallen
             break
         k += 1
-    return _result(strikes, t_rec[:rec], q_rec[:rec], qd_rec[:rec], events, reason,
+    return result_of(strikes, t_rec[:rec], q_rec[:rec], qd_rec[:rec], events, reason,
                    snapshots, loop.snapshot())
 
 
@@ -464,39 +350,3 @@ def fused_equivalent(loop: ClosedLoop) -> bool:
     period by period)."""
     cls = type(loop)
     return cls._control is _FUSED_CONTROL and cls.step is _FUSED_STEP
-
-
-def _result(strikes, t, q, qd, events, reason, snapshots, final) -> RunResult:
-    cols = list(zip(*strikes)) if strikes else [(), (), (), (), ()]
-    return RunResult(
-        strike_time=np.array(cols[0], dtype=float), strike_side=list(cols[1]),
-        strike_hip_x=np.array(cols[2], dtype=float),
-        strike_heel_x=np.array(cols[3], dtype=float),
-        step_drive=np.array(cols[4], dtype=float).reshape(-1, 2)[1:],
-        t=t, q=q, qd=qd, events=events, fell=bool(reason), reason=reason,
-        snapshots=snapshots, final=final)
-
-
-def steady_metrics(result: RunResult, steps: int = 10) -> dict:
-    """Means over the last `steps` steps and how much they still change.
-
-    Returns:
-        dict with 'speed' m/s, 'step_length' m, 'step_period' s, 'step_frequency' Hz
-        (frequency = 1 / mean period), 'speed_change' (largest |V(n) - V(n-1)| m/s over
-        them), 'period_change' (largest |T(n) - T(n-1)| s), 'steps' (steps walked); NaN
-        values when fewer than steps + 1 steps were walked.
-    """
-    period, length = result.step_period, result.step_length
-    out = {'steps': len(period)}
-    if len(period) < steps + 1:
-        nan = math.nan
-        out.update(speed=nan, step_length=nan, step_period=nan, step_frequency=nan,
-                   speed_change=nan, period_change=nan)
-        return out
-    p, L = period[-steps:], length[-steps:]
-    v = L / p
-    out.update(speed=float(L.sum() / p.sum()), step_length=float(L.mean()),
-               step_period=float(p.mean()), step_frequency=float(1.0 / p.mean()),
-               speed_change=float(np.max(np.abs(np.diff(v)))),
-               period_change=float(np.max(np.abs(np.diff(p)))))
-    return out
