@@ -31,6 +31,7 @@ hip:
   stiffness: 195.83                     # N m/rad, [0, 1000], SI
   reset_strength: 1.0                   # -, [0, 1], Taga-style phase reset, 1 = full
   reset_phase: 0.242882                 # rad, [-3.14159, 3.14159], psi, SI
+  swing_flexion: 0.0                    # rad, [0, 1], non-stance hip from heel strike to its knee gate; 0 = off
   washout_gain: 0.306925                # s/rad, [0, 10], set G; 3.0 gave a complex pair
   washout_reference_rate: 1.0           # -, [0.001, 1], 1 = previous step; < 1 = running mean
   equilibrium_min: -0.6                 # rad, [-1.5, 1.5], SP

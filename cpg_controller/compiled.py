@@ -57,6 +57,7 @@ def pack_constants(c, p, cycle) -> np.ndarray:
         fk.K_KNEE_EXTENSION_ANGLE: c.knee_extension_angle,
         fk.K_KNEE_EXTENSION_RATE: c.knee_extension_rate,
         fk.K_HIP_RATE_TO_EQ: c.hip_rate_to_equilibrium,
+        fk.K_HIP_SWING_FLEXION: c.hip_swing_flexion,
         fk.K_ANKLE_RATE_TO_EQ: c.ankle_rate_to_equilibrium,
         fk.K_LEVEL_GAIN: c.level_gain, fk.K_LEVEL_ANGLE: c.level_angle,
         fk.K_HIP_STIFFNESS: c.hip_stiffness, fk.K_KNEE_STIFFNESS: c.knee_stiffness,

@@ -50,6 +50,7 @@ class NetworkConstants:
         self.knee_extension_delay, self.knee_extension_angle = (k.extension_delay,
                                                                 k.extension_inter_leg_angle)
         self.knee_extension_rate = k.extension_rate_to_equilibrium
+        self.hip_swing_flexion = h.swing_flexion
         self.knee_clearance_gain, self.ankle_clearance_gain = k.clearance_gain, a.clearance_gain
         self.clearance_reference = k.clearance_reference
         self._ankle_offset_nominal = (a.offset_stance, a.offset_trailing, a.offset_swing)

@@ -70,8 +70,8 @@ S_STANCE_LEG, S_TIME_SINCE_STRIKE, S_HEEL_STRIKE, S_HEEL_STRIKE_LEG, N_SENSORS =
  K_DORSIFLEXION_RATE_STIFFNESS, K_PUSH_OFFSET, K_PUSH_STIFFNESS, K_PUSH_HEIGHT, K_PUSH_KNEE,
  K_HEEL_PUSH_OFFSET, K_HEEL_PUSH_STIFFNESS, K_HEEL_PUSH_TAU, K_HEEL_OFF_HEIGHT,
  K_STIFFNESS_EXPONENT, K_TOUCHDOWN_TAU, K_TOUCHDOWN_GAIN, K_RESET_STRENGTH, K_HIP_TONIC,
- K_WASHOUT_GAIN, K_WASHOUT_REFERENCE_RATE, K_MAX_SUBSTEP, N_CONSTANTS) = _offsets(
-    12, 12, 6, 6, 6, 6, 6, 6, 6, 3, 3, 8, *[1] * 34)
+ K_WASHOUT_GAIN, K_WASHOUT_REFERENCE_RATE, K_MAX_SUBSTEP, K_HIP_SWING_FLEXION,
+ N_CONSTANTS) = _offsets(12, 12, 6, 6, 6, 6, 6, 6, 6, 3, 3, 8, *[1] * 35)
 
 # Command block written by cpg_commands: equilibria, stiffnesses, unit outputs, S states.
 C_EQUILIBRIUM, C_STIFFNESS, C_UNIT, C_ACTIVATION, N_COMMANDS = _offsets(6, 6, 6, 6)
@@ -336,6 +336,8 @@ def _equilibria(k, x, mem, sensors, roles, push, out):
         e[hip] += ((hip_factor - 1.0) * k[K_OUTPUT_GAIN + hip] * out[C_UNIT + hip]
                      - k[K_HIP_RATE_TO_EQ] * sensors[base + S_HIP_RATE])
         role = roles[leg]
+        if role != STANCE and mem[M_KNEE_EXTENDING + leg] == 0.0:
+            e[hip] += k[K_HIP_SWING_FLEXION]
         value = e[ankle] + k[K_ANKLE_OFFSET + role]
         if role == STANCE:
             value += mem[M_TOUCHDOWN + 2 * leg + 1]

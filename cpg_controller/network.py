@@ -378,7 +378,7 @@ class Cpg:
         unit = (y[0::2] - y[1::2]).tolist()
         activation = st.x[S].tolist()
         eq = fb.equilibria(c, unit, sensors, roles, st.touchdown, st.hip_factor,
-                           st.push_off_level)
+                           st.push_off_level, st.knee_extending)
         k = fb.stiffnesses(c, activation, sensors, roles, u_s, st.push_off_level)
         self.unit_outputs = unit + activation
         return JointCommands(equilibrium=eq, stiffness=k)

@@ -64,6 +64,9 @@ class HipParams:
     stiffness: float = _field(195.83, 'N m/rad', 0.0, 1000.0, 'SI')
     reset_strength: float = _field(1.0, '-', 0.0, 1.0, 'Taga-style phase reset, 1 = full')
     reset_phase: float = _field(0.242882, 'rad', -math.pi, math.pi, 'psi, SI')
+    swing_flexion: float = _field(
+        0.0, 'rad', 0.0, 1.0,
+        'flexion added to the non-stance hip from heel strike to its knee gate; 0 = off')
     washout_gain: float = _field(3.0, 's/rad', 0.0, 10.0, 'closed loop: 2 flips, 4.5 falls')
     washout_reference_rate: float = _field(1.0, '-', 0.001, 1.0,
                                            'a: 1 = previous step, < 1 = running mean')

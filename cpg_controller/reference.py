@@ -19,6 +19,7 @@ Inputs to the twelve neurons (dimensionless; leg roles from signals.py):
 Outputs (rad for equilibria, N m/rad for stiffnesses), then clipped to the joint's range:
 
     hip:    phi_eq = offset + g (1 + eps) (y_f - y_e) - g_rate phi_dot_hip
+            + a_sw for the non-stance leg from heel strike until its knee gate opens
     knee:   phi_eq = offset + g (y_f - y_e) + g_ext max(0, -phi_dot_knee)  (extension
             damping of k g_ext N m s/rad, softening the knee strike)
     ankle:  base = offset[role] + g (y_f - y_e) + z_touchdown (stance role only)
@@ -31,6 +32,11 @@ Outputs (rad for equilibria, N m/rad for stiffnesses), then clipped to the joint
     push-off burst (push_off_active): stance ankle phi_eq + a_push, k + k_push
     heel-off burst (level r in [0, 1]): stance ankle phi_eq + a_h r, k + k_h r (k only
           with the foot on the ground)
+
+a_sw = hip.swing_flexion (0 = off) is the hip flexors' burst of pre- and initial swing: the
+trailing leg flexes at the hip as soon as the new stance heel lands, so that its toe leaves
+the ground at once rather than grazing and sliding on it; it ends, as a step, when the knee
+gate opens for the knee's extension in late swing, which starts the leg's retraction.
 
 eps is the hip washout factor set at heel strike, z_touchdown the decaying offset that makes
 the new stance ankle's equilibrium match the foot at touchdown (network.py).
@@ -144,10 +150,11 @@ def update_heel_off_push(c, sensors: Sensors, stance: int, state, dt: float) -> 
 
 
 def equilibria(c, unit_out: list, sensors: Sensors, roles, touchdown: list,
-               hip_factor: float, heel_push: float = 0.0) -> np.ndarray:
+               hip_factor: float, heel_push: float = 0.0,
+               extending: tuple = (True, True)) -> np.ndarray:
     """Joint equilibria (6, rad) from the E-unit outputs (6, a list of floats).
 
-    heel_push is the heel-off burst level r (0 to 1).
+    heel_push is the heel-off burst level r (0 to 1); extending the knee gates (per leg).
     """
     out = [g * y + o for g, y, o in zip(c.output_gain_list, unit_out, c.offset_list)]
     push = push_off_active(c, sensors, roles)
@@ -158,6 +165,8 @@ def equilibria(c, unit_out: list, sensors: Sensors, roles, touchdown: list,
         out[hip] += ((hip_factor - 1.0) * c.output_gain_list[hip] * unit_out[hip]
                      - c.hip_rate_to_equilibrium * data.hip_rate)
         role = roles[leg]
+        if role != STANCE and not extending[leg]:
+            out[hip] += c.hip_swing_flexion
         base = out[ankle] + c.ankle_offset[role]
         if role == STANCE:
             base += touchdown[leg][1]

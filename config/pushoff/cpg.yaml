@@ -22,6 +22,7 @@ hip:
   stiffness: 172.2522564343088            # N m/rad, [0.0, 1000.0], built-in 195.83
   reset_strength: 1.0                     # -, [0.0, 1.0], Taga-style phase reset, 1 = full
   reset_phase: 0.2196939268624915         # rad, [-3.141592653589793, 3.141592653589793], built-in 0.242882
+  swing_flexion: 0.0                      # rad, [0.0, 1.0], flexion added to the non-stance hip from heel strike to its knee gate; 0 = off
   washout_gain: 0.0                       # s/rad, [0.0, 10.0], built-in 3.0
   washout_reference_rate: 1.0             # -, [0.001, 1.0], a: 1 = previous step, < 1 = running mean
   equilibrium_min: -0.6                   # rad, [-1.5, 1.5], SP

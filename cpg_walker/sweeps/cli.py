@@ -1,7 +1,7 @@
 """`cpg-walker sweep ...`: the gait map and the push basin as Dask sweeps.
 
     cpg-walker sweep gait-map --out DIR [--u-e 0.35 0.70 8] [--u-s 0.80 1.30 11]
-        [--duration 40] [--start orbit|ramp] [--multipliers]
+        [--duration 40] [--start orbit|ramp] [--multipliers] [--check-substeps 2]
         [--workers N | --scheduler tcp://HOST:PORT] [--retry-failed]
     cpg-walker sweep basin --out DIR [--impulses ...] [--after-strike ...] [--strike 10]
     cpg-walker sweep scenarios --out DIR [NAME ...]
@@ -75,9 +75,10 @@ def _gait_map(args) -> int:
     cpg, walker, sim, configs = _params(args)
     u_e, u_s = _axis(args.u_e), _axis(args.u_s)
     tasks = gait_map.tasks(u_e, u_s, args.duration, args.start, args.multipliers, cpg,
-                           walker, sim)
+                           walker, sim, args.check_substeps)
     session = {'grid': {'u_e': u_e, 'u_s': u_s}, 'duration_s': args.duration,
-               'start': args.start, 'multipliers': args.multipliers}
+               'start': args.start, 'multipliers': args.multipliers,
+               'check_substeps': args.check_substeps}
     return _run(args, 'gait_map', gait_map, tasks, session, configs)
 
 
@@ -191,6 +192,9 @@ def register(subparsers) -> None:
                    help='orbit state at the drive, or a ramp from the nominal drive')
     p.add_argument('--multipliers', action='store_true',
                    help='largest step-to-step multiplier of each stable point (slower)')
+    p.add_argument('--check-substeps', type=int, default=0, metavar='N',
+                   help="walk each point again with N RK4 steps per control period; "
+                        "'robust': stable both times, speeds within 5 mm/s (0: no check)")
     _common(p)
     p.set_defaults(handler=_gait_map)
 

@@ -7,10 +7,17 @@ the point in legs of at most MOVE (LEG_S s each) before the measured `duration` 
 continuation of its own that needs no neighbour's result
 (cpg_walker/experiments/gait_map.py continues from neighbours instead, ring by ring, and
 so is serial).
+
+With check_substeps N the point is walked a second time, the same way but with N RK4 steps
+per control period instead of the sim's: 'robust' says whether it is stable both times
+with speeds within MAX_CHECK_SPEED_DIFF. A gait whose class changes with an integration
+error of a part in 1e8 sits on a grazing contact (research/notes/orbits.md, piece 9); its
+'stable' alone does not mean much.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from typing import Optional, Sequence
 
@@ -26,13 +33,14 @@ WINDOW = 10                 # steps judged at the end of a run
 MAX_SPEED_CHANGE = 0.02     # m/s, largest |V(n) - V(n-1)| over the window
 MAX_PERIOD_CHANGE = 0.02    # s, largest |T(n) - T(n-1)| over the window
 MAX_DRIFT = 0.01            # m/s, mean of the last 5 steps minus the 5 before
+MAX_CHECK_SPEED_DIFF = 0.005   # m/s, speeds of the two integrations ('robust')
 RAMP_S, LEG_S, MOVE = 20.0, 10.0, 0.05   # s, s, drive units per leg ('ramp' start)
 FUNCTION = 'cpg_walker.sweeps.gait_map:gait_map_point'
 OUTPUTS = ('fell', 'reason', 'sim_time', 'distance', 'steps', 'speed', 'step_length',
            'step_period', 'step_frequency', 'speed_change', 'period_change', 'drift', 'stable',
-           'largest_multiplier', 'multiplier_note')
-COLUMNS = ('key', 'u_e', 'u_s', 'duration', 'start', 'multipliers', *OUTPUTS, 'error',
-           'wall_s')
+           'largest_multiplier', 'multiplier_note', 'check_stable', 'check_speed', 'robust')
+COLUMNS = ('key', 'u_e', 'u_s', 'duration', 'start', 'multipliers', 'check_substeps',
+           *OUTPUTS, 'error', 'wall_s')
 
 
 def judge(result) -> dict:
@@ -77,7 +85,7 @@ def _ramped(u_e, u_s, duration, loop_args, keep):
 def gait_map_point(u_e: float, u_s: float, duration: float, start: str = 'orbit',
                    multipliers: bool = False, cpg: Optional[CpgParams] = None,
                    walker: Optional[WalkerParams] = None,
-                   sim: Optional[SimParams] = None) -> dict:
+                   sim: Optional[SimParams] = None, check_substeps: int = 0) -> dict:
     """Walk the closed loop at drive (u_e, u_s) and judge the gait.
 
     Args:
@@ -87,25 +95,35 @@ def gait_map_point(u_e: float, u_s: float, duration: float, start: str = 'orbit'
         multipliers: also the largest step-to-step multiplier of a stable gait
             (cpg_walker.loop.step_map.jacobian, h = 1e-6; about 47 x 2 extra steps).
         cpg, walker, sim: parameter sets (None: the built-in defaults).
+        check_substeps: RK4 steps per control period of a second walk (0: none).
 
     Returns:
         dict of OUTPUTS: judge()'s metrics (m/s, m, s, Hz), 'largest_multiplier' (-, NaN
-        when not computed) and 'multiplier_note' (why not, or '').
+        when not computed), 'multiplier_note' (why not, or ''), and of the second walk
+        'check_stable', 'check_speed' (m/s) and 'robust' (None without one).
 
     Raises:
-        SweepError: unknown start. CpgError, WalkerError: a bad drive or parameter.
+        SweepError: unknown start or a bad check_substeps. CpgError, WalkerError: a bad
+            drive or parameter.
     """
-    from cpg_walker.loop.closed_loop import rebased, run
-    loop_args = dict(cpg_params=cpg, walker_params=walker, sim=sim)
-    if start == 'orbit':
-        result = run(duration, record_every=0, keep_snapshots=multipliers,
-                     drive=(u_e, u_s), **loop_args)
-    elif start == 'ramp':
-        result = _ramped(u_e, u_s, duration, loop_args, multipliers)
-    else:
+    from cpg_walker.loop.closed_loop import rebased
+    if start not in ('orbit', 'ramp'):
         raise SweepError(f"start must be 'orbit' or 'ramp', not {start!r}")
+    if isinstance(check_substeps, bool) or not isinstance(check_substeps, int) or not (
+            0 <= check_substeps <= 64):
+        raise SweepError(f'check_substeps must be an integer in [0, 64], got '
+                         f'{check_substeps!r}')
+    loop_args = dict(cpg_params=cpg, walker_params=walker, sim=sim)
+    result = _walk(u_e, u_s, duration, start, loop_args, multipliers)
     m = judge(result)
-    m.update(largest_multiplier=math.nan, multiplier_note='')
+    m.update(largest_multiplier=math.nan, multiplier_note='', check_stable=None,
+             check_speed=math.nan, robust=None)
+    if check_substeps:
+        other = dataclasses.replace(sim or SimParams(), substeps=check_substeps)
+        check = judge(_walk(u_e, u_s, duration, start, dict(loop_args, sim=other), False))
+        m.update(check_stable=check['stable'], check_speed=check['speed'],
+                 robust=bool(m['stable'] and check['stable'] and abs(
+                     m['speed'] - check['speed']) <= MAX_CHECK_SPEED_DIFF))
     if multipliers:
         if not m['stable'] or not result.snapshots:
             m['multiplier_note'] = 'not a stable gait'
@@ -119,17 +137,32 @@ def gait_map_point(u_e: float, u_s: float, duration: float, start: str = 'orbit'
     return {k: m[k] for k in OUTPUTS}
 
 
+def _walk(u_e, u_s, duration, start, loop_args, keep):
+    from cpg_walker.loop.closed_loop import run
+    if start == 'orbit':
+        return run(duration, record_every=0, keep_snapshots=keep, drive=(u_e, u_s),
+                   **loop_args)
+    return _ramped(u_e, u_s, duration, loop_args, keep)
+
+
 def tasks(u_e: Sequence[float], u_s: Sequence[float], duration: float, start: str = 'orbit',
           multipliers: bool = False, cpg: Optional[CpgParams] = None,
-          walker: Optional[WalkerParams] = None, sim: Optional[SimParams] = None) -> list:
-    """One Task per grid point, u_s varying fastest."""
+          walker: Optional[WalkerParams] = None, sim: Optional[SimParams] = None,
+          check_substeps: int = 0) -> list:
+    """One Task per grid point, u_s varying fastest (check_substeps: gait_map_point's; a
+    point without a check keeps the key it had before the check existed)."""
     if not len(u_e) or not len(u_s):
         raise SweepError('the grid is empty')
     if duration <= 0:
         raise SweepError(f'duration must be > 0 s, got {duration!r}')
+    if isinstance(check_substeps, bool) or not isinstance(check_substeps, int) or not (
+            0 <= check_substeps <= 64):
+        raise SweepError(f'check_substeps must be an integer in [0, 64], got '
+                         f'{check_substeps!r}')
+    check = {'check_substeps': check_substeps} if check_substeps else {}
     return [Task(FUNCTION, dict(u_e=float(a), u_s=float(b), duration=float(duration),
                                 start=start, multipliers=bool(multipliers), cpg=cpg,
-                                walker=walker, sim=sim))
+                                walker=walker, sim=sim, **check))
             for a in u_e for b in u_s]
 
 
@@ -179,7 +212,11 @@ def figure(path, rows: Sequence[dict]) -> None:
                 ax.plot(r['u_e'], r['u_s'], 'rx', ms=8)
             elif r.get('stable') is False:
                 ax.plot(r['u_e'], r['u_s'], 'k+', ms=8)
+            elif r.get('robust') is False:
+                ax.plot(r['u_e'], r['u_s'], 'wo', mfc='none', ms=7)
         ax.set(title=title, xlabel='u_e (-)', ylabel='u_s (-)')
-    fig.suptitle('gait map sweep: x = fell, + = walks but unsteady, square = failed point')
+    checked = any(r.get('robust') is not None for r in rows)
+    fig.suptitle('gait map sweep: x = fell, + = walks but unsteady, square = failed point'
+                 + (', circle = stable but not with the check integration' if checked else ''))
     fig.savefig(path, dpi=90)
     plt.close(fig)

@@ -14,6 +14,10 @@ one, the same walk falls at its 13th step (research/notes/orbits.md, piece 9).
     python research/scripts/cpg_pushoff_clean.py SEED GENERATIONS OUT.json [START.json]
     python research/scripts/cpg_pushoff_clean.py --check SET.json
     python research/scripts/cpg_pushoff_clean.py SEED GENERATIONS OUT.json [START.json] --random
+    ... [--swing-flexion]
+
+--swing-flexion: hip.swing_flexion (the non-stance hip's flexion from heel strike to its
+knee gate, cpg_controller/reference.py) as a knob too, in (0, 0.4) rad.
 
 --random: new drives every generation (RANDOM_DRIVES drawn from REGION, each with a random
 start and 1 or 2 RK4 steps per period), so that the set is chosen for the region and not for
@@ -45,6 +49,11 @@ DRIVES.append((0.475, 1.075))
 SPAN = (0.83, 1.15)       # m/s the walks' speeds should span
 DURATION = 36.0           # s walked per drive
 JUDGED = 16.0             # s at the end over which a walk is judged
+SWING_FLEXION = {'hip.swing_flexion': (0.0, 0.4)}   # --swing-flexion: one knob more
+SWING_FLEXION_START = 0.2   # rad, where a start without the knob begins it
+if '--swing-flexion' in sys.argv:
+    sys.argv.remove('--swing-flexion')
+    probe.add_knobs(SWING_FLEXION)
 CONSTANTS, LO, HI = probe.constant_box()
 vector = probe.with_drive
 
@@ -184,8 +193,11 @@ def search_random(seed, generations, out, mean):
 
 
 def start(path):
-    z = json.loads(Path(path).read_text())['best']
-    return np.array(z[:len(CONSTANTS)], float)
+    """The constants of an earlier result; a knob it lacks (--swing-flexion) starts at
+    SWING_FLEXION_START."""
+    z = json.loads(Path(path).read_text())['best'][:len(CONSTANTS)]
+    z += [SWING_FLEXION_START] * (len(CONSTANTS) - len(z))
+    return np.array(z, float)
 
 
 def main():

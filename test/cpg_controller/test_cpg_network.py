@@ -350,3 +350,31 @@ def test_heel_off_burst_defaults_leave_the_commands_unchanged():
         np.testing.assert_array_equal(ca.equilibrium, cb.equilibrium)
         np.testing.assert_array_equal(ca.stiffness, cb.stiffness)
     assert b.state.push_off_level == 0.0
+
+
+@pytest.mark.parametrize('reference', [True, False])
+def test_swing_flexion_flexes_the_other_hip_from_heel_strike_until_its_knee_gate(reference):
+    flexion = 0.15
+    params = CpgParams().with_values(hip={'swing_flexion': flexion})
+    plain, flexed = Cpg(reference=reference), Cpg(params, reference=reference)
+    right_hip, left_hip = JOINT_NAMES.index('right_hip'), JOINT_NAMES.index('left_hip')
+    sensors = Sensors()  # left lands; the right foot still on its toe (trailing)
+    sensors.left.heel_contact, sensors.right.toe_contact = True, True
+    sensors.heel_strike, sensors.heel_strike_leg = True, 'left'
+
+    def shift():
+        a, b = plain.step(sensors, 0.5, 1.0, DT), flexed.step(sensors, 0.5, 1.0, DT)
+        sensors.heel_strike = False
+        return b.equilibrium - a.equilibrium
+
+    d = shift()
+    assert d[right_hip] == pytest.approx(flexion, abs=1e-12) and d[left_hip] == 0.0
+    sensors.right.toe_contact = False  # swing: still until the gate opens
+    sensors.time_since_heel_strike = 0.05
+    assert shift()[right_hip] == pytest.approx(flexion, abs=1e-12)
+    p = params.knee
+    sensors.time_since_heel_strike = p.extension_delay + 0.01
+    sensors.right.thigh_angle = sensors.left.thigh_angle + p.extension_inter_leg_angle + 0.05
+    d = shift()  # the gate opens in this step: the flexion ends with it
+    assert flexed.state.knee_extending[1] and d[right_hip] == 0.0
+    np.testing.assert_array_equal(d, np.zeros(6))

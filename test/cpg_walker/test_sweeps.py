@@ -178,3 +178,33 @@ def test_the_gait_map_point_gives_a_multiplier_only_for_a_stable_gait():
     assert short['multiplier_note'] == 'not a stable gait'
     with pytest.raises(SweepError):
         gait_map.gait_map_point(0.45, 1.0, 1.0, start='nowhere')
+
+
+def test_the_integration_check_walks_the_point_again_with_other_substeps(monkeypatch):
+    from cpg_walker.loop import closed_loop
+    seen, real_run = [], closed_loop.run
+
+    def recording_run(duration, **kwargs):
+        seen.append(kwargs['sim'].substeps if kwargs.get('sim') else 1)
+        return real_run(duration, **kwargs)
+
+    monkeypatch.setattr(closed_loop, 'run', recording_run)
+    checked = gait_map.gait_map_point(0.45, 1.0, 16.0, check_substeps=2)
+    assert seen == [1, 2]
+    assert checked['stable'] and checked['check_stable'] and checked['robust']
+    # another integration of the same gait: close, but not the same number
+    assert 0.0 < abs(checked['check_speed'] - checked['speed']) < gait_map.MAX_CHECK_SPEED_DIFF
+    plain = gait_map.gait_map_point(0.45, 1.0, 16.0)
+    assert plain['robust'] is None and plain['check_stable'] is None
+    assert math.isnan(plain['check_speed']) and plain['speed'] == checked['speed']
+    # a point without the check keeps its key; a check is another point
+    old = Task(gait_map.FUNCTION, dict(u_e=0.45, u_s=1.0, duration=12.0, start='orbit',
+                                       multipliers=False, cpg=None, walker=None, sim=None))
+    (without,) = gait_map.tasks([0.45], [1.0], 12.0)
+    (with_check,) = gait_map.tasks([0.45], [1.0], 12.0, check_substeps=2)
+    assert without.key == old.key != with_check.key
+    for bad in (-1, 1.5, True, 100):
+        with pytest.raises(SweepError):
+            gait_map.gait_map_point(0.45, 1.0, 1.0, check_substeps=bad)
+        with pytest.raises(SweepError):
+            gait_map.tasks([0.45], [1.0], 1.0, check_substeps=bad)
