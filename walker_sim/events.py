@@ -62,6 +62,8 @@ def _apply_impact(w, mode, making, what: str, leg: int) -> bool:
         w._fall(f'{what} not admissible: {res.reason}')
         return False
     w.qd, w.mode = res.qd, res.mode
+    w._impact_drops = getattr(w, '_impact_drops', ()) + tuple(
+        n for n in res.dropped if n != 'knee')
     for name in res.slipped:
         w._emit('slip', int(name[-1]), name[:-1], 'at impact')
     for name in res.stuck:
@@ -105,8 +107,12 @@ def knee_strike(w) -> None:
         w._emit('knee_strike', 2)
 
 
-def touchdown(w, foot: int, point: str) -> None:
-    """An airborne foot's heel or toe reaches the ground."""
+AGAIN = 'moving down after an impact'   # why a touchdown is made in settle()
+
+
+def touchdown(w, foot: int, point: str, why: str | None = None) -> None:
+    """An airborne foot's heel or toe reaches the ground (why: appended to the event's
+    data when given)."""
     if foot == 2 and w.mode.foot1 != Foot.AIR and w.swing_started:
         if point == 'toe' or w.q[kn.TH2] <= w.q[kn.TH1]:
             w._emit('scuff', 2, f'{point} touched the ground before the leg was ahead')
@@ -127,7 +133,18 @@ def touchdown(w, foot: int, point: str) -> None:
         making += (f'heel{other}',)
     if _apply_impact(w, mode, making, 'touchdown', foot):
         for name in making:
-            w._emit('touchdown', int(name[-1]), name[:-1])
+            w._emit('touchdown', int(name[-1]), name[:-1], *((why,) if why else ()))
+
+
+def _landing_point(w):
+    """(foot, point) of a contact an impact of this event dropped whose foot is in the air
+    with that point at the ground moving into it, or None."""
+    for name in getattr(w, '_impact_drops', ()):
+        foot, point = int(name[-1]), name[:-1]
+        if w.mode.foot(foot) == Foot.AIR and _falling_onto(w, foot, point):
+            w._impact_drops = tuple(n for n in w._impact_drops if n != name)
+            return foot, point
+    return None
 
 
 def _falling_onto(w, foot: int, point: str) -> bool:
@@ -273,7 +290,21 @@ def _after_unload(w, foot: int, new_state: Foot) -> None:
 
 
 def settle(w) -> None:
-    """After an event: strike an extending free knee, drop contacts whose force pulls."""
+    """After an event: strike an extending free knee, touch down again a point that an
+    impact dropped and left moving into the ground, drop contacts whose force pulls.
+
+    The touchdown: a contact dropped by an impact leaves its point within the contact
+    guard's band (a few 1e-8 m above the ground); when the impact leaves it moving down, its
+    guard starts beyond its threshold and would not see the crossing, and the point would
+    pass micrometres into the ground unnoticed, or not, by chance of rounding.
+    """
+    try:
+        _settle(w)
+    finally:
+        w._impact_drops = ()
+
+
+def _settle(w) -> None:
     for _ in range(_SETTLE_ROUNDS):
         if w.fallen:
             return
@@ -281,6 +312,10 @@ def settle(w) -> None:
         knee_rate = w.qd[kn.TH2] - w.qd[kn.TH2S]
         if not w.mode.knee_locked and knee <= w.sim.position_guard_offset and knee_rate < 0:
             knee_strike(w)
+            continue
+        landing = _landing_point(w)
+        if landing is not None:
+            touchdown(w, *landing, AGAIN)
             continue
         pulling = [(v, n) for n, v in ct.unilateral_values(w.mode, w.forces())
                    if v < -w.sim.force_guard_offset]

@@ -9,8 +9,9 @@ from walker_sim.dynamics import Foot
 from walker_sim.errors import PhaseSpecError
 from walker_sim.simulator import Event, WalkerState
 from walker_sim.phase_types import (
-    Contacts, Drop, Guard, KneeStrike, Phase, PhaseSequence, SLIDING_FEET,
+    Contacts, Drop, Guard, KneeStrike, Phase, PhaseSequence, SLIDING_FEET, Touchdown,
 )
+from walker_sim.events import AGAIN
 
 
 def standin_phases() -> tuple[Phase, ...]:
@@ -111,6 +112,11 @@ def sequence_from_events(events, start: WalkerState) -> PhaseSequence:
             cur[3].append(Drop('knee' if e.kind == 'knee_unlock' else f'{point}{leg}'))
         elif why == _AT_IMPACT or e.kind == 'knee_release':
             pass
+        elif e.kind == 'touchdown' and why == AGAIN:
+            if cur is None:
+                raise PhaseSpecError(f'touchdown ({why}) at t = {e.time:.6f} s follows no '
+                                     'event')
+            cur[3].append(Touchdown(f'{e.data[0]}{leg}'))
         elif e.kind == 'heel_strike':
             if cur is not None and cur[2] == Guard.KNEE_STRIKE and not cur[3]:
                 cur[2] = Guard.HEEL2_DOWN  # heel_strike struck the straight knee first

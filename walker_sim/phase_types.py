@@ -119,7 +119,25 @@ class Drop:
         events._project(w)
 
 
-FollowUp = Union[KneeStrike, Drop]
+@dataclasses.dataclass(frozen=True)
+class Touchdown:
+    """Follow-up: a heel or toe that an impact of this instant dropped and left moving into
+    the ground touches down again at once, as the simulator's settle step does ('heel1',
+    'toe1', 'heel2' or 'toe2'; ``events.settle``)."""
+
+    contact: str
+
+    def __post_init__(self) -> None:
+        if self.contact not in _CONTACT_NAMES or self.contact == 'knee':
+            raise PhaseSpecError(f'Touchdown: contact {self.contact!r} is not a heel or toe '
+                                 f'of {_CONTACT_NAMES}')
+
+    def apply(self, w: Walker) -> None:
+        """Apply to the scratch walker (the same call as ``events.settle``)."""
+        events.touchdown(w, int(self.contact[-1]), self.contact[:-1], events.AGAIN)
+
+
+FollowUp = Union[KneeStrike, Drop, Touchdown]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -149,8 +167,9 @@ class Phase:
         if self.guard not in active_guards(self.contacts, friction=True):
             raise PhaseSpecError(f'guard {self.guard.name} cannot fire in {self.contacts}')
         for f in self.then:
-            if not isinstance(f, (KneeStrike, Drop)):
-                raise PhaseSpecError(f'follow-up {f!r} is not a KneeStrike or a Drop')
+            if not isinstance(f, (KneeStrike, Drop, Touchdown)):
+                raise PhaseSpecError(f'follow-up {f!r} is not a KneeStrike, a Drop or a '
+                                     'Touchdown')
         if not self.max_duration > 0.0:
             raise PhaseSpecError(f'max_duration must be > 0 s, got {self.max_duration}')
 

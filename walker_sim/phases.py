@@ -8,7 +8,8 @@ the opposite: the sequence is prescribed and the trajectory is checked against i
   one guard (a ``kernels`` guard index) whose zero crossing ends it, and what happens at its
   end: the event table's own action for that guard (``events.py``: knee strike, knee unlock,
   touchdown or heel strike, foot strike, unload or slide) followed by prescribed follow-ups
-  (``KneeStrike``, ``Drop``: what the simulator's settle step does at the same instant);
+  (``KneeStrike``, ``Drop``, ``Touchdown``: what the simulator's settle step does at the
+  same instant);
 * ``integrate`` follows a ``PhaseSequence`` with the simulator's own integrator: RK4 on the
   phase's constraint set at ``sim.dt`` (``kernels.rk4_step_from``, projection included), the
   guard located by the simulator's root finder to ``sim.event_time_tol`` and the commands of a
@@ -40,10 +41,11 @@ from walker_sim.phase_sequences import (
 )
 from walker_sim.phase_types import (
     Contacts, Drop, Guard, KneeStrike, Phase, PhaseResult, PhaseSequence, Program,
-    SequenceResult, active_guards,
+    SequenceResult, Touchdown, active_guards,
 )
 
-__all__ = ['Guard', 'Contacts', 'KneeStrike', 'Drop', 'Phase', 'PhaseSequence', 'Program',
+__all__ = ['Guard', 'Contacts', 'KneeStrike', 'Drop', 'Touchdown', 'Phase', 'PhaseSequence',
+           'Program',
            'PhaseResult', 'SequenceResult', 'integrate', 'active_guards', 'standin_phases',
            'sequence_from_events', 'STANDIN_STEP_END']
 
@@ -179,6 +181,7 @@ class _Run:
         """The guard's event-table action, then the follow-ups; returns the emitted events."""
         w = self.w
         first = len(w._pending)
+        w._impact_drops = ()   # settle()'s bookkeeping; here the follow-ups say what follows
         events.act(w, int(phase.guard))
         for f in phase.then:
             if w.fallen:

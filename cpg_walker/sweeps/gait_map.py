@@ -100,7 +100,8 @@ def gait_map_point(u_e: float, u_s: float, duration: float, start: str = 'orbit'
     Returns:
         dict of OUTPUTS: judge()'s metrics (m/s, m, s, Hz), 'largest_multiplier' (-, NaN
         when not computed), 'multiplier_note' (why not, or ''), and of the second walk
-        'check_stable', 'check_speed' (m/s) and 'robust' (None without one).
+        'check_stable', 'check_speed' (m/s) and 'robust' ('' and NaN without one, as a CSV
+        cell reads back).
 
     Raises:
         SweepError: unknown start or a bad check_substeps. CpgError, WalkerError: a bad
@@ -116,8 +117,8 @@ def gait_map_point(u_e: float, u_s: float, duration: float, start: str = 'orbit'
     loop_args = dict(cpg_params=cpg, walker_params=walker, sim=sim)
     result = _walk(u_e, u_s, duration, start, loop_args, multipliers)
     m = judge(result)
-    m.update(largest_multiplier=math.nan, multiplier_note='', check_stable=None,
-             check_speed=math.nan, robust=None)
+    m.update(largest_multiplier=math.nan, multiplier_note='', check_stable='',
+             check_speed=math.nan, robust='')
     if check_substeps:
         other = dataclasses.replace(sim or SimParams(), substeps=check_substeps)
         check = judge(_walk(u_e, u_s, duration, start, dict(loop_args, sim=other), False))
@@ -215,7 +216,7 @@ def figure(path, rows: Sequence[dict]) -> None:
             elif r.get('robust') is False:
                 ax.plot(r['u_e'], r['u_s'], 'wo', mfc='none', ms=7)
         ax.set(title=title, xlabel='u_e (-)', ylabel='u_s (-)')
-    checked = any(r.get('robust') is not None for r in rows)
+    checked = any(isinstance(r.get('robust'), bool) for r in rows)
     fig.suptitle('gait map sweep: x = fell, + = walks but unsteady, square = failed point'
                  + (', circle = stable but not with the check integration' if checked else ''))
     fig.savefig(path, dpi=90)

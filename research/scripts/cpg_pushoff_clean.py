@@ -14,10 +14,13 @@ one, the same walk falls at its 13th step (research/notes/orbits.md, piece 9).
     python research/scripts/cpg_pushoff_clean.py SEED GENERATIONS OUT.json [START.json]
     python research/scripts/cpg_pushoff_clean.py --check SET.json
     python research/scripts/cpg_pushoff_clean.py SEED GENERATIONS OUT.json [START.json] --random
-    ... [--swing-flexion]
+    ... [--swing-flexion] [--bounces]
 
 --swing-flexion: hip.swing_flexion (the non-stance hip's flexion from heel strike to its
 knee gate, cpg_controller/reference.py) as a knob too, in (0, 0.4) rad.
+
+--bounces: the cost also counts bounces (see bounces()) per step x BOUNCE_WEIGHT, so that
+the search looks for gaits whose contacts are made and broken decisively.
 
 --random: new drives every generation (RANDOM_DRIVES drawn from REGION, each with a random
 start and 1 or 2 RK4 steps per period), so that the set is chosen for the region and not for
@@ -91,6 +94,7 @@ def walk_record(cpg, drive, case=0, duration=DURATION, judged=JUDGED, substeps=N
     for t, kind, side in result.events:
         if kind == 'heel_off' and times[first] <= t < times[last]:
             offs += side == sides[int(np.searchsorted(times, t, side='right')) - 1]
+    n_bounces = bounces(result.events, times[first], times[last])
     strikes = iter(result.strike_heel_x)
     events = [Event(t, kind, side, (next(strikes),) if kind == 'heel_strike' else ())
               for t, kind, side in result.events]
@@ -99,8 +103,30 @@ def walk_record(cpg, drive, case=0, duration=DURATION, judged=JUDGED, substeps=N
     record.update(speed=float((hip[-1] - hip[0]) / (times[last] - times[first])),
                   step_length=float(np.mean(np.diff(hip))), period=float(np.mean(periods)),
                   period_spread=float(np.ptp(periods)), relandings=float(max(0.0, offs - n) / n),
-                  slide_ms=1e3 * slide / n, judged_steps=n)
+                  slide_ms=1e3 * slide / n, judged_steps=n, bounces=n_bounces / n)
     return record
+
+
+BOUNCE_WINDOW = 0.005   # s: a foot that touches down this soon after it left bounced
+
+
+def bounces(events, t0, t1):
+    """Grazing contacts in [t0, t1): a foot touching down within BOUNCE_WINDOW after it
+    left (in the impact cascade of a heel strike or a foot strike, most often the trailing
+    toe), and a foot rocking back onto its heel right after its toe came down. Each is a
+    contact whose velocity after an impact is near zero, where a change of 1e-8 picks
+    another branch (research/notes/orbits.md, piece 9)."""
+    left, count = {}, 0
+    for t, kind, side in events:
+        if not t0 <= t < t1:
+            continue
+        if kind in ('toe_off', 'lift_off'):
+            left[side] = t
+        elif kind == 'touchdown' and side in left and t - left[side] <= BOUNCE_WINDOW:
+            count += 1
+        elif kind == 'rock_back':
+            count += 1
+    return count
 
 
 CASES = [(k, case) for case in (0, 1) for k in range(len(DRIVES))]
@@ -124,6 +150,7 @@ def cost(records):
     c = 100.0 * (len(records) - len(walked))
     for r in walked:
         one = r['period_spread'] / 5e-4 + 20.0 * r['relandings'] + r['slide_ms'] / 20.0
+        one += BOUNCE_WEIGHT * r['bounces']
         c += min(one, WALK_CAP) if CAPPED else one
     if walked:
         speeds = [r['speed'] for r in walked]
@@ -149,6 +176,9 @@ def check(path, substeps=(1, 2, 4)):
 REGION = ((0.44, 0.51), (0.80, 1.15))   # the drive region --random draws from
 RANDOM_DRIVES = 16                      # drives per generation with --random
 CAPPED = '--random' in sys.argv
+BOUNCE_WEIGHT = 10.0 if '--bounces' in sys.argv else 0.0   # per bounce per step
+if '--bounces' in sys.argv:
+    sys.argv.remove('--bounces')
 
 
 def random_cases(rng):

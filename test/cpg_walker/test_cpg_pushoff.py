@@ -79,10 +79,12 @@ def test_the_shipped_push_off_configuration_walks_from_the_nodes_start():
 
 def test_a_toe_that_dips_into_the_ground_within_one_step_is_located():
     """At 0.732 s of this walk the trailing toe leaves at the stance foot's foot strike and
-    touches down again 2 us later, inside one 2 ms integration step whose end finds it
-    above the ground: the touchdown must still be located (before, the step's next event
-    found the toe 2.9 um deep, a 'ground penetration' fall), and no heel or toe may go
-    deeper than the penetration limit."""
+    comes down again within microseconds, inside one 2 ms integration step whose end finds
+    it above the ground: the touchdown must still be made (before, the step's next event
+    found the toe 2.9 um deep, a 'ground penetration' fall; then the touchdown was located
+    1.8 us after the strike; now the strike's impact leaves the toe moving down and it
+    touches down in the same instant), and no heel or toe may go deeper than the
+    penetration limit."""
     from pathlib import Path
 
     from cpg_controller.params import load_cpg_params
@@ -93,6 +95,54 @@ def test_a_toe_that_dips_into_the_ground_within_one_step_is_located():
     touchdowns = []
     while loop.walker.t < 0.75 and not loop.walker.fallen:
         touchdowns += [e.time for e in loop.step().events if e.kind == 'touchdown']
-    assert any(0.732 < t < 0.7321 for t in touchdowns), touchdowns
+    assert any(0.73199 < t < 0.7321 for t in touchdowns), touchdowns
     assert 'penetration' not in (loop.walker.fallen or '')
+    assert loop.walker.min_clearance > -loop.walker.sim.penetration_limit
+
+
+def test_a_point_an_impact_drops_moving_into_the_ground_touches_down_at_once(monkeypatch):
+    """With two RK4 steps per control period, at 9.63 s of this walk the stance foot's foot
+    strike drops the trailing toe, 2e-8 m above the ground and moving into it at 3.5 cm/s:
+    its contact guard starts inside its band and would not see the crossing. The toe must
+    touch down again in the same instant (before, it passed micrometres into the ground
+    unnoticed, the trailing leg swung 70 ms early and the walker fell at its next step).
+    After every event no airborne heel or toe may be left at the ground moving into it
+    (a force that reached zero leaves it moving at rounding speed, 1e-11 m/s)."""
+    from pathlib import Path
+
+    from cpg_controller.params import load_cpg_params
+    from walker_sim import events as ev
+    from walker_sim import kernels as kn
+    from walker_sim.dynamics import Foot
+    from walker_sim.initial_states import initial_state
+    from walker_sim.params import load_walker_config
+    config = Path(__file__).resolve().parents[2] / 'config' / 'pushoff'
+    cpg = load_cpg_params(config / 'cpg.yaml')
+    walker, sim = load_walker_config(config / 'walker.yaml')
+    sim = dataclasses.replace(sim, substeps=2)
+    left_moving_in, real_handle = [], ev.handle
+
+    def checked_handle(w, gi):
+        real_handle(w, gi)
+        if w.fallen:
+            return
+        for foot in (1, 2):
+            if w.mode.foot(foot) != Foot.AIR:
+                continue
+            for point in ('heel', 'toe'):
+                pt = (kn.PT_HEEL1 if point == 'heel' else kn.PT_TOE1) + 2 * (foot - 1)
+                v_down = w.model.point_velocities(w.q, w.qd)[pt][1]   # level ground
+                if ev._falling_onto(w, foot, point) and v_down < -1e-6:   # not rounding
+                    left_moving_in.append((w.t, foot, point, v_down))
+
+    monkeypatch.setattr(ev, 'handle', checked_handle)
+    loop = ClosedLoop(start=initial_state('orbit', walker), drive=(0.475, 1.0),
+                      cpg_params=cpg, walker_params=walker, sim=sim)
+    again = []
+    while loop.walker.t < 12.0 and not loop.walker.fallen:
+        again += [e for e in loop.step().events
+                  if e.kind == 'touchdown' and e.data[-1] == ev.AGAIN]
+    assert not loop.walker.fallen, loop.walker.fallen
+    assert not left_moving_in, left_moving_in[:3]
+    assert any(9.62 < e.time < 9.64 for e in again), [e.time for e in again][-5:]
     assert loop.walker.min_clearance > -loop.walker.sim.penetration_limit

@@ -195,7 +195,7 @@ def test_the_integration_check_walks_the_point_again_with_other_substeps(monkeyp
     # another integration of the same gait: close, but not the same number
     assert 0.0 < abs(checked['check_speed'] - checked['speed']) < gait_map.MAX_CHECK_SPEED_DIFF
     plain = gait_map.gait_map_point(0.45, 1.0, 16.0)
-    assert plain['robust'] is None and plain['check_stable'] is None
+    assert plain['robust'] == '' and plain['check_stable'] == ''
     assert math.isnan(plain['check_speed']) and plain['speed'] == checked['speed']
     # a point without the check keeps its key; a check is another point
     old = Task(gait_map.FUNCTION, dict(u_e=0.45, u_s=1.0, duration=12.0, start='orbit',

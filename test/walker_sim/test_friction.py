@@ -297,10 +297,12 @@ def _walk_pushoff(start, params, until):
 
 
 def test_pushoff_touchdown_without_a_no_slip_solution_slides_and_sticks(pushoff_start):
-    """The push-off step's trailing toe comes back to the ground moving backward 4 us after
-    the heel strike.  No-slip contacts (the paper's) cannot take that touchdown without
-    pulling: a fall.  With mu = 0.8 the toe lands sliding, friction stops it within a
-    millisecond and it sticks; the walk goes on, Coulomb's law holding at every sample."""
+    """The push-off step's trailing toe comes back to the ground moving backward at the
+    heel strike: the knee strike right after it drops the toe moving down, and the toe
+    touches down again in the same instant.  No-slip contacts (the paper's) cannot take
+    that touchdown without pulling: a fall.  With mu = 0.8 the toe lands sliding, friction
+    stops it within a millisecond and it sticks; the walk goes on, Coulomb's law holding at
+    every sample."""
     no_slip, events, _ = _walk_pushoff(pushoff_start, WalkerParams(), 1.5)
     assert no_slip.fallen and 'touchdown not admissible' in no_slip.fallen
     assert sum(e.kind == 'heel_strike' for e in events) == 1
@@ -314,7 +316,7 @@ def test_pushoff_touchdown_without_a_no_slip_solution_slides_and_sticks(pushoff_
     assert w.min_clearance > -w.sim.penetration_limit
     # Right after the first heel strike: the trailing toe touches down sliding, then sticks.
     after = [e for e in events if strikes[0] <= e.time < strikes[0] + 0.005]
-    touch = [e for e in after if e.kind == 'touchdown' and e.data == ('toe',)]
+    touch = [e for e in after if e.kind == 'touchdown' and e.data[0] == 'toe']
     assert touch, [(e.time, e.kind, e.data) for e in after]
     side = touch[0].side
     slips = [e for e in after if e.kind == 'slip' and e.side == side
