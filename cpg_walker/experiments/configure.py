@@ -13,7 +13,11 @@ from cpg_walker.experiments.settings import OUT, ROOT, SCENARIOS, SUPERVISOR_CON
 
 
 def read_map(path):
-    """Gait map CSV -> (u_e axis, u_s axis, {name: 2-D array [i_e, j_s]})."""
+    """Gait map CSV -> (u_e axis, u_s axis, {name: 2-D array [i_e, j_s]}).
+
+    'stable' is the map's 'robust' where the map was walked with the integration check
+    (`sweep gait-map --check-substeps`: stable with both integrations), else its 'stable'.
+    """
     rows = list(csv.DictReader(open(path)))
     u_e = sorted({float(r['u_e']) for r in rows})
     u_s = sorted({float(r['u_s']) for r in rows})
@@ -21,9 +25,11 @@ def read_map(path):
             for k in ('speed', 'step_frequency', 'step_length', 'stable')}
     for r in rows:
         i, j = u_e.index(float(r['u_e'])), u_s.index(float(r['u_s']))
-        grid['stable'][i, j] = r['stable'] == 'True'
+        checked = r.get('robust') in ('True', 'False')
+        ok = r['robust' if checked else 'stable'] == 'True'
+        grid['stable'][i, j] = ok
         for k in ('speed', 'step_frequency', 'step_length'):
-            grid[k][i, j] = float(r[k]) if r['stable'] == 'True' else np.nan
+            grid[k][i, j] = float(r[k]) if ok else np.nan
     return np.array(u_e), np.array(u_s), grid
 
 

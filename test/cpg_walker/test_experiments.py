@@ -207,3 +207,20 @@ def test_a_short_transition_analogue_in_process_reaches_its_target(tmp_path):
     assert before == pytest.approx(start.speed, abs=0.015)
     # the change itself, not a drift: most of the requested change, made after the switch
     assert final['speed'] - before > 0.8 * (end.speed - start.speed)
+
+
+def test_a_map_walked_with_the_integration_check_gives_its_robust_points(tmp_path):
+    from cpg_walker.experiments.configure import read_map
+    head = 'u_e,u_s,stable,speed,step_frequency,step_length'
+    rows = ['0.4,1.0,True,0.8,1.2,0.66', '0.4,1.1,True,0.9,1.3,0.69',
+            '0.5,1.0,False,0.85,1.25,0.68', '0.5,1.1,True,0.95,1.35,0.70']
+    plain, checked = tmp_path / 'plain.csv', tmp_path / 'checked.csv'
+    plain.write_text('\n'.join([head, *rows]) + '\n')
+    robust = ['True', 'False', 'False', 'True']
+    checked.write_text('\n'.join([head + ',robust',
+                                  *(f'{r},{b}' for r, b in zip(rows, robust))]) + '\n')
+    u_e, u_s, grid = read_map(plain)
+    assert grid['stable'].tolist() == [[1.0, 1.0], [0.0, 1.0]]
+    _, _, grid = read_map(checked)
+    assert grid['stable'].tolist() == [[1.0, 0.0], [0.0, 1.0]]
+    assert np.isnan(grid['speed'][0, 1]) and grid['speed'][1, 1] == 0.95
