@@ -110,10 +110,7 @@ def gait_map_point(u_e: float, u_s: float, duration: float, start: str = 'orbit'
     from cpg_walker.loop.closed_loop import rebased
     if start not in ('orbit', 'ramp'):
         raise SweepError(f"start must be 'orbit' or 'ramp', not {start!r}")
-    if isinstance(check_substeps, bool) or not isinstance(check_substeps, int) or not (
-            0 <= check_substeps <= 64):
-        raise SweepError(f'check_substeps must be an integer in [0, 64], got '
-                         f'{check_substeps!r}')
+    _check_substeps_value(check_substeps)
     loop_args = dict(cpg_params=cpg, walker_params=walker, sim=sim)
     result = _walk(u_e, u_s, duration, start, loop_args, multipliers)
     m = judge(result)
@@ -138,6 +135,11 @@ def gait_map_point(u_e: float, u_s: float, duration: float, start: str = 'orbit'
     return {k: m[k] for k in OUTPUTS}
 
 
+def _check_substeps_value(value) -> None:
+    if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= 64:
+        raise SweepError(f'check_substeps must be an integer in [0, 64], got {value!r}')
+
+
 def _walk(u_e, u_s, duration, start, loop_args, keep):
     from cpg_walker.loop.closed_loop import run
     if start == 'orbit':
@@ -156,10 +158,7 @@ def tasks(u_e: Sequence[float], u_s: Sequence[float], duration: float, start: st
         raise SweepError('the grid is empty')
     if duration <= 0:
         raise SweepError(f'duration must be > 0 s, got {duration!r}')
-    if isinstance(check_substeps, bool) or not isinstance(check_substeps, int) or not (
-            0 <= check_substeps <= 64):
-        raise SweepError(f'check_substeps must be an integer in [0, 64], got '
-                         f'{check_substeps!r}')
+    _check_substeps_value(check_substeps)
     check = {'check_substeps': check_substeps} if check_substeps else {}
     return [Task(FUNCTION, dict(u_e=float(a), u_s=float(b), duration=float(duration),
                                 start=start, multipliers=bool(multipliers), cpg=cpg,
