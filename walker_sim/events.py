@@ -63,7 +63,7 @@ def _apply_impact(w, mode, making, what: str, leg: int) -> bool:
         return False
     w.qd, w.mode = res.qd, res.mode
     w._impact_drops = getattr(w, '_impact_drops', ()) + tuple(
-        n for n in res.dropped if n != 'knee')
+        (n, tuple(making)) for n in res.dropped if n != 'knee')
     for name in res.slipped:
         w._emit('slip', int(name[-1]), name[:-1], 'at impact')
     for name in res.stuck:
@@ -110,9 +110,14 @@ def knee_strike(w) -> None:
 AGAIN = 'moving down after an impact'   # why a touchdown is made in settle()
 
 
-def touchdown(w, foot: int, point: str, why: str | None = None) -> None:
+def touchdown(w, foot: int, point: str, why: str | None = None, keep: tuple = ()) -> None:
     """An airborne foot's heel or toe reaches the ground (why: appended to the event's
-    data when given)."""
+    data when given).
+
+    keep: contacts ('heel1', 'toe2', ...) to make in the same impact with it where they are
+    at the ground (or to hold where they are made), when that impact is admissible: the
+    contacts of the impact that dropped this point (``retouch``).
+    """
     if foot == 2 and w.mode.foot1 != Foot.AIR and w.swing_started:
         if point == 'toe' or w.q[kn.TH2] <= w.q[kn.TH1]:
             w._emit('scuff', 2, f'{point} touched the ground before the leg was ahead')
@@ -131,19 +136,71 @@ def touchdown(w, foot: int, point: str, why: str | None = None) -> None:
         anchors[2 * (other - 1)] = _ground_s(w, kn.PT_HEEL1 + 2 * (other - 1))
         mode = ct.with_foot(mode, other, Foot.HEEL, anchors)
         making += (f'heel{other}',)
+    made = making
+    if keep:
+        mode, making, made = _kept(w, mode, making, keep)
     if _apply_impact(w, mode, making, 'touchdown', foot):
-        for name in making:
+        for name in made:
             w._emit('touchdown', int(name[-1]), name[:-1], *((why,) if why else ()))
 
 
+def _kept(w, mode, making, keep):
+    """(mode, making, made) of a touchdown that also makes or holds the contacts in keep,
+    if that impact is admissible, else the touchdown's own."""
+    held = {n for n, _ in ct.unilateral_values(mode, np.zeros(kn.NF_SIZE))}
+    trial, extra, made = mode, [], list(making)
+    for name in keep:
+        if name in making or name == 'knee':
+            continue
+        if name in held:
+            extra.append(name)
+            continue
+        more = _with_point(w, trial, name)
+        if more is not None:
+            trial = more
+            extra.append(name)
+            made.append(name)
+    if not extra:
+        return mode, making, making
+    wider = tuple(making) + tuple(extra)
+    if not ct.impact_into(w.model, w.q, w.qd, trial, wider).admissible:
+        return mode, making, making
+    return trial, wider, tuple(made)
+
+
+def _with_point(w, mode, name):
+    """mode with heel or toe `name` made where it is, if it is at the ground and its foot
+    is in the air or on its other point (not sliding), else None."""
+    foot, point = int(name[-1]), name[:-1]
+    idx = (0 if point == 'heel' else 1) + 2 * (foot - 1)
+    if w.model.heights(w.q)[idx] > 2.0 * w.sim.position_guard_offset:
+        return None
+    state = {Foot.AIR: Foot.HEEL if point == 'heel' else Foot.TOE,
+             Foot.TOE: Foot.FLAT if point == 'heel' else None,
+             Foot.HEEL: Foot.FLAT if point == 'toe' else None}.get(mode.foot(foot))
+    if state is None:
+        return None
+    anchors = list(mode.anchors)
+    pt = (kn.PT_HEEL1 if point == 'heel' else kn.PT_TOE1) + 2 * (foot - 1)
+    anchors[idx] = _ground_s(w, pt)
+    return ct.with_foot(mode, foot, state, anchors)
+
+
+def retouch(w, name: str) -> None:
+    """Touch down again heel or toe `name`, dropped by an impact of this instant and left
+    moving into the ground, with the contacts that impact made (``touchdown``'s keep)."""
+    keep = next((m for n, m in getattr(w, '_impact_drops', ()) if n == name), ())
+    w._impact_drops = tuple(d for d in w._impact_drops if d[0] != name)
+    touchdown(w, int(name[-1]), name[:-1], AGAIN, keep)
+
+
 def _landing_point(w):
-    """(foot, point) of a contact an impact of this event dropped whose foot is in the air
-    with that point at the ground moving into it, or None."""
-    for name in getattr(w, '_impact_drops', ()):
+    """The name of a contact an impact of this event dropped whose foot is in the air with
+    that point at the ground moving into it, or None."""
+    for name, _ in getattr(w, '_impact_drops', ()):
         foot, point = int(name[-1]), name[:-1]
         if w.mode.foot(foot) == Foot.AIR and _falling_onto(w, foot, point):
-            w._impact_drops = tuple(n for n in w._impact_drops if n != name)
-            return foot, point
+            return name
     return None
 
 
@@ -315,7 +372,7 @@ def _settle(w) -> None:
             continue
         landing = _landing_point(w)
         if landing is not None:
-            touchdown(w, *landing, AGAIN)
+            retouch(w, landing)
             continue
         pulling = [(v, n) for n, v in ct.unilateral_values(w.mode, w.forces())
                    if v < -w.sim.force_guard_offset]

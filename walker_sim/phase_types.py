@@ -134,7 +134,7 @@ class Touchdown:
 
     def apply(self, w: Walker) -> None:
         """Apply to the scratch walker (the same call as ``events.settle``)."""
-        events.touchdown(w, int(self.contact[-1]), self.contact[:-1], events.AGAIN)
+        events.retouch(w, self.contact)
 
 
 FollowUp = Union[KneeStrike, Drop, Touchdown]

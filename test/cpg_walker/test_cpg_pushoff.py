@@ -146,3 +146,30 @@ def test_a_point_an_impact_drops_moving_into_the_ground_touches_down_at_once(mon
     assert not left_moving_in, left_moving_in[:3]
     assert any(9.62 < e.time < 9.64 for e in again), [e.time for e in again][-5:]
     assert loop.walker.min_clearance > -loop.walker.sim.penetration_limit
+
+
+def test_a_foot_rocking_onto_its_other_point_makes_both_in_one_impact():
+    """With eight RK4 steps per control period, 28 s into this walk the stance foot, on its
+    heel, brings its toe down; the impact drops the heel moving into the ground at 1.5 mm/s.
+    Touched down alone the heel dropped the toe again, which came down 10 us later, and so
+    on, until the chatter cap called it a fall. The heel is now made again together with the
+    toe of the impact that dropped it (the foot lands flat), where that impact is
+    admissible: no foot strike follows a touchdown of the same foot within 0.1 ms."""
+    from pathlib import Path
+
+    from cpg_controller.params import load_cpg_params
+    from cpg_walker.loop.closed_loop import run
+    from walker_sim.initial_states import initial_state
+    from walker_sim.params import load_walker_config
+    config = Path(__file__).resolve().parents[2] / 'config' / 'pushoff'
+    cpg = load_cpg_params(config / 'cpg.yaml')
+    walker, sim = load_walker_config(config / 'walker.yaml')
+    result = run(30.0, record_every=0, start=initial_state('orbit', walker),
+                 drive=(0.475, 1.0), cpg_params=cpg, walker_params=walker,
+                 sim=dataclasses.replace(sim, substeps=8))
+    assert not result.fell, result.reason
+    touchdowns = [(t, side) for t, kind, side in result.events if kind == 'touchdown']
+    strikes = [(t, side) for t, kind, side in result.events if kind == 'foot_strike']
+    rocking = [(t, s) for t, s in touchdowns
+               if any(side == s and 0.0 < u - t < 1e-4 for u, side in strikes)]
+    assert not rocking, rocking[:4]
