@@ -62,8 +62,7 @@ def _apply_impact(w, mode, making, what: str, leg: int) -> bool:
         w._fall(f'{what} not admissible: {res.reason}')
         return False
     w.qd, w.mode = res.qd, res.mode
-    w._impact_drops = getattr(w, '_impact_drops', ()) + tuple(
-        (n, tuple(making)) for n in res.dropped if n != 'knee')
+    w._impact_drops += tuple((n, tuple(making)) for n in res.dropped if n != 'knee')
     for name in res.slipped:
         w._emit('slip', int(name[-1]), name[:-1], 'at impact')
     for name in res.stuck:
@@ -189,7 +188,7 @@ def _with_point(w, mode, name):
 def retouch(w, name: str) -> None:
     """Touch down again heel or toe `name`, dropped by an impact of this instant and left
     moving into the ground, with the contacts that impact made (``touchdown``'s keep)."""
-    keep = next((m for n, m in getattr(w, '_impact_drops', ()) if n == name), ())
+    keep = next((m for n, m in w._impact_drops if n == name), ())
     w._impact_drops = tuple(d for d in w._impact_drops if d[0] != name)
     touchdown(w, int(name[-1]), name[:-1], AGAIN, keep)
 
@@ -197,7 +196,7 @@ def retouch(w, name: str) -> None:
 def _landing_point(w):
     """The name of a contact an impact of this event dropped whose foot is in the air with
     that point at the ground moving into it, or None."""
-    for name, _ in getattr(w, '_impact_drops', ()):
+    for name, _ in w._impact_drops:
         foot, point = int(name[-1]), name[:-1]
         if w.mode.foot(foot) == Foot.AIR and _falling_onto(w, foot, point):
             return name

@@ -116,6 +116,10 @@ class Walker:
         self.step_index, self.swing_started = state.step_index, state.swing_started
         self._foot2_was_down = (state.swing_started or state.foot2_was_down
                                 or state.mode.foot2 != Foot.AIR)
+        # (contact, what its impact made) dropped by the impacts of the event being handled
+        # (events.settle's touchdown of a point left moving into the ground); empty between
+        # events.
+        self._impact_drops: tuple = ()
 
     @property
     def state(self) -> WalkerState:
