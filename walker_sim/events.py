@@ -54,10 +54,12 @@ def act(w, gi: int) -> None:
             _unload(w, foot, 'heel' if which == 2 else 'toe')
 
 
-def _apply_impact(w, mode, making, what: str, leg: int) -> bool:
+def _apply_impact(w, mode, making, what: str, leg: int, res=None) -> bool:
     """Impact into mode; report dropped contacts, slips and sticks; a fall when it is not
-    admissible (a pulling new contact, or with friction no consistent slip)."""
-    res = ct.impact_into(w.model, w.q, w.qd, mode, making)
+    admissible (a pulling new contact, or with friction no consistent slip). res: that
+    impact's ImpactResult when already computed."""
+    if res is None:
+        res = ct.impact_into(w.model, w.q, w.qd, mode, making)
     if not res.admissible:
         w._fall(f'{what} not admissible: {res.reason}')
         return False
@@ -124,28 +126,23 @@ def touchdown(w, foot: int, point: str, why: str | None = None, keep: tuple = ()
             return
         heel_strike(w)
         return
-    state = Foot.HEEL if point == 'heel' else Foot.TOE
-    pt = (kn.PT_HEEL1 if point == 'heel' else kn.PT_TOE1) + 2 * (foot - 1)
-    anchors = list(w.mode.anchors)
-    anchors[2 * (foot - 1) + (0 if point == 'heel' else 1)] = _ground_s(w, pt)
-    mode = ct.with_foot(w.mode, foot, state, anchors)
+    mode = _anchored(w, w.mode, foot, point, Foot.HEEL if point == 'heel' else Foot.TOE)
     making = (f'{point}{foot}',)
     other = 3 - foot
     if mode.foot(other) == Foot.AIR and _falling_onto(w, other, 'heel'):
-        anchors[2 * (other - 1)] = _ground_s(w, kn.PT_HEEL1 + 2 * (other - 1))
-        mode = ct.with_foot(mode, other, Foot.HEEL, anchors)
+        mode = _anchored(w, mode, other, 'heel', Foot.HEEL)
         making += (f'heel{other}',)
-    made = making
+    made, res = making, None
     if keep:
-        mode, making, made = _kept(w, mode, making, keep)
-    if _apply_impact(w, mode, making, 'touchdown', foot):
+        mode, making, made, res = _kept(w, mode, making, keep)
+    if _apply_impact(w, mode, making, 'touchdown', foot, res):
         for name in made:
             w._emit('touchdown', int(name[-1]), name[:-1], *((why,) if why else ()))
 
 
 def _kept(w, mode, making, keep):
-    """(mode, making, made) of a touchdown that also makes or holds the contacts in keep,
-    if that impact is admissible, else the touchdown's own."""
+    """(mode, making, made, impact) of a touchdown that also makes or holds the contacts in
+    keep, if that impact is admissible, else the touchdown's own (impact None)."""
     held = {n for n, _ in ct.unilateral_values(mode, np.zeros(kn.NF_SIZE))}
     trial, extra, made = mode, [], list(making)
     for name in keep:
@@ -160,28 +157,35 @@ def _kept(w, mode, making, keep):
             extra.append(name)
             made.append(name)
     if not extra:
-        return mode, making, making
+        return mode, making, making, None
     wider = tuple(making) + tuple(extra)
-    if not ct.impact_into(w.model, w.q, w.qd, trial, wider).admissible:
-        return mode, making, making
-    return trial, wider, tuple(made)
+    res = ct.impact_into(w.model, w.q, w.qd, trial, wider)
+    if not res.admissible:
+        return mode, making, making, None
+    return trial, wider, tuple(made), res
 
 
 def _with_point(w, mode, name):
     """mode with heel or toe `name` made where it is, if it is at the ground and its foot
     is in the air or on its other point (not sliding), else None."""
     foot, point = int(name[-1]), name[:-1]
-    idx = (0 if point == 'heel' else 1) + 2 * (foot - 1)
-    if w.model.heights(w.q)[idx] > 2.0 * w.sim.position_guard_offset:
+    if w.model.heights(w.q)[_slot(foot, point)] > 2.0 * w.sim.position_guard_offset:
         return None
     state = {Foot.AIR: Foot.HEEL if point == 'heel' else Foot.TOE,
              Foot.TOE: Foot.FLAT if point == 'heel' else None,
              Foot.HEEL: Foot.FLAT if point == 'toe' else None}.get(mode.foot(foot))
-    if state is None:
-        return None
+    return None if state is None else _anchored(w, mode, foot, point, state)
+
+
+def _slot(foot: int, point: str) -> int:
+    """Index of a foot's heel or toe in Mode.anchors and Model.heights."""
+    return 2 * (foot - 1) + (0 if point == 'heel' else 1)
+
+
+def _anchored(w, mode, foot: int, point: str, state: Foot):
+    """mode with the foot in `state` and the point's anchor where it is on the ground."""
     anchors = list(mode.anchors)
-    pt = (kn.PT_HEEL1 if point == 'heel' else kn.PT_TOE1) + 2 * (foot - 1)
-    anchors[idx] = _ground_s(w, pt)
+    anchors[_slot(foot, point)] = _ground_s(w, ct.point_index(foot, point))
     return ct.with_foot(mode, foot, state, anchors)
 
 
@@ -205,10 +209,8 @@ def _landing_point(w):
 
 def _falling_onto(w, foot: int, point: str) -> bool:
     """Whether a point of an airborne foot is at the ground (within the guard) moving down."""
-    idx = (0 if point == 'heel' else 1) + 2 * (foot - 1)
-    height = w.model.heights(w.q)[idx]
-    pt = (kn.PT_HEEL1 if point == 'heel' else kn.PT_TOE1) + 2 * (foot - 1)
-    v = w.model.point_velocities(w.q, w.qd)[pt]
+    height = w.model.heights(w.q)[_slot(foot, point)]
+    v = w.model.point_velocities(w.q, w.qd)[ct.point_index(foot, point)]
     g = w.params.slope
     return height <= 2.0 * w.sim.position_guard_offset and v[0] * np.sin(g) + v[1] * np.cos(
         g) < 0.0

@@ -21,7 +21,6 @@ import dataclasses
 from pathlib import Path
 import sys
 
-import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -46,7 +45,6 @@ def main(argv):
     from cpg_walker.loop.closed_loop import run
     from walker_sim import contacts as ct
     from walker_sim import events
-    from walker_sim import kernels as kn
     from walker_sim.initial_states import initial_state
     from walker_sim.params import load_walker_config
     drive = ((float(argv[0]), float(argv[1])) if len(argv) >= 2 else
@@ -57,34 +55,26 @@ def main(argv):
     cpg = load_cpg_params(configs / 'cpg.yaml')
     walker, sim = load_walker_config(configs / 'walker.yaml')
     sim = dataclasses.replace(sim, substeps=substeps)
-    log, context = [], {}
-    real_impact, real_apply = ct.impact_into, events._apply_impact
+    log, real_apply = [], events._apply_impact
 
-    def apply(w, mode, making, what, leg):
-        context.update(t=w.t, what=what.split(' (')[0], stance=w.stance)
-        return real_apply(w, mode, making, what, leg)
-
-    def impact(model, q, qd, mode, making):
-        res = real_impact(model, q, qd, mode, making)
+    def apply(w, mode, making, what, leg, res=None):
+        if res is None:
+            res = ct.impact_into(w.model, w.q, w.qd, mode, making)
         if res.admissible:
             kept = {name: float(v) for name, v in ct.unilateral_values(
                 res.mode, res.impulses, making)}
-            velocities = model.point_velocities(q, res.qd)
-            dropped = {}
-            for name in res.dropped:
-                foot, point = int(name[-1]), name[:-1]
-                pt = (kn.PT_HEEL1 if point == 'heel' else kn.PT_TOE1) + 2 * (foot - 1)
-                dropped[name] = float(velocities[pt][1])
-            log.append(Impact(context.get('t', np.nan), context.get('what', '?'),
-                              making, kept, dropped))
-        return res
+            velocities = w.model.point_velocities(w.q, res.qd)
+            dropped = {name: float(velocities[ct.point_index(int(name[-1]), name[:-1])][1])
+                       for name in res.dropped}
+            log.append(Impact(w.t, what.split(' (')[0], making, kept, dropped))
+        return real_apply(w, mode, making, what, leg, res)
 
-    ct.impact_into, events._apply_impact = impact, apply
+    events._apply_impact = apply
     try:
         result = run(seconds, record_every=0, start=initial_state('orbit', walker),
                      drive=drive, cpg_params=cpg, walker_params=walker, sim=sim)
     finally:
-        ct.impact_into, events._apply_impact = real_impact, real_apply
+        events._apply_impact = real_apply
     print(f'{drive}, {substeps} RK4 step(s) per period: '
           f"{'fell: ' + result.reason if result.fell else 'walks'}, "
           f'{len(result.strike_time)} heel strikes, {len(log)} impacts')

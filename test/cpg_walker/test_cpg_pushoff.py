@@ -111,8 +111,8 @@ def test_a_point_an_impact_drops_moving_into_the_ground_touches_down_at_once(mon
     from pathlib import Path
 
     from cpg_controller.params import load_cpg_params
+    from walker_sim import contacts as ct
     from walker_sim import events as ev
-    from walker_sim import kernels as kn
     from walker_sim.dynamics import Foot
     from walker_sim.initial_states import initial_state
     from walker_sim.params import load_walker_config
@@ -130,7 +130,7 @@ def test_a_point_an_impact_drops_moving_into_the_ground_touches_down_at_once(mon
             if w.mode.foot(foot) != Foot.AIR:
                 continue
             for point in ('heel', 'toe'):
-                pt = (kn.PT_HEEL1 if point == 'heel' else kn.PT_TOE1) + 2 * (foot - 1)
+                pt = ct.point_index(foot, point)
                 v_down = w.model.point_velocities(w.q, w.qd)[pt][1]   # level ground
                 if ev._falling_onto(w, foot, point) and v_down < -1e-6:   # not rounding
                     left_moving_in.append((w.t, foot, point, v_down))
