@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import itertools
 
 import numpy as np
 
@@ -11,6 +12,8 @@ from walker_sim.dynamics import Foot, Mode, Model
 
 IMPULSE_TOL = 1e-9  # N s: an impulse below -IMPULSE_TOL pulls
 SPEED_TOL = 1e-9  # m/s: slower along the ground is at rest (a slide's direction, reversal)
+ENTRY_TOL = 1e-6  # m/s: a free point at the ground moving into it faster than this after an
+#                   impact breaks the impact's complementarity
 HEEL_LOADED = (Foot.HEEL, Foot.FLAT, Foot.HEEL_SLIDE, Foot.FLAT_SLIDE)
 TOE_LOADED = (Foot.TOE, Foot.FLAT, Foot.TOE_SLIDE, Foot.FLAT_SLIDE)
 STICKING = (Foot.HEEL, Foot.TOE, Foot.FLAT)
@@ -33,6 +36,9 @@ class ImpactResult:
     slipped: tuple[str, ...] = ()
     stuck: tuple[str, ...] = ()
     reason: str = ''  # why it is not admissible
+    # contacts made beyond those asked for (a simultaneous impact): heel or toe points at the
+    # ground that the impact would otherwise have left moving into it
+    made: tuple[str, ...] = ()
 
 
 def heel_slot(foot: int) -> int:
@@ -153,8 +159,121 @@ def unilateral_values(mode: Mode, nf: np.ndarray, protected: tuple[str, ...] = (
 
 
 def impact_into(model: Model, q: np.ndarray, qd: np.ndarray, mode: Mode,
-                making: tuple[str, ...]) -> ImpactResult:
-    """Fully inelastic impact (eq. 13) into `mode`, dropping old contacts that would pull.
+                making: tuple[str, ...], band: float | None = None) -> ImpactResult:
+    """Fully inelastic impact (eq. 13) into `mode`, dropping old contacts that would pull;
+    with `band` (m) also complementary in the points it leaves free.
+
+    Without `band` the impact is the event table's sequential resolution
+    (``sequential_impact``).  With it, a heel or toe within `band` of the ground that the
+    impact leaves free must not move into the ground (faster than ENTRY_TOL): where the
+    sequential resolution leaves one doing so (a dropped contact), the impact is solved
+    simultaneously over the contact sets of the points at the ground
+    (``simultaneous_impact``); when no set is consistent the sequential outcome is kept.
+    """
+    res = sequential_impact(model, q, qd, mode, making)
+    if band is None or not res.admissible or not entering(model, q, res.qd, res.mode, band):
+        return res
+    return simultaneous_impact(model, q, qd, mode, making, band) or res
+
+
+def entering(model: Model, q: np.ndarray, qd: np.ndarray, mode: Mode,
+             band: float) -> list[str]:
+    """Names of the heel and toe points free in `mode`, within `band` (m) of the ground and
+    moving into it faster than ENTRY_TOL."""
+    heights = model.heights(q)
+    v = model.point_velocities(q, qd)
+    g = model.params.slope
+    out = []
+    for foot in (1, 2):
+        state = mode.foot(foot)
+        for point, loaded in (('heel', HEEL_LOADED), ('toe', TOE_LOADED)):
+            i = point_index(foot, point)
+            if state in loaded or heights[i - kn.PT_HEEL1] > band:
+                continue
+            if v[i, 0] * np.sin(g) + v[i, 1] * np.cos(g) < -ENTRY_TOL:
+                out.append(f'{point}{foot}')
+    return out
+
+
+def simultaneous_impact(model: Model, q: np.ndarray, qd: np.ndarray, mode: Mode,
+                        making: tuple[str, ...], band: float) -> ImpactResult | None:
+    """The inelastic impact solved over every contact set of the heel and toe points at the
+    ground (within `band`, or in contact), the knee lock as in `mode`.
+
+    A set's outcome is consistent when every contact in it keeps a normal impulse >= 0
+    (with the friction cone logic of ``sequential_impact``), the contacts in `making` among
+    them, and no point left free at the ground moves into it: the complementarity conditions
+    of a simultaneous inelastic impact.  Of the consistent outcomes the one that loses the
+    least kinetic energy is returned; for an inelastic impact that loss is
+    1/2 dqd' M dqd (Carnot), the impulse's own energy, so with a unique solution (the
+    frictionless case, a P-matrix problem) it is that solution.  None when no set is
+    consistent.
+    """
+    heights = model.heights(q)
+    points = [f'{p}{f}' for f in (1, 2) for p in ('heel', 'toe')
+              if heights[point_index(f, p) - kn.PT_HEEL1] <= band or _loaded(mode, f'{p}{f}')]
+    asked = {n for n in making if n != 'knee'}
+    mass = model.mass_matrix(q)
+    best = None
+    for chosen in itertools.product((False, True), repeat=len(points)):
+        names = {n for n, c in zip(points, chosen) if c}
+        if not asked <= names:
+            continue
+        trial = _with_contacts(model, q, mode, names)
+        if not model.constraints_independent(q, trial):
+            continue
+        extra = tuple(sorted(names - asked))
+        try:
+            res = sequential_impact(model, q, qd, trial, tuple(making) + extra)
+        except np.linalg.LinAlgError:
+            continue
+        if not res.admissible or entering(model, q, res.qd, res.mode, band):
+            continue
+        dq = res.qd - qd
+        loss = 0.5 * float(dq @ mass @ dq)
+        if best is None or loss < best[0]:
+            best = (loss, res, names)
+    if best is None:
+        return None
+    _, res, names = best
+    dropped = tuple(n for n in points if _loaded(mode, n) and n not in names)
+    made = tuple(n for n in points if n in names and not _loaded(mode, n) and n not in asked)
+    return dataclasses.replace(res, dropped=dropped, made=made)
+
+
+def _loaded(mode: Mode, name: str) -> bool:
+    """Whether heel or toe `name` ('heel1', 'toe2', ...) is in contact in mode."""
+    return mode.foot(int(name[-1])) in (HEEL_LOADED if name[:-1] == 'heel' else TOE_LOADED)
+
+
+_STATE_OF = {(False, False): Foot.AIR, (True, False): Foot.HEEL, (False, True): Foot.TOE,
+             (True, True): Foot.FLAT}
+
+
+def _with_contacts(model: Model, q: np.ndarray, mode: Mode, names: set) -> Mode:
+    """mode with exactly the heel and toe contacts in `names`.  A foot whose points change
+    is anchored where its points are; a foot sliding against friction slides on, the same
+    way, on the points it keeps."""
+    for foot in (1, 2):
+        on = (f'heel{foot}' in names, f'toe{foot}' in names)
+        if on == (_loaded(mode, f'heel{foot}'), _loaded(mode, f'toe{foot}')):
+            continue
+        state, slide = _STATE_OF[on], mode.slide(foot)
+        if slide != 0 and state != Foot.AIR:
+            state = SLIDE_OF[state]
+        anchors = list(mode.anchors)
+        pts = model.points(q)
+        for point in ('heel', 'toe'):
+            anchors[2 * (foot - 1) + (0 if point == 'heel' else 1)] = model.along_ground(
+                pts[point_index(foot, point)])
+        mode = with_foot(mode, foot, state, anchors, slide if state in SLIDING else 0)
+    return mode
+
+
+def sequential_impact(model: Model, q: np.ndarray, qd: np.ndarray, mode: Mode,
+                      making: tuple[str, ...]) -> ImpactResult:
+    """Fully inelastic impact (eq. 13) into `mode`, dropping old contacts that would pull
+    (the event table's sequential resolution).
 
     `making` names the constraints being made ('heel1', 'toe1', 'knee', ...): they are never
     dropped; when one of them pulls on its own the impact is not admissible.  Only ground

@@ -59,11 +59,13 @@ def _apply_impact(w, mode, making, what: str, leg: int, res=None) -> bool:
     admissible (a pulling new contact, or with friction no consistent slip). res: that
     impact's ImpactResult when already computed."""
     if res is None:
-        res = ct.impact_into(w.model, w.q, w.qd, mode, making)
+        res = ct.impact_into(w.model, w.q, w.qd, mode, making, _band(w))
     if not res.admissible:
         w._fall(f'{what} not admissible: {res.reason}')
         return False
+    before = w.mode
     w.qd, w.mode = res.qd, res.mode
+    _report_made(w, before, res.made)
     w._impact_drops += tuple((n, tuple(making)) for n in res.dropped if n != 'knee')
     for name in res.slipped:
         w._emit('slip', int(name[-1]), name[:-1], 'at impact')
@@ -73,6 +75,25 @@ def _apply_impact(w, mode, making, what: str, leg: int, res=None) -> bool:
         _report_drop(w, name, 'at impact')
     _project(w)
     return True
+
+
+def _band(w) -> float:
+    """How near the ground (m) a heel or toe counts as at it: the contact guards' band."""
+    return 2.0 * w.sim.position_guard_offset
+
+
+def _report_made(w, before, made) -> None:
+    """Events for the contacts a simultaneous impact made beyond those asked for: a
+    touchdown, or a foot strike where its foot is then on both points."""
+    on = {f: [before.foot(f) in ct.HEEL_LOADED, before.foot(f) in ct.TOE_LOADED]
+          for f in (1, 2)}
+    for name in made:
+        foot, point = int(name[-1]), name[:-1]
+        if any(on[foot]):
+            w._emit('foot_strike', foot, 'at impact')
+        else:
+            w._emit('touchdown', foot, point, 'at impact')
+        on[foot][0 if point == 'heel' else 1] = True
 
 
 def _report_drop(w, name: str, when: str) -> None:
@@ -159,7 +180,7 @@ def _kept(w, mode, making, keep):
     if not extra:
         return mode, making, making, None
     wider = tuple(making) + tuple(extra)
-    res = ct.impact_into(w.model, w.q, w.qd, trial, wider)
+    res = ct.impact_into(w.model, w.q, w.qd, trial, wider, _band(w))
     if not res.admissible:
         return mode, making, making, None
     return trial, wider, tuple(made), res
@@ -169,7 +190,7 @@ def _with_point(w, mode, name):
     """mode with heel or toe `name` made where it is, if it is at the ground and its foot
     is in the air or on its other point (not sliding), else None."""
     foot, point = int(name[-1]), name[:-1]
-    if w.model.heights(w.q)[_slot(foot, point)] > 2.0 * w.sim.position_guard_offset:
+    if w.model.heights(w.q)[_slot(foot, point)] > _band(w):
         return None
     state = {Foot.AIR: Foot.HEEL if point == 'heel' else Foot.TOE,
              Foot.TOE: Foot.FLAT if point == 'heel' else None,
@@ -212,7 +233,7 @@ def _falling_onto(w, foot: int, point: str) -> bool:
     height = w.model.heights(w.q)[_slot(foot, point)]
     v = w.model.point_velocities(w.q, w.qd)[ct.point_index(foot, point)]
     g = w.params.slope
-    return height <= 2.0 * w.sim.position_guard_offset and v[0] * np.sin(g) + v[1] * np.cos(
+    return height <= _band(w) and v[0] * np.sin(g) + v[1] * np.cos(
         g) < 0.0
 
 

@@ -3,10 +3,11 @@
 Every impact of a closed-loop walk (walker_sim.contacts.impact_into) is logged with its
 complementarity margins: the smallest normal impulse of the unilateral contacts it keeps
 (N s; near 0: the contact almost left) and, for every contact it drops, that point's normal
-velocity just after the impact (m/s; negative: the point moves into the ground and must be
-made again by a touchdown in the same instant, a bounce). A walk whose impacts keep margins
-of order 1e-3 does not change its contact sequence under a change of 1e-8; margins of order
-1e-6 do (research/notes/orbits.md, piece 10).
+velocity just after the impact (m/s; negative: the point moves into the ground; the impact,
+solved over all the contacts at the ground, keeps such a point, and '+toe2' among the
+contacts made names it). A walk whose impacts keep margins of order 1e-3 does not change its
+contact sequence under a change of 1e-8; margins of order 1e-6 do (research/notes/orbits.md,
+pieces 10 and 11).
 
     python research/scripts/impact_margins.py [U_E U_S] [SUBSTEPS] [SECONDS] [--flat-foot]
 
@@ -27,7 +28,8 @@ ROOT = Path(__file__).resolve().parents[2]
 
 @dataclasses.dataclass
 class Impact:
-    """One impact: when (s), what made it, the contacts made, the normal impulses of the
+    """One impact: when (s), what made it, the contacts made ('+name': made beyond those
+    asked, by the simultaneous impact), the normal impulses of the
     unilateral contacts kept (N s, the knee stop's in N m s), and the normal velocity just
     after it (m/s) of each point it dropped. Legs as the walker numbers them (1 = stance)."""
 
@@ -59,14 +61,15 @@ def main(argv):
 
     def apply(w, mode, making, what, leg, res=None):
         if res is None:
-            res = ct.impact_into(w.model, w.q, w.qd, mode, making)
+            res = ct.impact_into(w.model, w.q, w.qd, mode, making, events._band(w))
         if res.admissible:
             kept = {name: float(v) for name, v in ct.unilateral_values(
                 res.mode, res.impulses, making)}
             velocities = w.model.point_velocities(w.q, res.qd)
             dropped = {name: float(velocities[ct.point_index(int(name[-1]), name[:-1])][1])
                        for name in res.dropped}
-            log.append(Impact(w.t, what.split(' (')[0], making, kept, dropped))
+            made = tuple(making) + tuple(f'+{n}' for n in res.made)
+            log.append(Impact(w.t, what.split(' (')[0], made, kept, dropped))
         return real_apply(w, mode, making, what, leg, res)
 
     events._apply_impact = apply

@@ -21,8 +21,8 @@ from walker_sim.standin import controller_for
 
 def main() -> None:
     seed = ob.seed_from_simulator(steps=2)
-    orbit = ob.solve(ob.OrbitProblem(ob.standin_orbit_phases()), ob.section_coords(seed),
-                     multipliers=False)
+    orbit, _ = ob.find_orbit(ob.OrbitProblem(ob.sequence_of(seed)), ob.section_coords(seed),
+                             multipliers=False)
     res = ph.integrate(ob.pushoff_phases(end=None), orbit.outcome.start,
                        controller_for(ob.PUSHOFF_SEED))
     s0 = orbit_replay._at_origin(res.state, WalkerParams())

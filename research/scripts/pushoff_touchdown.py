@@ -31,8 +31,8 @@ _apply = ev._apply_impact
 
 def start_state():
     seed = ob.seed_from_simulator(steps=2)
-    orbit = ob.solve(ob.OrbitProblem(ob.standin_orbit_phases()), ob.section_coords(seed),
-                     multipliers=False)
+    orbit, _ = ob.find_orbit(ob.OrbitProblem(ob.sequence_of(seed)), ob.section_coords(seed),
+                             multipliers=False)
     return orbit.outcome.start
 
 

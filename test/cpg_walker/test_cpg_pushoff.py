@@ -82,9 +82,10 @@ def test_a_toe_that_dips_into_the_ground_within_one_step_is_located():
     comes down again within microseconds, inside one 2 ms integration step whose end finds
     it above the ground: the touchdown must still be made (before, the step's next event
     found the toe 2.9 um deep, a 'ground penetration' fall; then the touchdown was located
-    1.8 us after the strike; now the strike's impact leaves the toe moving down and it
-    touches down in the same instant), and no heel or toe may go deeper than the
-    penetration limit."""
+    1.8 us after the strike; then the strike's impact dropped the toe moving down and it
+    touched down again in the same instant; now the impact, solved over all the contacts
+    at the ground, keeps it), and no heel or toe may go deeper than the penetration
+    limit."""
     from pathlib import Path
 
     from cpg_controller.params import load_cpg_params
@@ -92,20 +93,25 @@ def test_a_toe_that_dips_into_the_ground_within_one_step_is_located():
                           / 'cpg.yaml')
     loop = ClosedLoop(start=pg.start_state(), drive=(0.46, 1.125), cpg_params=cpg,
                       walker_params=pg.walker_params())
-    touchdowns = []
+    events = []
     while loop.walker.t < 0.75 and not loop.walker.fallen:
-        touchdowns += [e.time for e in loop.step().events if e.kind == 'touchdown']
-    assert any(0.73199 < t < 0.7321 for t in touchdowns), touchdowns
+        events += loop.step().events
+    strike = [e.time for e in events if e.kind == 'foot_strike' and 0.73199 < e.time < 0.7321]
+    assert strike, [(e.time, e.kind) for e in events]
+    here = [e for e in events if e.time == strike[0]]
+    off = sum(e.kind == 'toe_off' for e in here) - sum(e.kind == 'touchdown' for e in here)
+    assert off == 0, [(e.kind, e.side, e.data) for e in here]  # the trailing toe stays down
     assert 'penetration' not in (loop.walker.fallen or '')
     assert loop.walker.min_clearance > -loop.walker.sim.penetration_limit
 
 
-def test_a_point_an_impact_drops_moving_into_the_ground_touches_down_at_once(monkeypatch):
+def test_no_impact_leaves_a_point_at_the_ground_moving_into_it(monkeypatch):
     """With two RK4 steps per control period, at 9.63 s of this walk the stance foot's foot
-    strike drops the trailing toe, 2e-8 m above the ground and moving into it at 3.5 cm/s:
-    its contact guard starts inside its band and would not see the crossing. The toe must
-    touch down again in the same instant (before, it passed micrometres into the ground
-    unnoticed, the trailing leg swung 70 ms early and the walker fell at its next step).
+    strike, resolved one contact at a time, dropped the trailing toe 2e-8 m above the
+    ground and moving into it at 3.5 cm/s: its contact guard started inside its band and
+    did not see the crossing (the toe passed micrometres into the ground unnoticed, the
+    trailing leg swung 70 ms early and the walker fell at its next step). The impact, solved
+    over all the contacts at the ground, keeps the toe; no touchdown has to make it again.
     After every event no airborne heel or toe may be left at the ground moving into it
     (a force that reached zero leaves it moving at rounding speed, 1e-11 m/s)."""
     from pathlib import Path
@@ -138,13 +144,14 @@ def test_a_point_an_impact_drops_moving_into_the_ground_touches_down_at_once(mon
     monkeypatch.setattr(ev, 'handle', checked_handle)
     loop = ClosedLoop(start=initial_state('orbit', walker), drive=(0.475, 1.0),
                       cpg_params=cpg, walker_params=walker, sim=sim)
-    again = []
+    events = []
     while loop.walker.t < 12.0 and not loop.walker.fallen:
-        again += [e for e in loop.step().events
-                  if e.kind == 'touchdown' and e.data[-1] == ev.AGAIN]
+        events += loop.step().events
     assert not loop.walker.fallen, loop.walker.fallen
     assert not left_moving_in, left_moving_in[:3]
-    assert any(9.62 < e.time < 9.64 for e in again), [e.time for e in again][-5:]
+    assert not [e for e in events if e.kind == 'touchdown' and e.data[-1] == ev.AGAIN]
+    strike = next(e.time for e in events if e.kind == 'foot_strike' and 9.62 < e.time < 9.64)
+    assert not [e for e in events if e.time == strike and e.kind == 'toe_off']
     assert loop.walker.min_clearance > -loop.walker.sim.penetration_limit
 
 

@@ -272,8 +272,8 @@ def pushoff_start():
     """The stand-in orbit's section state (0.4565 m/s), where the push-off program starts."""
     from walker_sim import orbits as ob
     seed = ob.seed_from_simulator(steps=2)
-    orbit = ob.solve(ob.OrbitProblem(ob.standin_orbit_phases()), ob.section_coords(seed),
-                     multipliers=False)
+    orbit, _ = ob.find_orbit(ob.OrbitProblem(ob.sequence_of(seed)), ob.section_coords(seed),
+                             multipliers=False)
     return orbit.outcome.start
 
 
@@ -297,12 +297,11 @@ def _walk_pushoff(start, params, until):
 
 
 def test_pushoff_touchdown_without_a_no_slip_solution_slides_and_sticks(pushoff_start):
-    """The push-off step's trailing toe comes back to the ground moving backward at the
-    heel strike: the knee strike right after it drops the toe moving down, and the toe
-    touches down again in the same instant.  No-slip contacts (the paper's) cannot take
-    that touchdown without pulling: a fall.  With mu = 0.8 the toe lands sliding, friction
-    stops it within a millisecond and it sticks; the walk goes on, Coulomb's law holding at
-    every sample."""
+    """The push-off step's trailing toe is at the ground moving backward at the heel
+    strike, and the knee strike right after it would drive it into the ground: the impact
+    keeps it.  No-slip contacts (the paper's) cannot keep it without pulling: a fall.  With
+    mu = 0.8 the toe slides out of the impacts, friction stops it within a millisecond and
+    it sticks; the walk goes on, Coulomb's law holding at every sample."""
     no_slip, events, _ = _walk_pushoff(pushoff_start, WalkerParams(), 1.5)
     assert no_slip.fallen and 'touchdown not admissible' in no_slip.fallen
     assert sum(e.kind == 'heel_strike' for e in events) == 1
@@ -314,17 +313,15 @@ def test_pushoff_touchdown_without_a_no_slip_solution_slides_and_sticks(pushoff_
     strikes = [e.time for e in events if e.kind == 'heel_strike']
     assert len(strikes) >= 3
     assert w.min_clearance > -w.sim.penetration_limit
-    # Right after the first heel strike: the trailing toe touches down sliding, then sticks.
+    # Right after the first heel strike: the trailing toe stays down sliding, then sticks.
     after = [e for e in events if strikes[0] <= e.time < strikes[0] + 0.005]
-    touch = [e for e in after if e.kind == 'touchdown' and e.data[0] == 'toe']
-    assert touch, [(e.time, e.kind, e.data) for e in after]
-    side = touch[0].side
-    slips = [e for e in after if e.kind == 'slip' and e.side == side
-             and e.time == touch[0].time]
+    side = next(e.side for e in after if e.kind == 'knee_strike')   # the trailing leg's
+    at_strike = [e for e in after if e.side == side and e.time == strikes[0]]
+    assert not [e for e in at_strike if e.kind in ('toe_off', 'lift_off')], at_strike
+    assert [e for e in at_strike if e.kind == 'slip' and e.data[0] == 'toe'], at_strike
     sticks = [e for e in after if e.kind == 'stick' and e.side == side
-              and e.time > touch[0].time]
-    assert slips and sticks
-    assert sticks[0].time - touch[0].time < 1e-3
+              and e.time > strikes[0]]
+    assert sticks and sticks[0].time - strikes[0] < 1e-3, after
     checked_slide = 0
     for mode, forces in samples:
         for foot in (1, 2):

@@ -21,8 +21,8 @@ def test_an_impact_that_reverses_a_slide_slides_the_other_way_on_the_cone(monkey
     seen = []
     original = ct.impact_into
 
-    def spy(model, q, qd, mode, making):
-        res = original(model, q, qd, mode, making)
+    def spy(model, q, qd, mode, making, *band):
+        res = original(model, q, qd, mode, making, *band)
         seen.append((model, q.copy(), qd.copy(), res))
         return res
     monkeypatch.setattr(ct, 'impact_into', spy)

@@ -37,13 +37,14 @@ def test_the_one_metre_per_second_gait_walks_on_its_toe_rocker():
     assert min(s.length for s in walk.last(6)) >= 0.75
     # the swing foot stays above the ground in mid-swing (its clearance is sampled)
     assert all(0.0 < s.clearance < 0.1 for s in walk.last(6))
-    # its events: heel strike, trailing toe off, stance foot flat, swing knee lock, which
-    # lifts the stance heel, then the next heel strike, in that order each step
+    # its events: heel strike, stance foot flat (the trailing toe, driven into the ground
+    # by that impact, stays down), trailing toe off, swing knee lock, which lifts the
+    # stance heel, then the next heel strike, in that order each step
     strikes = [e for e in walk.events if e.kind == 'heel_strike']
     a, b = strikes[-3], strikes[-2]
     inside = [e for e in walk.events if a.time < e.time < b.time]
     order = [next(e.time for e in inside if e.kind == kind and e.side == side)
-             for kind, side in (('toe_off', b.side), ('foot_strike', a.side),
+             for kind, side in (('foot_strike', a.side), ('toe_off', b.side),
                                 ('knee_strike', b.side), ('heel_off', a.side))]
     assert order == sorted(order)
 

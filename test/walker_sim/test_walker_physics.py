@@ -144,8 +144,8 @@ def test_reference_gait_is_reproduced_by_its_spring_programs():
     impacts = []
     original = ct.impact_into
 
-    def spy(model, q, qd, mode, making):
-        res = original(model, q, qd, mode, making)
+    def spy(model, q, qd, mode, making, *band):
+        res = original(model, q, qd, mode, making, *band)
         impacts.append((model.kinetic_energy(q, qd), model.kinetic_energy(q, res.qd),
                         model.constraint_jacobian(q, res.mode) @ res.qd,
                         ct.unilateral_values(res.mode, res.impulses, knee=False)))
