@@ -86,6 +86,8 @@ ankle:
   rate_to_neuron: 0.05                  # s/rad, [0, 5], SP (0 effect if gain 0)
   touchdown_match_gain: 1.0             # -, [0, 1], SI: a_0 = ankle at strike
   touchdown_match_tau: 0.033955         # s, [0.001, 1], set G; SI 0.034
+  swing_match_gain: 0.0                 # -, [0.0, 1.0], swing ankle starts at its toe-off angle; 0 = off (reference.py)
+  swing_match_tau: 0.1                  # s, [0.001, 1.0], two cascaded lags from the toe-off angle to the program
   push_off_offset: 0.0                  # rad, [-1, 0], stance plantarflexion burst; 0 = off
   push_off_stiffness: 0.0               # N m/rad, [0, 1000], added during the burst
   push_off_height: 0.02                 # m, [0, 0.3], swing heel below this: burst on

@@ -70,6 +70,8 @@ def pack_constants(c, p, cycle) -> np.ndarray:
         fk.K_STIFFNESS_EXPONENT: c.stiffness_exponent,
         fk.K_TOUCHDOWN_TAU: p.ankle.touchdown_match_tau,
         fk.K_TOUCHDOWN_GAIN: p.ankle.touchdown_match_gain,
+        fk.K_SWING_MATCH_GAIN: p.ankle.swing_match_gain,
+        fk.K_SWING_MATCH_TAU: p.ankle.swing_match_tau,
         fk.K_RESET_STRENGTH: p.hip.reset_strength, fk.K_HIP_TONIC: p.hip.tonic_weight,
         fk.K_WASHOUT_GAIN: p.hip.washout_gain,
         fk.K_WASHOUT_REFERENCE_RATE: p.hip.washout_reference_rate,
@@ -136,16 +138,20 @@ class CompiledCore:
 
     def load(self, state) -> None:
         """Copy a CpgState's non-array part into the memory array."""
-        ext, td = state.knee_extending, state.touchdown
+        ext, td, sw = state.knee_extending, state.touchdown, state.swing_match
         self.memory[:] = (state.stance_leg, ext[0], ext[1], td[0][0], td[0][1], td[1][0],
                           td[1][1], state.hip_factor, state.last_stance_rate,
-                          state.push_off_latched, state.push_off_level)
+                          state.push_off_latched, state.push_off_level, state.swinging[0],
+                          state.swinging[1], sw[0][0], sw[0][1], sw[1][0], sw[1][1])
 
     def store(self, state) -> None:
         """Copy the memory array back into a CpgState (lists kept, updated in place)."""
         (stance, left_gate, right_gate, left_0, left_1, right_0, right_1, state.hip_factor,
-         state.last_stance_rate, latched, state.push_off_level) = self.memory.tolist()
+         state.last_stance_rate, latched, state.push_off_level, left_swinging,
+         right_swinging, sw_left_0, sw_left_1, sw_right_0, sw_right_1) = self.memory.tolist()
         state.stance_leg = int(stance)
+        state.swinging[:] = (left_swinging != 0.0, right_swinging != 0.0)
+        state.swing_match = [[sw_left_0, sw_left_1], [sw_right_0, sw_right_1]]
         state.push_off_latched = latched != 0.0
         state.knee_extending[:] = (left_gate != 0.0, right_gate != 0.0)
         state.touchdown = [[left_0, left_1], [right_0, right_1]]

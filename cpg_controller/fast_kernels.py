@@ -56,9 +56,11 @@ S_STANCE_LEG, S_TIME_SINCE_STRIKE, S_HEEL_STRIKE, S_HEEL_STRIKE_LEG, N_SENSORS =
                                                            1, 1, 1, 1, 1)
 
 # Controller memory: stance leg, knee gates, touchdown lags (leg, lag), washout, heel-off
-# burst (latch 1.0 / 0.0, level).
+# burst (latch 1.0 / 0.0, level), swing role at the previous step (per leg, 1.0 / 0.0) and
+# the swing ankle's toe-off match lags (leg, lag).
 (M_STANCE_LEG, M_KNEE_EXTENDING, M_TOUCHDOWN, M_HIP_FACTOR, M_LAST_STANCE_RATE,
- M_PUSH_LATCHED, M_PUSH_LEVEL, N_MEMORY) = _offsets(1, 2, 4, 1, 1, 1, 1)
+ M_PUSH_LATCHED, M_PUSH_LEVEL, M_SWINGING, M_SWING_MATCH, N_MEMORY) = _offsets(
+    1, 2, 4, 1, 1, 1, 1, 2, 4)
 
 # Constants: per-neuron (12), per-joint (6), per-role (3) blocks, the hip cycle, scalars.
 (K_TONIC, K_INV_TAU_R, K_OUTPUT_GAIN, K_OFFSET, K_EQ_MIN, K_EQ_MAX, K_STIFF_MIN,
@@ -71,7 +73,8 @@ S_STANCE_LEG, S_TIME_SINCE_STRIKE, S_HEEL_STRIKE, S_HEEL_STRIKE_LEG, N_SENSORS =
  K_HEEL_PUSH_OFFSET, K_HEEL_PUSH_STIFFNESS, K_HEEL_PUSH_TAU, K_HEEL_OFF_HEIGHT,
  K_STIFFNESS_EXPONENT, K_TOUCHDOWN_TAU, K_TOUCHDOWN_GAIN, K_RESET_STRENGTH, K_HIP_TONIC,
  K_WASHOUT_GAIN, K_WASHOUT_REFERENCE_RATE, K_MAX_SUBSTEP, K_HIP_SWING_FLEXION,
- N_CONSTANTS) = _offsets(12, 12, 6, 6, 6, 6, 6, 6, 6, 3, 3, 8, *[1] * 35)
+ K_SWING_MATCH_GAIN, K_SWING_MATCH_TAU,
+ N_CONSTANTS) = _offsets(12, 12, 6, 6, 6, 6, 6, 6, 6, 3, 3, 8, *[1] * 37)
 
 # Command block written by cpg_commands: equilibria, stiffnesses, unit outputs, S states.
 C_EQUILIBRIUM, C_STIFFNESS, C_UNIT, C_ACTIVATION, N_COMMANDS = _offsets(6, 6, 6, 6)
@@ -252,6 +255,21 @@ def _on_heel_strike(k, x, mem, sensors, u_e):
 
 
 @njit(cache=True)
+def _on_swing_start(k, x, mem, sensors, roles):
+    """Network._on_swing_start: a leg entering the swing role starts its toe-off match."""
+    for leg in range(2):
+        swinging = roles[leg] == SWING
+        if swinging and mem[M_SWINGING + leg] == 0.0:
+            base_s, ankle = LEG_BASE[leg], 3 * leg + 2
+            y = max(x[2 * ankle], 0.0) - max(x[2 * ankle + 1], 0.0)
+            base = k[K_OUTPUT_GAIN + ankle] * y + k[K_OFFSET + ankle] + k[K_ANKLE_OFFSET + SWING]
+            base += k[K_LEVEL_GAIN] * (k[K_LEVEL_ANGLE] - sensors[base_s + S_SHANK_ANGLE] - base)
+            offset = k[K_SWING_MATCH_GAIN] * (sensors[base_s + S_ANKLE_ANGLE] - base)
+            mem[M_SWING_MATCH + 2 * leg], mem[M_SWING_MATCH + 2 * leg + 1] = offset, offset
+        mem[M_SWINGING + leg] = 1.0 if swinging else 0.0
+
+
+@njit(cache=True)
 def _update_knee_gate(k, mem, sensors, stance):
     other = 1 - stance
     if mem[M_KNEE_EXTENDING + other] != 0.0:
@@ -348,6 +366,7 @@ def _equilibria(k, x, mem, sensors, roles, push, out):
         elif role == SWING:
             value += k[K_LEVEL_GAIN] * (k[K_LEVEL_ANGLE] - sensors[base + S_SHANK_ANGLE]
                                         - value)
+            value += mem[M_SWING_MATCH + 2 * leg + 1]
         e[ankle] = value - k[K_ANKLE_RATE_TO_EQ] * sensors[base + S_ANKLE_RATE]
     for j in range(6):
         e[j] = min(max(e[j], k[K_EQ_MIN + j]), k[K_EQ_MAX + j])
@@ -415,6 +434,7 @@ def cpg_step(k, index, values, b, x, mem, sensors, u_e, u_s, dt, work, saved, ou
     mem[M_STANCE_LEG] = stance
     roles = np.empty(2, np.int64)
     _roles(sensors, stance, roles)
+    _on_swing_start(k, x, mem, sensors, roles)
     _update_knee_gate(k, mem, sensors, stance)
     _neuron_inputs(k, mem, sensors, roles, u_e, b)
     substeps = max(1, math.ceil(dt / k[K_MAX_SUBSTEP]))
@@ -423,11 +443,11 @@ def cpg_step(k, index, values, b, x, mem, sensors, u_e, u_s, dt, work, saved, ou
     if not math.isfinite(np.sum(x)):
         x[:] = saved
         return DIVERGED
-    tau = k[K_TOUCHDOWN_TAU]
-    decay = math.exp(-dt / tau)
-    for leg in range(2):  # exact solution of two cascaded lags over dt
-        lag = M_TOUCHDOWN + 2 * leg
-        mem[lag + 1] = decay * (mem[lag + 1] + mem[lag] * dt / tau)
-        mem[lag] *= decay
+    for start, tau in ((M_TOUCHDOWN, k[K_TOUCHDOWN_TAU]), (M_SWING_MATCH, k[K_SWING_MATCH_TAU])):
+        decay = math.exp(-dt / tau)
+        for leg in range(2):  # exact solution of two cascaded lags over dt
+            lag = start + 2 * leg
+            mem[lag + 1] = decay * (mem[lag + 1] + mem[lag] * dt / tau)
+            mem[lag] *= decay
     _update_heel_off_push(k, mem, sensors, stance, dt)
     return cpg_commands(k, x, mem, sensors, u_s, out)

@@ -68,7 +68,7 @@ from cpg_controller.kernels import new_work, rk4_substeps
 from cpg_controller.oscillators import hip_cycle, HipCycle
 from cpg_controller.params import CpgParams
 from cpg_controller.signals import ANKLE, HIP, JointCommands, KNEE, LEFT, leg_index
-from cpg_controller.signals import leg_roles, neuron, Sensors, STANCE, UNIT_NAMES
+from cpg_controller.signals import leg_roles, neuron, Sensors, STANCE, SWING, UNIT_NAMES
 
 N_NEURONS, N_JOINTS = 12, 6
 U, V, S = slice(0, 12), slice(12, 24), slice(24, 30)
@@ -96,6 +96,8 @@ class CpgState:
         push_off_latched: whether the stance heel has come off since the latest heel strike
             (the heel-off burst's trigger, reference.py).
         push_off_level: the heel-off burst's level r (0 to 1, first-order towards the latch).
+        swinging: per leg, whether it was in the swing role at the previous step.
+        swing_match: per leg, the two cascaded lags of the swing ankle's toe-off match (rad).
     """
 
     x: np.ndarray
@@ -106,6 +108,8 @@ class CpgState:
     last_stance_rate: float = math.nan
     push_off_latched: bool = False
     push_off_level: float = 0.0
+    swinging: list = dataclasses.field(default_factory=lambda: [False, False])
+    swing_match: list = dataclasses.field(default_factory=lambda: [[0.0, 0.0], [0.0, 0.0]])
 
     @property
     def membrane(self) -> np.ndarray:
@@ -126,7 +130,9 @@ class CpgState:
         """An independent copy."""
         return dataclasses.replace(self, x=self.x.copy(),
                                    touchdown=[list(lag) for lag in self.touchdown],
-                                   knee_extending=list(self.knee_extending))
+                                   knee_extending=list(self.knee_extending),
+                                   swinging=list(self.swinging),
+                                   swing_match=[list(lag) for lag in self.swing_match])
 
 
 class Cpg:
@@ -322,15 +328,17 @@ class Cpg:
             self._on_heel_strike(sensors, u_e)
         st.stance_leg = leg_index(sensors.stance_leg)
         roles = leg_roles(sensors, st.stance_leg)
+        self._on_swing_start(sensors, roles)
         fb.update_knee_gates(self.constants, sensors, st.stance_leg, st.knee_extending)
         inputs = fb.neuron_inputs(self.constants, sensors, roles, st.knee_extending, u_e,
                                   self._inputs)
         self._integrate(inputs, u_e, u_s, dt)
-        tau = self.params.ankle.touchdown_match_tau
-        decay = math.exp(-dt / tau)
-        for lag in st.touchdown:  # exact solution of two cascaded lags over dt
-            lag[1] = decay * (lag[1] + lag[0] * dt / tau)
-            lag[0] *= decay
+        for lags, tau in ((st.touchdown, self.params.ankle.touchdown_match_tau),
+                          (st.swing_match, self.params.ankle.swing_match_tau)):
+            decay = math.exp(-dt / tau)
+            for lag in lags:  # exact solution of two cascaded lags over dt
+                lag[1] = decay * (lag[1] + lag[0] * dt / tau)
+                lag[0] *= decay
         fb.update_heel_off_push(self.constants, sensors, st.stance_leg, st, dt)
         return self._commands(sensors, roles, u_s)
 
@@ -378,7 +386,7 @@ class Cpg:
         unit = (y[0::2] - y[1::2]).tolist()
         activation = st.x[S].tolist()
         eq = fb.equilibria(c, unit, sensors, roles, st.touchdown, st.hip_factor,
-                           st.push_off_level, st.knee_extending)
+                           st.push_off_level, st.knee_extending, st.swing_match)
         k = fb.stiffnesses(c, activation, sensors, roles, u_s, st.push_off_level)
         self.unit_outputs = unit + activation
         return JointCommands(equilibrium=eq, stiffness=k)
@@ -413,6 +421,20 @@ class Cpg:
         if not math.isfinite(float(x.sum())):
             x[:] = saved
             raise CpgSetupError(f'the network state diverged over dt = {dt} s; state kept')
+
+    def _on_swing_start(self, sensors: Sensors, roles) -> None:
+        """A leg entering the swing role (its foot left the ground): its swing ankle's
+        toe-off match starts at gain (ankle angle - swing program)."""
+        st, gain = self.state, self.params.ankle.swing_match_gain
+        y = np.maximum(st.x[U], 0.0)
+        unit = (y[0::2] - y[1::2]).tolist()
+        for leg, data in enumerate(sensors.legs()):
+            swinging = roles[leg] == SWING
+            if swinging and not st.swinging[leg]:
+                base = fb.swing_base(self.constants, unit, data, leg)
+                offset = gain * float(data.ankle_angle - base)
+                st.swing_match[leg] = [offset, offset]
+            st.swinging[leg] = swinging
 
     def _on_heel_strike(self, sensors: Sensors, u_e: float) -> None:
         st, p = self.state, self.params

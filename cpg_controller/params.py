@@ -148,6 +148,10 @@ class AnkleParams:
     rate_to_neuron: float = _field(0.05, 's/rad', 0.0, 5.0, 'SP (0 effect if gain 0)')
     touchdown_match_gain: float = _field(1.0, '-', 0.0, 1.0, 'SI: a_0 = ankle at strike')
     touchdown_match_tau: float = _field(0.034, 's', 0.001, 1.0, 'SI smoothstep, 0.1135 s')
+    swing_match_gain: float = _field(0.0, '-', 0.0, 1.0,
+                                     'swing ankle starts at its toe-off angle; 0 = off')
+    swing_match_tau: float = _field(0.1, 's', 0.001, 1.0,
+                                    'two cascaded lags from the toe-off angle to the program')
     push_off_offset: float = _field(0.0, 'rad', -1.0, 0.0,
                                     'stance plantarflexion burst; 0 = off (speed_envelope.md)')
     push_off_stiffness: float = _field(0.0, 'N m/rad', 0.0, 1000.0, 'added during the burst')

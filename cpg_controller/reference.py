@@ -23,7 +23,7 @@ Outputs (rad for equilibria, N m/rad for stiffnesses), then clipped to the joint
     knee:   phi_eq = offset + g (y_f - y_e) + g_ext max(0, -phi_dot_knee)  (extension
             damping of k g_ext N m s/rad, softening the knee strike)
     ankle:  base = offset[role] + g (y_f - y_e) + z_touchdown (stance role only)
-            swing role: base + lambda (delta_f - theta_shank - base)
+            swing role: base + lambda (delta_f - theta_shank - base) + z_swing
             phi_eq = base - g_rate phi_dot_ankle
             offset[role] = offset_role + drive_gain_role (u_e - u_e_nominal) for the stance
             and trailing roles (a descending drive of ankle push, research/notes/speed_envelope.md)
@@ -40,6 +40,14 @@ gate opens for the knee's extension in late swing, which starts the leg's retrac
 
 eps is the hip washout factor set at heel strike, z_touchdown the decaying offset that makes
 the new stance ankle's equilibrium match the foot at touchdown (network.py).
+
+z_swing (ankle.swing_match_gain, 0 = off) does the same for the swing ankle from the step in
+which its foot leaves the ground: z = gain (phi_ankle - program) there, then two cascaded
+lags of ankle.swing_match_tau take it to 0, so the swing ankle's equilibrium starts at the
+angle the push-off left (plantarflexed) and rises to the swing program over about
+2 tau: the dorsiflexors' gradual lift of the foot in initial swing, where a human ankle goes
+from about -10 degrees at toe off to neutral by mid swing (Fukuchi et al. 2018, the
+analysis' human reference), rather than jumping there at once.
 
 The heel-off burst is triggered by the stance foot itself, not by the swing leg: its heel
 is off the ground (heel contact flag off, heel at least heel_off_height high) while its toe
@@ -149,12 +157,21 @@ def update_heel_off_push(c, sensors: Sensors, stance: int, state, dt: float) -> 
         state.push_off_level = target
 
 
+def swing_base(c, unit_out: list, data, leg: int) -> float:
+    """The swing ankle's program before its toe-off match and rate term (rad)."""
+    ankle = 3 * leg + ANKLE
+    base = c.output_gain_list[ankle] * unit_out[ankle] + c.offset_list[ankle] + c.ankle_offset[
+        SWING]
+    return base + c.level_gain * (c.level_angle - data.shank_angle - base)
+
+
 def equilibria(c, unit_out: list, sensors: Sensors, roles, touchdown: list,
                hip_factor: float, heel_push: float = 0.0,
-               extending: tuple = (True, True)) -> np.ndarray:
+               extending: tuple = (True, True), swing_match=None) -> np.ndarray:
     """Joint equilibria (6, rad) from the E-unit outputs (6, a list of floats).
 
-    heel_push is the heel-off burst level r (0 to 1); extending the knee gates (per leg).
+    heel_push is the heel-off burst level r (0 to 1); extending the knee gates (per leg);
+    swing_match the toe-off match's two lags per leg (rad; None: none).
     """
     out = [g * y + o for g, y, o in zip(c.output_gain_list, unit_out, c.offset_list)]
     push = push_off_active(c, sensors, roles)
@@ -176,6 +193,8 @@ def equilibria(c, unit_out: list, sensors: Sensors, roles, touchdown: list,
                 base += c.heel_off_push[0] * heel_push
         elif role == SWING:
             base += c.level_gain * (c.level_angle - data.shank_angle - base)
+            if swing_match is not None:
+                base += swing_match[leg][1]
         out[ankle] = base - c.ankle_rate_to_equilibrium * data.ankle_rate
     return np.array([min(max(v, lo), hi) for v, lo, hi in
                      zip(out, c.equilibrium_min_list, c.equilibrium_max_list)])
@@ -205,4 +224,5 @@ def stiffnesses(c, activation: list, sensors: Sensors, roles, u_s: float,
 
 
 __all__ = ['neuron', 'leg_roles', 'push_off_active', 'heel_off', 'update_heel_off_push',
-           'update_knee_gates', 'neuron_inputs', 'equilibria', 'stiffnesses', 'TRAILING']
+           'update_knee_gates', 'neuron_inputs', 'swing_base', 'equilibria', 'stiffnesses',
+           'TRAILING']

@@ -73,6 +73,8 @@ ankle:
   rate_to_neuron: 0.05                    # s/rad, [0.0, 5.0], SP (0 effect if gain 0)
   touchdown_match_gain: 1.0               # -, [0.0, 1.0], SI: a_0 = ankle at strike
   touchdown_match_tau: 0.034              # s, [0.001, 1.0], SI smoothstep, 0.1135 s
+  swing_match_gain: 0.0                   # -, [0.0, 1.0], swing ankle starts at its toe-off angle; 0 = off (reference.py)
+  swing_match_tau: 0.1                    # s, [0.001, 1.0], two cascaded lags from the toe-off angle to the program
   push_off_offset: -0.07305751089334052   # rad, [-1.0, 0.0], built-in 0.0
   push_off_stiffness: 11.464753841177332  # N m/rad, [0.0, 1000.0], built-in 0.0
   push_off_height: 0.13601672460340544    # m, [0.0, 0.3], built-in 0.02

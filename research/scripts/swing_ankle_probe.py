@@ -10,7 +10,7 @@ prints, per walk, whether it walks, its speed and step length, and the joint cur
 against the shipped human reference (Pearson r, ranges of motion).
 
     python research/scripts/swing_ankle_probe.py [--seconds S] [--drives U_E,U_S ...]
-        [--set KEY=VALUE ...] [--substeps N]
+        [--set KEY=VALUE ...] [--substeps N] [--figure PNG]
 
 KEY is a CPG field path (ankle.level_gain=0). Prints one line per drive.
 """
@@ -40,9 +40,10 @@ def overridden(cpg, settings):
     return cpg
 
 
-def walk(cpg, walker, sim, drive, seconds):
+def walk(cpg, walker, sim, drive, seconds, figure=None, detail=False):
     """(result of cpg_walker.analysis.curves.compare_with_human or None, fell, speed,
-    step length) of a walk from 'orbit'."""
+    step length) of a walk from 'orbit'; figure: a path for the human comparison's plot.
+    detail: also the spread of the last ten steps' speeds (m/s) and the time reached (s)."""
     from cpg_walker.analysis import curves
     from cpg_walker.analysis.loading import GaitEvent, RunData
     from cpg_walker.loop.closed_loop import ClosedLoop
@@ -63,9 +64,11 @@ def walk(cpg, walker, sim, drive, seconds):
         rec['contacts'].append(messages.contact_values(s.mode, res.forces, s.stance_side)[0])
     strikes = [(e.time, e.data[0]) for e in events if e.kind == 'heel_strike']
     if loop.walker.fallen or len(strikes) < 12:
-        return None, loop.walker.fallen or 'too few steps', float('nan'), float('nan')
+        out = (None, loop.walker.fallen or 'too few steps', float('nan'), float('nan'))
+        return out + (float('nan'), loop.walker.t) if detail else out
     t = np.array([s[0] for s in strikes[-11:]])
     x = np.array([s[1] for s in strikes[-11:]])
+    step_speeds = np.diff(x) / np.diff(t)
     odom = np.array(rec['odom'])
     tt = np.array(rec['t'])
     run = RunData('probe', tt, np.array(rec['joints']), tt, odom[:, :2], odom[:, 2],
@@ -73,8 +76,13 @@ def walk(cpg, walker, sim, drive, seconds):
                   [GaitEvent(e.time, e.kind, e.side) for e in events],
                   (np.zeros(0), np.zeros(0)), (np.zeros(0), np.zeros(0)))
     human = curves.load_human_reference()
-    cmp = curves.compare_with_human(curves.cycle_curves(run), human)
-    return cmp, None, (x[-1] - x[0]) / (t[-1] - t[0]), float(np.mean(np.diff(x)))
+    cycle = curves.cycle_curves(run)
+    cmp = curves.compare_with_human(cycle, human)
+    if figure is not None:
+        from cpg_walker.analysis import figures
+        figures.plot_human_comparison(cycle, human, f'{drive}', Path(figure))
+    out = (cmp, None, (x[-1] - x[0]) / (t[-1] - t[0]), float(np.mean(np.diff(x))))
+    return out + (float(np.ptp(step_speeds)), loop.walker.t) if detail else out
 
 
 def main(argv=None):
@@ -83,6 +91,7 @@ def main(argv=None):
     parser.add_argument('--drives', nargs='*', default=['0.475,0.9', '0.475,1.0', '0.47,1.05'])
     parser.add_argument('--set', nargs='*', default=[])
     parser.add_argument('--substeps', type=int, default=1)
+    parser.add_argument('--figure', help='PNG of the first walking drive against the human')
     args = parser.parse_args(argv)
     from cpg_controller.params import load_cpg_params
     from walker_sim.params import load_walker_config
@@ -92,7 +101,7 @@ def main(argv=None):
     print('overrides:', ' '.join(args.set) or 'none')
     for item in args.drives:
         drive = tuple(float(v) for v in item.split(','))
-        cmp, fell, speed, length = walk(cpg, walker, sim, drive, args.seconds)
+        cmp, fell, speed, length = walk(cpg, walker, sim, drive, args.seconds, args.figure)
         if cmp is None:
             print(f'  {drive}: fell ({fell})')
             continue

@@ -47,7 +47,9 @@ def random_params(rng):
                'drive_gain_stance': rng.uniform(-0.4, 0.4),
                'drive_gain_trailing': rng.uniform(-0.2, 0.2),
                'level_gain': rng.uniform(0.5, 1.0), 'rate_to_equilibrium': rng.uniform(0, 0.02),
-               'touchdown_match_gain': rng.uniform(0.5, 1.0)},
+               'touchdown_match_gain': rng.uniform(0.5, 1.0),
+               'swing_match_gain': rng.uniform(0.0, 1.0) if rng.random() < 0.7 else 0.0,
+               'swing_match_tau': rng.uniform(0.01, 0.3)},
         stiffness_units={'coactivation_hip': rng.uniform(0.0, 1.0),
                          'coactivation_knee': rng.uniform(0.0, 1.0),
                          'coactivation_ankle': rng.uniform(0.0, 1.0)})
@@ -76,7 +78,8 @@ def state_vector(cpg):
     st = cpg.state
     return np.concatenate((st.x, [st.stance_leg, *st.knee_extending, *st.touchdown[0],
                                   *st.touchdown[1], st.hip_factor, st.last_stance_rate,
-                                  st.push_off_latched, st.push_off_level]))
+                                  st.push_off_latched, st.push_off_level, *st.swinging,
+                                  *st.swing_match[0], *st.swing_match[1]]))
 
 
 def assert_same(cmd, ref_cmd, cpg, ref):
@@ -89,7 +92,7 @@ def assert_same(cmd, ref_cmd, cpg, ref):
 def test_compiled_step_matches_the_reference_at_random_states_and_parameters():
     rng = np.random.default_rng(11)
     seen = {'roles': set(), 'strikes': 0, 'gate_opened': 0, 'push': {True: 0, False: 0},
-            'clearance': 0, 'heel_off': 0, 'rising': 0}
+            'clearance': 0, 'heel_off': 0, 'rising': 0, 'swing_starts': 0}
     for _ in range(30):
         p = random_params(rng)
         ref, fast, packed = (Cpg(p, reference=True), Cpg(p), Cpg(p))
@@ -97,7 +100,7 @@ def test_compiled_step_matches_the_reference_at_random_states_and_parameters():
         for _ in range(120):
             sensors = random_sensors(rng)
             u_e, u_s, dt = rng.uniform(0.2, 1.0), rng.uniform(0.5, 2.5), rng.uniform(1e-4, 0.02)
-            gates = list(ref.state.knee_extending)
+            gates, swinging = list(ref.state.knee_extending), list(ref.state.swinging)
             if rng.random() < 0.1:
                 ref_cmd = ref.output(sensors, u_s)
                 cmd, cmd_packed = fast.output(sensors, u_s), packed.output_packed(
@@ -114,13 +117,15 @@ def test_compiled_step_matches_the_reference_at_random_states_and_parameters():
             seen['gate_opened'] += sum(ref.state.knee_extending) > sum(gates)
             seen['push'][fb.push_off_active(ref.constants, sensors, roles)] += 1
             seen['heel_off'] += ref.state.push_off_level == 1.0
+            seen['swing_starts'] += sum(ref.state.swinging) > sum(swinging) and any(
+                abs(lag[1]) > 1e-3 for lag in ref.state.swing_match)
             seen['rising'] += 0.0 < ref.state.push_off_level < 1.0
             seen['clearance'] += SWING in roles and min(
                 leg.toe_height for leg in sensors.legs()) < p.knee.clearance_reference
     assert seen['roles'] == {STANCE, TRAILING, SWING}
     assert seen['strikes'] > 100 and seen['gate_opened'] > 50 and seen['clearance'] > 100
     assert seen['push'][True] > 50 and seen['push'][False] > 500
-    assert seen['heel_off'] > 100 and seen['rising'] > 100
+    assert seen['heel_off'] > 100 and seen['rising'] > 100 and seen['swing_starts'] > 100
 
 
 def random_raw(rng):

@@ -378,3 +378,33 @@ def test_swing_flexion_flexes_the_other_hip_from_heel_strike_until_its_knee_gate
     d = shift()  # the gate opens in this step: the flexion ends with it
     assert flexed.state.knee_extending[1] and d[right_hip] == 0.0
     np.testing.assert_array_equal(d, np.zeros(6))
+
+
+@pytest.mark.parametrize('reference', [True, False])
+def test_swing_match_starts_the_swing_ankle_at_its_toe_off_angle_and_lets_it_go(reference):
+    """When the trailing foot leaves the ground the swing ankle's equilibrium starts at the
+    ankle's angle there, gain x the way, and then follows two cascaded lags of swing_match_tau
+    to the swing program; with gain 0 nothing changes."""
+    tau, toe_off_angle = 0.08, -0.25
+    params = CpgParams().with_values(ankle={'level_gain': 0.0, 'offset_swing': 0.05,
+                                            'swing_match_gain': 1.0, 'swing_match_tau': tau})
+    plain = Cpg(params.with_values(ankle={'swing_match_gain': 0.0}), reference=reference)
+    matched = Cpg(params, reference=reference)
+    right_ankle = JOINT_NAMES.index('right_ankle')
+    sensors = Sensors()  # left stance; the right foot on its toe (trailing)
+    sensors.left.heel_contact = sensors.left.toe_contact = sensors.right.toe_contact = True
+    sensors.right.ankle_angle = toe_off_angle
+    for _ in range(5):
+        a, b = plain.step(sensors, 0.5, 1.0, DT), matched.step(sensors, 0.5, 1.0, DT)
+        np.testing.assert_array_equal(a.equilibrium, b.equilibrium)   # not swinging yet
+    sensors.right.toe_contact = False   # toe off
+    a, b = plain.step(sensors, 0.5, 1.0, DT), matched.step(sensors, 0.5, 1.0, DT)
+    gap = toe_off_angle - a.equilibrium[right_ankle]
+    lag = math.exp(-DT / tau) * (1.0 + DT / tau)   # two cascaded lags after one step
+    assert b.equilibrium[right_ankle] - a.equilibrium[right_ankle] == pytest.approx(
+        lag * gap, rel=1e-9)
+    for _ in range(int(1.0 / DT)):
+        a, b = plain.step(sensors, 0.5, 1.0, DT), matched.step(sensors, 0.5, 1.0, DT)
+    assert abs(b.equilibrium[right_ankle] - a.equilibrium[right_ankle]) < 1e-3 * abs(gap)
+    np.testing.assert_array_equal(np.delete(b.equilibrium, right_ankle),
+                                  np.delete(a.equilibrium, right_ankle))

@@ -1,0 +1,147 @@
+"""A cross-entropy search for the push-off set's swing-ankle program: walking and human-like.
+
+The set's swing foot held level (ankle.level_gain 1) makes an ankle unlike a human's (r -0.27,
+range 78 against 22 degrees; swing_ankle_probe.py). With level_gain 0 the swing ankle's
+equilibrium is offset_swing relative to the shank, and a few walks found it walking with a
+human-like ankle. This searches the knobs of KNOBS (level_gain held at 0) over DRIVES, each
+walked SECONDS from walker_sim's 'orbit' start, for a set that walks all of them steadily
+and whose joint curves come close to the shipped human reference.
+
+Cost per drive (the mean over the drives is minimised):
+- a fall: 3 + the fraction of the walk not made;
+- unsteady (the speed's spread over the last ten steps above 0.01 m/s): that spread / 0.05,
+  at most 1;
+- with --length W: W per metre by which the mean step falls short of LENGTH_GOAL;
+- human likeness of a walk: 2 max(0, 0.6 - r_ankle) + max(0, ROM_ankle / ROM_human - 1.3)
+  + max(0, 0.8 - r_knee) + max(0, 0.9 - r_hip) (the issue's goals as hinges).
+
+    python research/scripts/swing_ankle_search.py SEED GENERATIONS OUT.json [--from EARLIER.json]
+        [--stance] [--match] [--length W]
+
+Two worker processes; about 100 s per generation. OUT.json keeps every generation's mean,
+spread, best and its per-drive walks. research/notes/orbits.md, piece 12.
+"""
+
+from __future__ import annotations
+
+import json
+from multiprocessing import Pool
+from pathlib import Path
+import sys
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import swing_ankle_probe as probe  # noqa: E402
+
+KNOBS = {   # name: (low, high, start)
+    'ankle.offset_swing': (-0.05, 0.15, 0.05),
+    'ankle.stiffness_swing': (60.0, 400.0, 150.0),
+    'knee.flexion_drive': (0.45, 0.75, 0.6),
+    'ankle.rate_to_equilibrium': (0.0, 0.03, 0.0),
+    'ankle.offset_trailing': (-0.2, 0.0, -0.106),
+    'hip.swing_flexion': (0.0, 0.15, 0.0),
+}
+STANCE_KNOBS = {   # --stance: the stance ankle too
+    'ankle.dorsiflexion_stiffness': (0.0, 1500.0, 0.0),
+    'ankle.offset_stance': (-0.05, 0.1, 0.028),
+    'ankle.stiffness_stance': (150.0, 400.0, 226.5),
+}
+MATCH_KNOBS = {   # --match: the swing ankle's toe-off match (ankle.swing_match_*)
+    'ankle.swing_match_gain': (0.0, 1.0, 0.8),
+    'ankle.swing_match_tau': (0.02, 0.3, 0.1),
+}
+for _flag, _more in (('--stance', STANCE_KNOBS), ('--match', MATCH_KNOBS)):
+    if _flag in sys.argv:
+        sys.argv.remove(_flag)
+        KNOBS.update(_more)
+if '--from' in sys.argv:   # --from OUT.json: start at an earlier search's best
+    _i = sys.argv.index('--from')
+    _best = json.loads(Path(sys.argv[_i + 1]).read_text())['best']
+    del sys.argv[_i:_i + 2]
+    _start = dict(item.split('=') for item in _best['settings'])
+    KNOBS = {k: (lo, hi, float(_start.get(k, x0))) for k, (lo, hi, x0) in KNOBS.items()}
+FIXED = ('ankle.level_gain=0',)
+DRIVES = [(0.45, 0.85), (0.475, 0.95), (0.46, 1.0), (0.475, 1.05), (0.5, 1.1), (0.49, 1.15)]
+SECONDS = 20.0
+LENGTH_GOAL, LENGTH_WEIGHT = 0.70, 0.0   # m, per m short of it; --length W sets the weight
+if '--length' in sys.argv:
+    _i = sys.argv.index('--length')
+    LENGTH_WEIGHT = float(sys.argv[_i + 1])
+    del sys.argv[_i:_i + 2]
+POPULATION, ELITE = 12, 4
+
+
+def settings(x):
+    return list(FIXED) + [f'{k}={float(v)!r}' for k, v in zip(KNOBS, x)]
+
+
+def judge(x, drive):
+    """One walk's cost and its numbers."""
+    from cpg_controller.params import load_cpg_params
+    from walker_sim.params import load_walker_config
+    cpg = probe.overridden(load_cpg_params(probe.CONFIG / 'cpg.yaml'), settings(x))
+    walker, sim = load_walker_config(probe.CONFIG / 'walker.yaml')
+    out = probe.walk(cpg, walker, sim, drive, SECONDS, detail=True)
+    cmp, fell, speed, length, spread, reached = out
+    if cmp is None:
+        return 3.0 + (1.0 - reached / SECONDS), dict(fell=fell, t=reached)
+    h = (2.0 * max(0.0, 0.6 - cmp['ankle']['pearson_r'])
+         + max(0.0, cmp['ankle']['rom_model_deg'] / cmp['ankle']['rom_human_deg'] - 1.3)
+         + max(0.0, 0.8 - cmp['knee']['pearson_r']) + max(0.0, 0.9 - cmp['hip']['pearson_r']))
+    cost = min(1.0, spread / 0.05) * (spread > 0.01) + h + LENGTH_WEIGHT * max(
+        0.0, LENGTH_GOAL - length)
+    return cost, dict(speed=speed, length=length, spread=spread,
+                      **{f'{j}_r': c['pearson_r'] for j, c in cmp.items()},
+                      **{f'{j}_rom': c['rom_model_deg'] for j, c in cmp.items()})
+
+
+def _job(args):
+    x, drive = args
+    return judge(np.asarray(x), drive)
+
+
+def evaluate(pool, xs):
+    jobs = [(list(map(float, x)), d) for x in xs for d in DRIVES]
+    res = pool.map(_job, jobs)
+    costs, walks = [], []
+    for i in range(len(xs)):
+        chunk = res[i * len(DRIVES):(i + 1) * len(DRIVES)]
+        costs.append(float(np.mean([c for c, _ in chunk])))
+        walks.append([w for _, w in chunk])
+    return costs, walks
+
+
+def main(argv):
+    seed, generations, out = int(argv[0]), int(argv[1]), Path(argv[2])
+    rng = np.random.default_rng(seed)
+    lo = np.array([v[0] for v in KNOBS.values()])
+    hi = np.array([v[1] for v in KNOBS.values()])
+    mean = np.array([v[2] for v in KNOBS.values()])
+    spread = 0.25 * (hi - lo)
+    log = {'knobs': list(KNOBS), 'fixed': list(FIXED), 'drives': DRIVES,
+           'seconds': SECONDS, 'generations': []}
+    best = None
+    with Pool(2) as pool:
+        for g in range(generations):
+            xs = [mean] + [np.clip(mean + spread * rng.standard_normal(len(mean)), lo, hi)
+                           for _ in range(POPULATION - 1)]
+            costs, walks = evaluate(pool, xs)
+            order = np.argsort(costs)
+            elite = np.array([xs[i] for i in order[:ELITE]])
+            if best is None or costs[order[0]] < best[0]:
+                best = (costs[order[0]], xs[order[0]], walks[order[0]])
+            log['generations'].append({
+                'mean': mean.tolist(), 'mean_cost': costs[0], 'mean_walks': walks[0],
+                'best': xs[order[0]].tolist(), 'best_cost': costs[order[0]]})
+            print(f'generation {g}: mean cost {costs[0]:.3f}, best {costs[order[0]]:.3f} '
+                  f'({" ".join(f"{v:.3f}" for v in xs[order[0]])})', flush=True)
+            mean = elite.mean(axis=0)
+            spread = np.maximum(elite.std(axis=0), 0.03 * (hi - lo))
+            log['best'] = {'cost': best[0], 'x': best[1].tolist(),
+                           'settings': settings(best[1]), 'walks': best[2]}
+            out.write_text(json.dumps(log, indent=1))
+
+
+if __name__ == '__main__':
+    main(sys.argv[1:])
