@@ -30,7 +30,7 @@ PACKAGE_FILES := setup.py setup.cfg package.xml resource/cpg_walker $(wildcard s
 	$(wildcard launch/*.launch.py) \
 	$(shell find reference -maxdepth 1 -type f -not -name '.*' 2>/dev/null)
 
-.PHONY: venv test test-fast run bench clean
+.PHONY: venv test test-fast run bench clean clean-cache
 
 venv: $(INSTALL_STAMP)
 
@@ -73,6 +73,9 @@ bench: $(INSTALL_STAMP) $(BENCH_STAMP)
 		echo "== $$script"; \
 		AMENT_PREFIX_PATH=$(VENV_DIR) $(BIN)/python "$$script"; \
 	done
+
+clean-cache:
+	find . -path './.git' -prune -o -path '*/site-packages' -prune -o \( -name '*.nbi' -o -name '*.nbc' \) -type f -print -exec rm -f {} +
 
 clean:
 	rm -rf $(VENV_DIR) build/lib build/bdist.* cpg_walker.egg-info .pytest_cache

@@ -16,7 +16,7 @@ Cost per drive (the mean over the drives is minimised):
   + max(0, 0.8 - r_knee) + max(0, 0.9 - r_hip) (the issue's goals as hinges).
 
     python research/scripts/swing_ankle_search.py SEED GENERATIONS OUT.json [--from EARLIER.json]
-        [--stance] [--match] [--length W]
+        [--stance] [--match] [--stride] [--length W]
 
 Two worker processes; about 100 s per generation. OUT.json keeps every generation's mean,
 spread, best and its per-drive walks. research/notes/orbits.md, piece 12.
@@ -51,7 +51,12 @@ MATCH_KNOBS = {   # --match: the swing ankle's toe-off match (ankle.swing_match_
     'ankle.swing_match_gain': (0.0, 1.0, 0.8),
     'ankle.swing_match_tau': (0.02, 0.3, 0.1),
 }
-for _flag, _more in (('--stance', STANCE_KNOBS), ('--match', MATCH_KNOBS)):
+STRIDE_KNOBS = {   # --stride: the hip's amplitude and the knee's extension timing too
+    'hip.output_gain': (1.0, 1.6, 1.1862),
+    'knee.extension_delay': (0.03, 0.12, 0.0632),
+}
+for _flag, _more in (('--stance', STANCE_KNOBS), ('--match', MATCH_KNOBS),
+                     ('--stride', STRIDE_KNOBS)):
     if _flag in sys.argv:
         sys.argv.remove(_flag)
         KNOBS.update(_more)

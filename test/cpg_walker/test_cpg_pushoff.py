@@ -2,6 +2,7 @@
 closed loop: real walking on the toe rocker at the paper's fastest speed."""
 
 import dataclasses
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -11,6 +12,9 @@ from cpg_controller.standin import params_from_program
 from cpg_walker.loop.closed_loop import ClosedLoop
 from walker_sim import pushoff_gaits as pg
 from walker_sim.standin import StandInParams
+
+#: The push-off set with its swing foot held level: its walks hit the impact cases below.
+LEVEL_FOOT = Path(__file__).resolve().parents[1] / 'data' / 'pushoff_level_foot_cpg.yaml'
 
 
 def _walk(cpg, duration):
@@ -53,10 +57,8 @@ def test_with_the_defaults_hip_washout_the_carried_cpg_falls():
 def test_the_shipped_push_off_configuration_walks_from_the_nodes_start():
     """config/pushoff (CPG and walker files, as `cpg-walker run --configs pushoff` gives
     them to the nodes) walks on its toe rocker from walker_sim's 'orbit' start at the
-    file's nominal drive: 1.0 m/s with 0.75 m steps, the paper's 0.79-0.89 m at 1.0 m/s
-    not quite reached."""
-    from pathlib import Path
-
+    file's nominal drive: 1.04 m/s with 0.78 m steps (the paper's 0.79-0.89 m at 1.0 m/s
+    not quite reached), the stance heel off more than 0.1 s before each heel strike."""
     from cpg_controller.params import load_cpg_params
     from walker_sim.initial_states import initial_state
     from walker_sim.params import load_walker_config
@@ -73,8 +75,8 @@ def test_the_shipped_push_off_configuration_walks_from_the_nodes_start():
     walk = pg.ProgramWalk(pg.steps_of(events), loop.walker.fallen, loop.walker.t, ())
     assert walk.fall is None and len(walk.steps) >= 25
     assert min(s.heel_off_lead for s in walk.last(10)) > 0.1
-    assert walk.speed(10) == pytest.approx(1.0, rel=0.03)
-    assert np.mean([s.length for s in walk.last(10)]) > 0.72
+    assert walk.speed(10) == pytest.approx(1.04, abs=0.03)
+    assert np.mean([s.length for s in walk.last(10)]) > 0.75
 
 
 def test_a_toe_that_dips_into_the_ground_within_one_step_is_located():
@@ -86,11 +88,8 @@ def test_a_toe_that_dips_into_the_ground_within_one_step_is_located():
     touched down again in the same instant; now the impact, solved over all the contacts
     at the ground, keeps it), and no heel or toe may go deeper than the penetration
     limit."""
-    from pathlib import Path
-
     from cpg_controller.params import load_cpg_params
-    cpg = load_cpg_params(Path(__file__).resolve().parents[2] / 'config' / 'pushoff'
-                          / 'cpg.yaml')
+    cpg = load_cpg_params(LEVEL_FOOT)
     loop = ClosedLoop(start=pg.start_state(), drive=(0.46, 1.125), cpg_params=cpg,
                       walker_params=pg.walker_params())
     events = []
@@ -114,8 +113,6 @@ def test_no_impact_leaves_a_point_at_the_ground_moving_into_it(monkeypatch):
     over all the contacts at the ground, keeps the toe; no touchdown has to make it again.
     After every event no airborne heel or toe may be left at the ground moving into it
     (a force that reached zero leaves it moving at rounding speed, 1e-11 m/s)."""
-    from pathlib import Path
-
     from cpg_controller.params import load_cpg_params
     from walker_sim import contacts as ct
     from walker_sim import events as ev
@@ -123,7 +120,7 @@ def test_no_impact_leaves_a_point_at_the_ground_moving_into_it(monkeypatch):
     from walker_sim.initial_states import initial_state
     from walker_sim.params import load_walker_config
     config = Path(__file__).resolve().parents[2] / 'config' / 'pushoff'
-    cpg = load_cpg_params(config / 'cpg.yaml')
+    cpg = load_cpg_params(LEVEL_FOOT)
     walker, sim = load_walker_config(config / 'walker.yaml')
     sim = dataclasses.replace(sim, substeps=2)
     left_moving_in, real_handle = [], ev.handle
@@ -162,14 +159,12 @@ def test_a_foot_rocking_onto_its_other_point_makes_both_in_one_impact():
     on, until the chatter cap called it a fall. The heel is now made again together with the
     toe of the impact that dropped it (the foot lands flat), where that impact is
     admissible: no foot strike follows a touchdown of the same foot within 0.1 ms."""
-    from pathlib import Path
-
     from cpg_controller.params import load_cpg_params
     from cpg_walker.loop.closed_loop import run
     from walker_sim.initial_states import initial_state
     from walker_sim.params import load_walker_config
     config = Path(__file__).resolve().parents[2] / 'config' / 'pushoff'
-    cpg = load_cpg_params(config / 'cpg.yaml')
+    cpg = load_cpg_params(LEVEL_FOOT)
     walker, sim = load_walker_config(config / 'walker.yaml')
     result = run(30.0, record_every=0, start=initial_state('orbit', walker),
                  drive=(0.475, 1.0), cpg_params=cpg, walker_params=walker,
@@ -180,3 +175,43 @@ def test_a_foot_rocking_onto_its_other_point_makes_both_in_one_impact():
     rocking = [(t, s) for t, s in touchdowns
                if any(side == s and 0.0 < u - t < 1e-4 for u, side in strikes)]
     assert not rocking, rocking[:4]
+
+
+def test_the_shipped_push_off_gait_moves_its_joints_like_a_human_at_1_1_metres_per_second():
+    """config/pushoff at (0.5, 1.1) (about 1.09 m/s, Froude 0.39), its joint curves over the
+    stride against the shipped human reference (the analysis' comparison): the swing ankle
+    held near neutral from its toe-off angle (ankle.level_gain 0, swing_match) gives an ankle
+    like a human's, r >= 0.6 and a range within 30 % of the human 22 degrees; knee r >= 0.8,
+    hip r >= 0.9. (With the swing foot held level the ankle's r was -0.3, its range 79
+    degrees. At 1.03 m/s the range is 31 degrees, 37 % over.)"""
+    from cpg_controller.params import load_cpg_params
+    from cpg_walker.analysis import curves
+    from cpg_walker.analysis.loading import GaitEvent, RunData
+    from walker_sim import messages
+    from walker_sim.initial_states import initial_state
+    from walker_sim.params import load_walker_config
+    config = Path(__file__).resolve().parents[2] / 'config' / 'pushoff'
+    walker, sim = load_walker_config(config / 'walker.yaml')
+    loop = ClosedLoop(start=initial_state('orbit', walker), drive=(0.5, 1.1),
+                      cpg_params=load_cpg_params(config / 'cpg.yaml'), walker_params=walker,
+                      sim=sim)
+    t, joints, odom, contacts, events = [], [], [], [], []
+    while loop.walker.t < 20.0 and not loop.walker.fallen:
+        res = loop.step()
+        events += res.events
+        s = res.state
+        t.append(s.t)
+        joints.append(messages.joint_state_values(s, sim, loop.command)[0])
+        o = messages.odometry_values(s.q, s.qd)
+        odom.append((o.x, o.y, o.pitch, o.vx))
+        contacts.append(messages.contact_values(s.mode, res.forces, s.stance_side)[0])
+    assert not loop.walker.fallen
+    t, odom = np.array(t), np.array(odom)
+    run = RunData('pushoff', t, np.array(joints), t, odom[:, :2], odom[:, 2], odom[:, 3], t,
+                  np.array(contacts) > 0.5, [GaitEvent(e.time, e.kind, e.side) for e in events],
+                  (np.zeros(0), np.zeros(0)), (np.zeros(0), np.zeros(0)))
+    human = curves.load_human_reference()
+    got = curves.compare_with_human(curves.cycle_curves(run), human)
+    assert got['ankle']['pearson_r'] >= 0.6, got
+    assert abs(got['ankle']['rom_model_deg'] / got['ankle']['rom_human_deg'] - 1.0) <= 0.3, got
+    assert got['knee']['pearson_r'] >= 0.8 and got['hip']['pearson_r'] >= 0.9, got

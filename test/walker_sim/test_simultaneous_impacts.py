@@ -12,12 +12,14 @@ import pytest
 from walker_sim import contacts as ct
 
 CONFIG = Path(__file__).resolve().parents[2] / 'config' / 'pushoff'
+#: The push-off set with its swing foot held level, whose foot strikes drop the trailing toe.
+LEVEL_FOOT = Path(__file__).resolve().parents[1] / 'data' / 'pushoff_level_foot_cpg.yaml'
 
 
 @pytest.fixture(scope='module')
 def impacts():
-    """Every impact of 3 s of the push-off CPG walk at (0.475, 1.0) with two RK4 steps per
-    period: (model, q, qd, mode, making, band, the sequential outcome, the outcome)."""
+    """Every impact of 3 s of the level-foot push-off CPG walk at (0.475, 1.0) with two RK4
+    steps per period: (model, q, qd, mode, making, band, the sequential outcome, the outcome)."""
     from cpg_controller.params import load_cpg_params
     from cpg_walker.loop.closed_loop import ClosedLoop
     from walker_sim.initial_states import initial_state
@@ -36,7 +38,7 @@ def impacts():
     mp.setattr(ct, 'impact_into', spy)
     try:
         loop = ClosedLoop(start=initial_state('orbit', walker), drive=(0.475, 1.0),
-                          cpg_params=load_cpg_params(CONFIG / 'cpg.yaml'),
+                          cpg_params=load_cpg_params(LEVEL_FOOT),
                           walker_params=walker, sim=dataclasses.replace(sim, substeps=2))
         while loop.walker.t < 3.0 and not loop.walker.fallen:
             loop.step()
