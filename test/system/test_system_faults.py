@@ -143,6 +143,10 @@ def test_killed_nodes_restart_and_the_walk_resynchronises(start_process, ros_env
     # No command missing after that (the last state may be a fall's, inside its period).
     assert max(b - a for a, b in zip(tail, tail[1:])) <= 2_000_001
     # Most of the walk after the restart (the recorder matches the new controller within
-    # a fraction of it; after an early fall there is too little walk to tell).
-    assert early_fall or len(tail) >= 0.5 * (tail[-1] - resumed) / 2e6, (len(tail), resumed,
+    # a fraction of a second; after a fall within 1 s of sim time of the restart there is
+    # too little walk to tell: seen, a fall 0.62 s after it on a loaded machine, with the
+    # recorder holding the last 5 commands).
+    short_walk = any(kind == 'fall' and t < resumed + 1_000_000_000
+                     for t, kind, _, _ in observer.events)
+    assert short_walk or len(tail) >= 0.5 * (tail[-1] - resumed) / 2e6, (len(tail), resumed,
                                                                          tail[-1])
