@@ -1,19 +1,15 @@
-# CPG parameters of the push-off gaits, written by research/scripts/pushoff_config.py
-# from research/data/pushoff/cpg_pushoff_robust.json:
-# every key, with its unit, allowed range, and the built-in value where it
-# differs. Use with config/pushoff/walker.yaml (Coulomb friction 0.8: the trailing toe slides
-# before it leaves) and config/pushoff/supervisor.yaml (`cpg-walker run --configs pushoff`).
-# The paper's twelve units and feedback with the built-in defaults' programs, the hip washout
-# off, and 19 constants found by cross-entropy searches (research/notes/orbits.md, pieces 7
-# and 8): every step ends on the stance toe, the CPG's push-off burst armed at the swing
-# knee's lock. u_s sets the speed, through cadence at a nearly constant step length; the gait
-# map over (u_e, u_s) is data/experiments/gait_map_pushoff.
-# The swing ankle is held near neutral against the shank (level_gain 0, offset_swing), not
-# the foot level, starting from its toe-off angle (swing_match_*), with the knee flexion,
-# hip amplitude and the other values below from research/scripts/swing_ankle_search.py
-# (research/data/pushoff/swing_ankle_search_stride.json; research/notes/orbits.md, piece 12):
-# a human-like ankle and a wider, more robust region. The set before, with the swing foot
-# held level, is kept as test/data/pushoff_level_foot_cpg.yaml for the simulator's tests.
+# CPG parameters of the push-off gaits, written by research/scripts/swing_ankle_search.py
+# --write research/data/pushoff/swing_ankle_search_stride.json:
+# the push-off set of research/notes/orbits.md, pieces 7 and 8 (the paper's twelve units
+# and feedback with the built-in defaults' programs, the hip washout off, the push-off burst
+# armed at the swing knee's lock), with its swing ankle held near neutral
+# against the shank from its toe-off angle (level_gain 0, offset_swing, swing_match_*), more
+# knee flexion and hip amplitude (piece 12). Every key, with its unit, allowed range, and the
+# built-in value where it differs. Use with config/pushoff/walker.yaml (Coulomb friction 0.8)
+# and config/pushoff/supervisor.yaml (`cpg-walker run --configs pushoff`). u_s sets the speed,
+# through cadence at a nearly constant step length; the gait map over (u_e, u_s) is
+# data/experiments/gait_map_pushoff. The set before, with the swing foot held level, is
+# test/data/pushoff_level_foot_cpg.yaml.
 hip:
   tau_rise: 0.12622873941799223           # s, [0.005, 2.0], built-in 0.14935
   tau_adapt: 0.3786862182539767           # s, [0.01, 10.0], built-in 0.44805
@@ -28,7 +24,7 @@ hip:
   stiffness: 172.2522564343088            # N m/rad, [0.0, 1000.0], built-in 195.83
   reset_strength: 1.0                     # -, [0.0, 1.0], Taga-style phase reset, 1 = full
   reset_phase: 0.2196939268624915         # rad, [-3.141592653589793, 3.141592653589793], built-in 0.242882
-  swing_flexion: 0.02693582505340424      # rad, [0.0, 1.0], flexion added to the non-stance hip from heel strike to its knee gate; 0 = off
+  swing_flexion: 0.02693582505340424      # rad, [0.0, 1.0], built-in 0.0
   washout_gain: 0.0                       # s/rad, [0.0, 10.0], built-in 3.0
   washout_reference_rate: 1.0             # -, [0.001, 1.0], a: 1 = previous step, < 1 = running mean
   equilibrium_min: -0.6                   # rad, [-1.5, 1.5], SP
@@ -66,21 +62,21 @@ ankle:
   output_gain: 0.0                        # rad, [0.0, 2.0], SP 0.3; 0 reproduces SI
   offset_stance: 0.02797698007613638      # rad, [-0.5, 0.5], built-in 0.0212156
   offset_trailing: -0.13062879141313696   # rad, [-0.5, 0.5], built-in -0.0613977
-  offset_swing: 0.11284370333416606       # rad, [-0.5, 0.7], overridden by level_gain = 1
+  offset_swing: 0.11284370333416606       # rad, [-0.5, 0.7], built-in 0.0
   drive_gain_stance: 0.0                  # rad, [-1.0, 1.0], d offset_stance / d u_e; 0: SI (speed_envelope.md)
   drive_gain_trailing: 0.0                # rad, [-1.0, 1.0], d offset_trailing / d u_e; 0: SI
   stiffness_stance: 226.45781360956846    # N m/rad, [0.0, 2000.0], built-in 244.585
   stiffness_trailing: 220.0359374092119   # N m/rad, [0.0, 2000.0], built-in 143.2335
   stiffness_swing: 148.08740626420888     # N m/rad, [0.0, 500.0], built-in 23.3515
-  level_gain: 0.0                         # -, [0.0, 1.0], swing foot held level, SI
+  level_gain: 0.0                         # -, [0.0, 1.0], built-in 1.0
   level_angle: 0.15490481194836347        # rad, [-0.5, 0.7], built-in 0.1550566
   clearance_gain: 0.0                     # 1/m, [0.0, 100.0], into the dorsiflexor
-  rate_to_equilibrium: 0.0013209734465586217 # s, [0.0, 0.5], ankle derivative feedback
+  rate_to_equilibrium: 0.0013209734465586217  # s, [0.0, 0.5], built-in 0.0
   rate_to_neuron: 0.05                    # s/rad, [0.0, 5.0], SP (0 effect if gain 0)
   touchdown_match_gain: 1.0               # -, [0.0, 1.0], SI: a_0 = ankle at strike
   touchdown_match_tau: 0.034              # s, [0.001, 1.0], SI smoothstep, 0.1135 s
-  swing_match_gain: 0.5863912618227762    # -, [0.0, 1.0], swing ankle starts at its toe-off angle; 0 = off (reference.py)
-  swing_match_tau: 0.08971562832817226    # s, [0.001, 1.0], two cascaded lags from the toe-off angle to the program
+  swing_match_gain: 0.5863912618227762    # -, [0.0, 1.0], built-in 0.0
+  swing_match_tau: 0.08971562832817226    # s, [0.001, 1.0], built-in 0.1
   push_off_offset: -0.07305751089334052   # rad, [-1.0, 0.0], built-in 0.0
   push_off_stiffness: 11.464753841177332  # N m/rad, [0.0, 1000.0], built-in 0.0
   push_off_height: 0.13601672460340544    # m, [0.0, 0.3], built-in 0.02

@@ -17,6 +17,11 @@ Cost per drive (the mean over the drives is minimised):
 
     python research/scripts/swing_ankle_search.py SEED GENERATIONS OUT.json [--from EARLIER.json]
         [--stance] [--match] [--stride] [--length W]
+    python research/scripts/swing_ankle_search.py --write OUT.json [--out PATH]
+
+--write: config/pushoff/cpg.yaml (or PATH) with OUT.json's best settings applied (the
+shipped set: --write research/data/pushoff/swing_ankle_search_stride.json; every knob of the
+search is set, so the result does not depend on which push-off set the file held before).
 
 Two worker processes; about 100 s per generation. OUT.json keeps every generation's mean,
 spread, best and its per-drive walks. research/notes/orbits.md, piece 12.
@@ -117,7 +122,38 @@ def evaluate(pool, xs):
     return costs, walks
 
 
+HEADER = """CPG parameters of the push-off gaits, written by research/scripts/swing_ankle_search.py
+--write {source}:
+the push-off set of research/notes/orbits.md, pieces 7 and 8 (the paper's twelve units
+and feedback with the built-in defaults' programs, the hip washout off, the push-off burst
+armed at the swing knee's lock), with its swing ankle held near neutral
+against the shank from its toe-off angle (level_gain 0, offset_swing, swing_match_*), more
+knee flexion and hip amplitude (piece 12). Every key, with its unit, allowed range, and the
+built-in value where it differs. Use with config/pushoff/walker.yaml (Coulomb friction 0.8)
+and config/pushoff/supervisor.yaml (`cpg-walker run --configs pushoff`). u_s sets the speed,
+through cadence at a nearly constant step length; the gait map over (u_e, u_s) is
+data/experiments/gait_map_pushoff. The set before, with the swing foot held level, is
+test/data/pushoff_level_foot_cpg.yaml."""
+
+
+def write(result: Path, out: Path) -> None:
+    """Write a search result's best settings, applied to config/pushoff/cpg.yaml, to out."""
+    from cpg_controller.params import cpg_yaml, load_cpg_params
+    settings = json.loads(result.read_text())['best']['settings']
+    cpg = probe.overridden(load_cpg_params(probe.CONFIG / 'cpg.yaml'), settings)
+    source = result.resolve()
+    root = probe.ROOT
+    source = source.relative_to(root) if source.is_relative_to(root) else source
+    out.write_text(cpg_yaml(cpg, HEADER.format(source=source)))
+    assert load_cpg_params(out) == cpg
+    print(f'wrote {out}')
+
+
 def main(argv):
+    if argv and argv[0] == '--write':
+        result = Path(argv[1])
+        write(result, Path(argv[3]) if argv[2:3] == ['--out'] else probe.CONFIG / 'cpg.yaml')
+        return
     seed, generations, out = int(argv[0]), int(argv[1]), Path(argv[2])
     rng = np.random.default_rng(seed)
     lo = np.array([v[0] for v in KNOBS.values()])
