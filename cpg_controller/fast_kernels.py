@@ -255,16 +255,23 @@ def _on_heel_strike(k, x, mem, sensors, u_e):
 
 
 @njit(cache=True)
+def _swing_base(k, x, sensors, leg):
+    """feedback.swing_base: the swing ankle's program before its match and rate term."""
+    ankle = 3 * leg + 2
+    y = max(x[2 * ankle], 0.0) - max(x[2 * ankle + 1], 0.0)
+    base = k[K_OUTPUT_GAIN + ankle] * y + k[K_OFFSET + ankle] + k[K_ANKLE_OFFSET + SWING]
+    return base + k[K_LEVEL_GAIN] * (k[K_LEVEL_ANGLE] - sensors[LEG_BASE[leg] + S_SHANK_ANGLE]
+                                     - base)
+
+
+@njit(cache=True)
 def _on_swing_start(k, x, mem, sensors, roles):
     """Network._on_swing_start: a leg entering the swing role starts its toe-off match."""
     for leg in range(2):
         swinging = roles[leg] == SWING
         if swinging and mem[M_SWINGING + leg] == 0.0:
-            base_s, ankle = LEG_BASE[leg], 3 * leg + 2
-            y = max(x[2 * ankle], 0.0) - max(x[2 * ankle + 1], 0.0)
-            base = k[K_OUTPUT_GAIN + ankle] * y + k[K_OFFSET + ankle] + k[K_ANKLE_OFFSET + SWING]
-            base += k[K_LEVEL_GAIN] * (k[K_LEVEL_ANGLE] - sensors[base_s + S_SHANK_ANGLE] - base)
-            offset = k[K_SWING_MATCH_GAIN] * (sensors[base_s + S_ANKLE_ANGLE] - base)
+            base = _swing_base(k, x, sensors, leg)
+            offset = k[K_SWING_MATCH_GAIN] * (sensors[LEG_BASE[leg] + S_ANKLE_ANGLE] - base)
             mem[M_SWING_MATCH + 2 * leg], mem[M_SWING_MATCH + 2 * leg + 1] = offset, offset
         mem[M_SWINGING + leg] = 1.0 if swinging else 0.0
 
@@ -364,9 +371,7 @@ def _equilibria(k, x, mem, sensors, roles, push, out):
             if mem[M_PUSH_LEVEL] != 0.0:
                 value += k[K_HEEL_PUSH_OFFSET] * mem[M_PUSH_LEVEL]
         elif role == SWING:
-            value += k[K_LEVEL_GAIN] * (k[K_LEVEL_ANGLE] - sensors[base + S_SHANK_ANGLE]
-                                        - value)
-            value += mem[M_SWING_MATCH + 2 * leg + 1]
+            value = _swing_base(k, x, sensors, leg) + mem[M_SWING_MATCH + 2 * leg + 1]
         e[ankle] = value - k[K_ANKLE_RATE_TO_EQ] * sensors[base + S_ANKLE_RATE]
     for j in range(6):
         e[j] = min(max(e[j], k[K_EQ_MIN + j]), k[K_EQ_MAX + j])

@@ -382,14 +382,18 @@ class Cpg:
 
     def _commands(self, sensors: Sensors, roles, u_s: float) -> JointCommands:
         st, c = self.state, self.constants
-        y = np.maximum(st.x[U], 0.0)
-        unit = (y[0::2] - y[1::2]).tolist()
+        unit = self._unit_list_of_state()
         activation = st.x[S].tolist()
         eq = fb.equilibria(c, unit, sensors, roles, st.touchdown, st.hip_factor,
                            st.push_off_level, st.knee_extending, st.swing_match)
         k = fb.stiffnesses(c, activation, sensors, roles, u_s, st.push_off_level)
         self.unit_outputs = unit + activation
         return JointCommands(equilibrium=eq, stiffness=k)
+
+    def _unit_list_of_state(self) -> list[float]:
+        """The six E-unit outputs y_f - y_e of the current state (a list of floats)."""
+        y = np.maximum(self.state.x[U], 0.0)
+        return (y[0::2] - y[1::2]).tolist()
 
     def _update_system(self, u_e: float, u_s: float) -> None:
         key = (u_e, u_s)
@@ -426,8 +430,7 @@ class Cpg:
         """A leg entering the swing role (its foot left the ground): its swing ankle's
         toe-off match starts at gain (ankle angle - swing program)."""
         st, gain = self.state, self.params.ankle.swing_match_gain
-        y = np.maximum(st.x[U], 0.0)
-        unit = (y[0::2] - y[1::2]).tolist()
+        unit = self._unit_list_of_state()
         for leg, data in enumerate(sensors.legs()):
             swinging = roles[leg] == SWING
             if swinging and not st.swinging[leg]:

@@ -192,7 +192,7 @@ def equilibria(c, unit_out: list, sensors: Sensors, roles, touchdown: list,
             if heel_push != 0.0:
                 base += c.heel_off_push[0] * heel_push
         elif role == SWING:
-            base += c.level_gain * (c.level_angle - data.shank_angle - base)
+            base = swing_base(c, unit_out, data, leg)
             if swing_match is not None:
                 base += swing_match[leg][1]
         out[ankle] = base - c.ankle_rate_to_equilibrium * data.ankle_rate
