@@ -66,7 +66,7 @@ def _apply_impact(w, mode, making, what: str, leg: int, res=None) -> bool:
     before = w.mode
     w.qd, w.mode = res.qd, res.mode
     _report_made(w, before, res.made)
-    w._impact_drops += tuple((n, tuple(making)) for n in res.dropped if n != 'knee')
+    w._impact_drops += tuple(n for n in res.dropped if n != 'knee')
     for name in res.slipped:
         w._emit('slip', int(name[-1]), name[:-1], 'at impact')
     for name in res.stuck:
@@ -132,14 +132,9 @@ def knee_strike(w) -> None:
 AGAIN = 'moving down after an impact'   # why a touchdown is made in settle()
 
 
-def touchdown(w, foot: int, point: str, why: str | None = None, keep: tuple = ()) -> None:
+def touchdown(w, foot: int, point: str, why: str | None = None) -> None:
     """An airborne foot's heel or toe reaches the ground (why: appended to the event's
-    data when given).
-
-    keep: contacts ('heel1', 'toe2', ...) to make in the same impact with it where they are
-    at the ground (or to hold where they are made), when that impact is admissible: the
-    contacts of the impact that dropped this point (``retouch``).
-    """
+    data when given)."""
     if foot == 2 and w.mode.foot1 != Foot.AIR and w.swing_started:
         if point == 'toe' or w.q[kn.TH2] <= w.q[kn.TH1]:
             w._emit('scuff', 2, f'{point} touched the ground before the leg was ahead')
@@ -153,49 +148,9 @@ def touchdown(w, foot: int, point: str, why: str | None = None, keep: tuple = ()
     if mode.foot(other) == Foot.AIR and _falling_onto(w, other, 'heel'):
         mode = _anchored(w, mode, other, 'heel', Foot.HEEL)
         making += (f'heel{other}',)
-    made, res = making, None
-    if keep:
-        mode, making, made, res = _kept(w, mode, making, keep)
-    if _apply_impact(w, mode, making, 'touchdown', foot, res):
-        for name in made:
+    if _apply_impact(w, mode, making, 'touchdown', foot):
+        for name in making:
             w._emit('touchdown', int(name[-1]), name[:-1], *((why,) if why else ()))
-
-
-def _kept(w, mode, making, keep):
-    """(mode, making, made, impact) of a touchdown that also makes or holds the contacts in
-    keep, if that impact is admissible, else the touchdown's own (impact None)."""
-    held = {n for n, _ in ct.unilateral_values(mode, np.zeros(kn.NF_SIZE))}
-    trial, extra, made = mode, [], list(making)
-    for name in keep:
-        if name in making or name == 'knee':
-            continue
-        if name in held:
-            extra.append(name)
-            continue
-        more = _with_point(w, trial, name)
-        if more is not None:
-            trial = more
-            extra.append(name)
-            made.append(name)
-    if not extra:
-        return mode, making, making, None
-    wider = tuple(making) + tuple(extra)
-    res = ct.impact_into(w.model, w.q, w.qd, trial, wider, _band(w))
-    if not res.admissible:
-        return mode, making, making, None
-    return trial, wider, tuple(made), res
-
-
-def _with_point(w, mode, name):
-    """mode with heel or toe `name` made where it is, if it is at the ground and its foot
-    is in the air or on its other point (not sliding), else None."""
-    foot, point = int(name[-1]), name[:-1]
-    if w.model.heights(w.q)[_slot(foot, point)] > _band(w):
-        return None
-    state = {Foot.AIR: Foot.HEEL if point == 'heel' else Foot.TOE,
-             Foot.TOE: Foot.FLAT if point == 'heel' else None,
-             Foot.HEEL: Foot.FLAT if point == 'toe' else None}.get(mode.foot(foot))
-    return None if state is None else _anchored(w, mode, foot, point, state)
 
 
 def _slot(foot: int, point: str) -> int:
@@ -212,16 +167,15 @@ def _anchored(w, mode, foot: int, point: str, state: Foot):
 
 def retouch(w, name: str) -> None:
     """Touch down again heel or toe `name`, dropped by an impact of this instant and left
-    moving into the ground, with the contacts that impact made (``touchdown``'s keep)."""
-    keep = next((m for n, m in w._impact_drops if n == name), ())
-    w._impact_drops = tuple(d for d in w._impact_drops if d[0] != name)
-    touchdown(w, int(name[-1]), name[:-1], AGAIN, keep)
+    moving into the ground (where no simultaneous impact was consistent)."""
+    w._impact_drops = tuple(n for n in w._impact_drops if n != name)
+    touchdown(w, int(name[-1]), name[:-1], AGAIN)
 
 
 def _landing_point(w):
     """The name of a contact an impact of this event dropped whose foot is in the air with
     that point at the ground moving into it, or None."""
-    for name, _ in w._impact_drops:
+    for name in w._impact_drops:
         foot, point = int(name[-1]), name[:-1]
         if w.mode.foot(foot) == Foot.AIR and _falling_onto(w, foot, point):
             return name

@@ -154,11 +154,11 @@ def test_no_impact_leaves_a_point_at_the_ground_moving_into_it(monkeypatch):
 
 def test_a_foot_rocking_onto_its_other_point_makes_both_in_one_impact():
     """With eight RK4 steps per control period, 28 s into this walk the stance foot, on its
-    heel, brings its toe down; the impact drops the heel moving into the ground at 1.5 mm/s.
-    Touched down alone the heel dropped the toe again, which came down 10 us later, and so
-    on, until the chatter cap called it a fall. The heel is now made again together with the
-    toe of the impact that dropped it (the foot lands flat), where that impact is
-    admissible: no foot strike follows a touchdown of the same foot within 0.1 ms."""
+    heel, brings its toe down; resolved one contact at a time, the impact drops the heel
+    moving into the ground at 1.5 mm/s. Touched down alone the heel dropped the toe again,
+    which came down 10 us later, and so on, until the chatter cap called it a fall. The
+    impact, solved over all the contacts at the ground, keeps both (the foot lands flat): no
+    foot strike follows a touchdown of the same foot within 0.1 ms."""
     from cpg_controller.params import load_cpg_params
     from cpg_walker.loop.closed_loop import run
     from walker_sim.initial_states import initial_state
