@@ -45,23 +45,12 @@ def walk(cpg, walker, sim, drive, seconds, figure=None, detail=False):
     step length) of a walk from 'orbit'; figure: a path for the human comparison's plot.
     detail: also the spread of the last ten steps' speeds (m/s) and the time reached (s)."""
     from cpg_walker.analysis import curves
-    from cpg_walker.analysis.loading import GaitEvent, RunData
+    from cpg_walker.analysis.loop_runs import walk_run_data
     from cpg_walker.loop.closed_loop import ClosedLoop
-    from walker_sim import messages
     from walker_sim.initial_states import initial_state
     loop = ClosedLoop(start=initial_state('orbit', walker), drive=drive, cpg_params=cpg,
                       walker_params=walker, sim=sim)
-    rec = {k: [] for k in ('t', 'joints', 'odom', 'contacts')}
-    events = []
-    while loop.walker.t < seconds and not loop.walker.fallen:
-        res = loop.step()
-        events += res.events
-        s = res.state
-        rec['t'].append(s.t)
-        rec['joints'].append(messages.joint_state_values(s, sim, loop.command)[0])
-        o = messages.odometry_values(s.q, s.qd)
-        rec['odom'].append((o.x, o.y, o.pitch, o.vx))
-        rec['contacts'].append(messages.contact_values(s.mode, res.forces, s.stance_side)[0])
+    run, events = walk_run_data(loop, seconds, 'probe')
     strikes = [(e.time, e.data[0]) for e in events if e.kind == 'heel_strike']
     if loop.walker.fallen or len(strikes) < 12:
         out = (None, loop.walker.fallen or 'too few steps', float('nan'), float('nan'))
@@ -69,12 +58,6 @@ def walk(cpg, walker, sim, drive, seconds, figure=None, detail=False):
     t = np.array([s[0] for s in strikes[-11:]])
     x = np.array([s[1] for s in strikes[-11:]])
     step_speeds = np.diff(x) / np.diff(t)
-    odom = np.array(rec['odom'])
-    tt = np.array(rec['t'])
-    run = RunData('probe', tt, np.array(rec['joints']), tt, odom[:, :2], odom[:, 2],
-                  odom[:, 3], tt, np.array(rec['contacts']) > 0.5,
-                  [GaitEvent(e.time, e.kind, e.side) for e in events],
-                  (np.zeros(0), np.zeros(0)), (np.zeros(0), np.zeros(0)))
     human = curves.load_human_reference()
     cycle = curves.cycle_curves(run)
     cmp = curves.compare_with_human(cycle, human)

@@ -186,8 +186,7 @@ def test_the_shipped_push_off_gait_moves_its_joints_like_a_human_at_1_1_metres_p
     degrees. At 1.03 m/s the range is 31 degrees, 37 % over.)"""
     from cpg_controller.params import load_cpg_params
     from cpg_walker.analysis import curves
-    from cpg_walker.analysis.loading import GaitEvent, RunData
-    from walker_sim import messages
+    from cpg_walker.analysis.loop_runs import walk_run_data
     from walker_sim.initial_states import initial_state
     from walker_sim.params import load_walker_config
     config = Path(__file__).resolve().parents[2] / 'config' / 'pushoff'
@@ -195,21 +194,8 @@ def test_the_shipped_push_off_gait_moves_its_joints_like_a_human_at_1_1_metres_p
     loop = ClosedLoop(start=initial_state('orbit', walker), drive=(0.5, 1.1),
                       cpg_params=load_cpg_params(config / 'cpg.yaml'), walker_params=walker,
                       sim=sim)
-    t, joints, odom, contacts, events = [], [], [], [], []
-    while loop.walker.t < 20.0 and not loop.walker.fallen:
-        res = loop.step()
-        events += res.events
-        s = res.state
-        t.append(s.t)
-        joints.append(messages.joint_state_values(s, sim, loop.command)[0])
-        o = messages.odometry_values(s.q, s.qd)
-        odom.append((o.x, o.y, o.pitch, o.vx))
-        contacts.append(messages.contact_values(s.mode, res.forces, s.stance_side)[0])
+    run, _ = walk_run_data(loop, 20.0, 'pushoff')
     assert not loop.walker.fallen
-    t, odom = np.array(t), np.array(odom)
-    run = RunData('pushoff', t, np.array(joints), t, odom[:, :2], odom[:, 2], odom[:, 3], t,
-                  np.array(contacts) > 0.5, [GaitEvent(e.time, e.kind, e.side) for e in events],
-                  (np.zeros(0), np.zeros(0)), (np.zeros(0), np.zeros(0)))
     human = curves.load_human_reference()
     got = curves.compare_with_human(curves.cycle_curves(run), human)
     assert got['ankle']['pearson_r'] >= 0.6, got
