@@ -18,7 +18,7 @@ VENV_BIN = Path(sys.executable).parent
 # them removed and bootstrap themselves.
 BOOTSTRAP_VARIABLES = ('_ROS_WHEELS_BOOTSTRAP_COMPLETE', 'LD_LIBRARY_PATH')
 
-STOP_TIMEOUT_S = 5.0
+STOP_TIMEOUT_S = 12.0   # s: walker_sim may wait 10 s for a lagging reader
 
 
 def domain_id_for(pid):

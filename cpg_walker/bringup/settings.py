@@ -17,7 +17,9 @@ DISCOVERY_TIMEOUT_S = 15.0   # wall s to see the other nodes before the controll
 #: starts the walk: walker_sim's, the scenario's targets and the supervisor's drive.
 RECORDED_BEFORE_START = ('clock', 'joint_states', 'odom', 'foot_contacts', 'gait_events',
                          'gait/desired_speed', 'cpg/drive')
-STOP_TIMEOUT_S = 5.0       # wall s after SIGINT before SIGKILL, per stage
+#: Wall s after SIGINT before SIGKILL, per stage: more than walker_sim's wait for its
+#: readers' acknowledgements (ACK_WAIT_S, 10 s) and the recorder's drain (at most 3 s).
+STOP_TIMEOUT_S = 12.0
 DRAIN_S = 0.5              # wall s the recorder gets for its queue once the others ended
 PROGRESS_PERIOD_S = 1.0    # wall s between progress lines
 ON_FALL = ('stop', 'reset')   # walker_sim's on_fall choices

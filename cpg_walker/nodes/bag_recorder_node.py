@@ -32,7 +32,7 @@ __all__ = ['BagRecorderNode', 'main', 'message_class']
 #: before it exits with status 1.
 CUT_LINGER_S = 2.0
 #: Wall s: after SIGINT/SIGTERM the recorder takes what its subscriptions still hold until
-#: nothing has come for DRAIN_QUIET_S, at most DRAIN_MAX_S (within the bringup's 5 s stop).
+#: nothing has come for DRAIN_QUIET_S, at most DRAIN_MAX_S (within the bringup's stop).
 DRAIN_QUIET_S, DRAIN_MAX_S = 0.3, 3.0
 
 

@@ -27,6 +27,7 @@ __all__ = ['ERROR_EVENTS', 'Outputs', 'WARN_EVENTS', 'ground_polyline', 'nanosec
            'stamp_of']
 
 ERROR_EVENTS = ('fall', 'scuff', 'bent_knee_landing')
+ACK_SLICE_S = 0.2   # wall s: wait_acknowledged looks at the signals this often
 WARN_EVENTS = ('reset', 'command_timeout', 'foreign_publisher')
 SIDE_COLOURS = {'body': (0.5, 0.5, 0.5), 'left': (0.1, 0.3, 0.9), 'right': (0.9, 0.2, 0.1)}
 
@@ -97,17 +98,23 @@ class Outputs:
         (a reader that lags, such as a recorder, would otherwise lose the last ones when the
         process exits), at most timeout_s wall s in all.
 
+        The wait goes in slices of ACK_SLICE_S, so that a signal's handler runs between
+        them (node_main: a second SIGINT ends the process).
+
         Returns:
             The topics with samples still unacknowledged.
         """
         deadline = time.monotonic() + timeout_s
-        late = []
-        for pub in (self.event_pub, self.odom_pub, self.contact_pub, self.joint_pub,
-                    self.clock_pub, *self.wrench_pubs.values()):
-            left = max(deadline - time.monotonic(), 0.0)
-            if not pub.wait_for_all_acked(Duration(nanoseconds=int(left * 1e9))):
-                late.append(pub.topic_name)
-        return late
+        pending = [self.event_pub, self.odom_pub, self.contact_pub, self.joint_pub,
+                   self.clock_pub, *self.wrench_pubs.values()]
+        while pending:
+            left = deadline - time.monotonic()
+            slice_ns = int(max(min(left, ACK_SLICE_S), 0.0) * 1e9)
+            pending = [pub for pub in pending
+                       if not pub.wait_for_all_acked(Duration(nanoseconds=slice_ns))]
+            if left <= ACK_SLICE_S:
+                break
+        return [pub.topic_name for pub in pending]
 
     @staticmethod
     def _build_markers() -> MarkerArray:

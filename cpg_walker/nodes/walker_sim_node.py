@@ -42,10 +42,11 @@ EXECUTORS = ('events', 'single_threaded')
 POLL_PERIOD_S = 0.01         # wall s: lockstep timeouts, waiting, free running
 UNTHROTTLED_REJECTIONS = 10  # then at most one log line per second
 LINGER_S = 0.3               # wall s of spinning after the last step, to deliver it
-#: Wall s, at most, that walker_sim waits at max_sim_time (after SIGINT/SIGTERM: the
-#: shorter one) for its readers to acknowledge every sample before it exits (a slow
-#: recorder still gets the end of the run).
-ACK_WAIT_S, ACK_WAIT_STOPPED_S = 5.0, 2.0
+#: Wall s, at most, that walker_sim waits at max_sim_time or after SIGINT/SIGTERM for its
+#: readers to acknowledge every sample before it exits, so that a recorder running seconds
+#: behind on a loaded machine still gets the end of the run. A reader that is up to date
+#: acknowledges at once; a second signal ends the wait.
+ACK_WAIT_S = 10.0
 #: Wall s between looks at the graph for the publishers of joint_commands.
 GRAPH_PERIOD_S = 0.25
 LEVELS = {'ok': DiagnosticStatus.OK, 'warn': DiagnosticStatus.WARN,
@@ -257,11 +258,10 @@ def _spin(node: WalkerSim) -> None:
         while node_main.running() and not node.finished:
             executor.spin_once(timeout_sec=0.1)
         if rclpy.ok():
-            wait = ACK_WAIT_S if node_main.running() else ACK_WAIT_STOPPED_S
-            late = node.out.wait_acknowledged(wait)
+            late = node.out.wait_acknowledged(ACK_WAIT_S)
             if late:
                 node.get_logger().warning(f'ending with samples not acknowledged within '
-                                          f'{wait} s by every reader of {late}')
+                                          f'{ACK_WAIT_S:g} s by every reader of {late}')
         deadline = time.monotonic() + LINGER_S
         while node_main.running() and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.05)
