@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from walker_sim import kernels as kn
@@ -80,10 +82,10 @@ def shifted_along_ground(state: WalkerState, params: WalkerParams,
     q = state.q.copy()
     q[kn.XH] += distance * np.cos(g)
     q[kn.YH] -= distance * np.sin(g)
-    anchors = tuple(a + distance for a in state.mode.anchors)
-    mode = Mode(state.mode.knee_locked, state.mode.foot1, state.mode.foot2, anchors)
-    return WalkerState(state.t, q, state.qd.copy(), mode, state.stance_side,
-                       state.step_index, state.swing_started, state.foot2_was_down)
+    # Everything else of the mode (the slide directions with them) and of the state is kept.
+    mode = dataclasses.replace(state.mode,
+                               anchors=tuple(a + distance for a in state.mode.anchors))
+    return dataclasses.replace(state, q=q, qd=state.qd.copy(), mode=mode)
 
 
 def starts_at_heel_strike(name: str) -> bool:

@@ -160,3 +160,26 @@ def test_a_state_rebuilt_from_its_section_continues_as_the_real_walk(short_run):
     a2, b2, r2 = (section_vector(next_section(s)) for s in (a1, b1, rebuilt))
     assert np.linalg.norm(b2 - a2) > 1e-7
     assert np.linalg.norm(r2 - b2) < 1e-3 * np.linalg.norm(b2 - a2)
+
+
+def test_a_rebased_state_with_sliding_feet_walks_on_exactly_as_the_state_itself():
+    # rebased() moves a state to t = 0 and heel 1 to 0; with Coulomb friction the mode's
+    # slide directions are part of the state and must move with it.
+    from cpg_controller.params import load_cpg_params
+    from walker_sim.params import load_walker_config
+    root = Path(__file__).resolve().parents[2] / 'config' / 'pushoff'
+    walker, sim = load_walker_config(root / 'walker.yaml')
+    args = dict(cpg_params=load_cpg_params(root / 'cpg.yaml'), walker_params=walker, sim=sim)
+    walk = run(8.0, record_every=0, keep_snapshots=True, drive=(0.475, 1.0), **args)
+    sliding = [s for s in walk.snapshots if any(s.walker.mode.slides)]
+    assert not walk.fell and sliding
+    state = sliding[-1]
+    moved = rebased(state, walker)
+    assert moved.walker.mode.slides == state.walker.mode.slides
+    assert moved.walker.mode.anchors[0] == 0.0 and abs(moved.walker.t) < 1e-9
+    a = run(2.0, record_every=50, start=state, **args)
+    b = run(2.0, record_every=50, start=moved, **args)
+    assert not a.fell and not b.fell
+    shift = state.walker.q[0] - moved.walker.q[0]
+    np.testing.assert_allclose(b.q[:, 1:], a.q[:, 1:], atol=1e-9)
+    np.testing.assert_allclose(b.q[:, 0] + shift, a.q[:, 0], atol=1e-9)
