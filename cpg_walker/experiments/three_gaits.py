@@ -31,7 +31,7 @@ ROOT = Path(__file__).resolve().parents[2]   # the checkout
 
 from cpg_controller.params import load_cpg_params  # noqa: E402
 from cpg_walker.loop.closed_loop import rebased, run, steady_metrics  # noqa: E402
-from cpg_walker.loop.step_map import jacobian, section_vector, with_section  # noqa: E402
+from cpg_walker.loop.step_map import jacobian, rates_scaled  # noqa: E402
 
 SETTINGS = ((0.48, 0.90), (0.54, 1.00), (0.62, 1.15))
 LEG_LENGTH_M = 0.8
@@ -67,9 +67,8 @@ def measure(drive, duration: float = 60.0, kick_s: float = 10.0) -> dict:
                map_residual=float(jac['residual']))
     falls = []
     for factor in KICKS:
-        z = section_vector(base)
-        z[7:15] *= factor   # the eight walker rates
-        if run(kick_s, record_every=0, start=with_section(base, z), cpg_params=params).fell:
+        if run(kick_s, record_every=0, start=rates_scaled(base, factor),
+               cpg_params=params).fell:
             falls.append(factor)
     out.update(kicks=list(KICKS), kick_falls=falls, wall_s=time.perf_counter() - wall)
     return out

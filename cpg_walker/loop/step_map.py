@@ -24,14 +24,14 @@ import math
 import numpy as np
 
 from cpg_controller.errors import CpgError
-from cpg_walker.loop.closed_loop import ClosedLoop, LoopState, stamp_ns
+from cpg_walker.loop.closed_loop import ClosedLoop, LoopState, run, stamp_ns
 from walker_sim.dynamics import Model
 from walker_sim.errors import WalkerError
 from walker_sim.initial_states import _anchors
 from walker_sim.params import WalkerParams
 
-__all__ = ['SECTION_NAMES', 'StepMapError', 'jacobian', 'mirror', 'next_section',
-           'section_vector', 'with_section']
+__all__ = ['SECTION_NAMES', 'StepMapError', 'jacobian', 'kick_decay', 'mirror', 'next_section',
+           'rates_scaled', 'section_vector', 'with_section']
 
 _Q_NAMES = ('y_hip', 'theta_stance', 'theta_swing', 'theta_body', 'theta_swing_shank',
             'theta_stance_foot', 'theta_swing_foot')
@@ -186,3 +186,65 @@ def jacobian(base: LoopState, h=1e-6, shrink: int = 0, **loop_args) -> dict:
             'residual': float(np.max(np.abs(image0 - z0))), 'shifted_columns': shifted,
             'steps': used,
             'step_time': t0 - base.walker.t}
+
+
+def rates_scaled(base: LoopState, factor: float,
+                 params: WalkerParams | None = None) -> LoopState:
+    """`base` with every one of the eight walker rates scaled by `factor` (a kick)."""
+    z = section_vector(base)
+    z[len(_Q_NAMES):N_WALKER] *= factor
+    return with_section(base, z, params)
+
+
+#: kick_decay's defaults: the relative kick of every walker rate, the steps compared, and
+#: the floor below which a difference is rounding.
+DECAY_KICK, DECAY_STEPS, DECAY_FLOOR = 1e-4, 20, 1e-13
+
+
+def kick_decay(base: LoopState, kick: float = DECAY_KICK, steps: int = DECAY_STEPS,
+               **loop_args) -> dict:
+    """The largest step-to-step multiplier's size, from how a small kick dies away.
+
+    Two walks from the section state `base`: as it is, and with every walker rate scaled
+    by 1 + kick. Step by step, d_n is the larger of the relative differences of their step
+    periods and step lengths (heel strike n to n + 1, both measured at the strikes
+    themselves, so a shift of the strike inside its control period does not count as a
+    difference of state). A stable period-one gait has d_n ~ |lambda_max|^n; the estimate
+    is exp of the least-squares slope of log d_n over `steps` steps (d_n below
+    DECAY_FLOOR clipped there). Unlike jacobian() it asks nothing of the map's
+    smoothness: a gait whose feet slide or whose strike crosses a sampling instant has a
+    map with kinks and jumps there, where differences of 1e-6 mean nothing, and a kicked
+    walk that does not settle back (a chaotic or quasi-periodic gait, or a neighbouring
+    cycle) shows as an estimate near or above 1.
+
+    Args:
+        base: a section state (a LoopState just after a heel strike).
+        kick: relative kick of the eight walker rates.
+        steps: steps compared.
+        **loop_args: ClosedLoop arguments other than start (walker_params among them).
+
+    Returns:
+        dict: 'estimate' (exp of the slope; NaN when either walk fell), 'differences'
+        (d_n), 'fell' (which walk fell first: '', 'base' or 'kicked').
+
+    Raises:
+        StepMapError: kick or steps out of range.
+    """
+    if not 0.0 < kick < 0.5 or steps < 4:
+        raise StepMapError(f'kick must be in (0, 0.5) and steps >= 4, got {kick!r}, {steps!r}')
+    kicked = rates_scaled(base, 1.0 + kick, loop_args.get('walker_params'))
+    # Long enough for `steps` steps at the slowest cadence the walker shows (0.7 Hz).
+    duration = (steps + 2) / 0.7
+    walks = []
+    for name, start in (('base', base), ('kicked', kicked)):
+        walk = run(duration, record_every=0, start=start, **loop_args)
+        walks.append(walk)
+        if len(walk.step_period) < steps:
+            return {'estimate': math.nan, 'differences': [], 'fell': name}
+    (a, b) = walks
+    period, length = a.step_period[:steps], a.step_length[:steps]
+    d = np.maximum(np.abs(b.step_period[:steps] - period) / period.mean(),
+                   np.abs(b.step_length[:steps] - length) / length.mean())
+    slope = np.polyfit(np.arange(steps), np.log(np.maximum(d, DECAY_FLOOR)), 1)[0]
+    return {'estimate': float(math.exp(slope)), 'differences': [float(x) for x in d],
+            'fell': ''}

@@ -40,10 +40,20 @@ def overridden(cpg, settings):
     return cpg
 
 
-def walk(cpg, walker, sim, drive, seconds, figure=None, detail=False):
+def human_cost(cmp) -> float:
+    """The issue's human-likeness goals as hinges: 2 max(0, 0.6 - r_ankle)
+    + max(0, ROM_ankle / ROM_human - 1.3) + max(0, 0.8 - r_knee) + max(0, 0.9 - r_hip)."""
+    return (2.0 * max(0.0, 0.6 - cmp['ankle']['pearson_r'])
+            + max(0.0, cmp['ankle']['rom_model_deg'] / cmp['ankle']['rom_human_deg'] - 1.3)
+            + max(0.0, 0.8 - cmp['knee']['pearson_r']) + max(0.0, 0.9 - cmp['hip']['pearson_r']))
+
+
+def walk(cpg, walker, sim, drive, seconds, figure=None, detail=False, section=None):
     """(result of cpg_walker.analysis.curves.compare_with_human or None, fell, speed,
     step length) of a walk from 'orbit'; figure: a path for the human comparison's plot.
-    detail: also the spread of the last ten steps' speeds (m/s) and the time reached (s)."""
+    detail: also the spread of the last ten steps' speeds (m/s) and the time reached (s).
+    section: a list that gets the loop's state at the end of the first control period
+    with a heel strike after the walk (a section state for the step map), if it walks."""
     from cpg_walker.analysis import curves
     from cpg_walker.analysis.loop_runs import walk_run_data
     from cpg_walker.loop.closed_loop import ClosedLoop
@@ -64,6 +74,11 @@ def walk(cpg, walker, sim, drive, seconds, figure=None, detail=False):
     if figure is not None:
         from cpg_walker.analysis import figures
         figures.plot_human_comparison(cycle, human, f'{drive}', Path(figure))
+    if section is not None:
+        while not loop.walker.fallen and loop.walker.t < seconds + 3.0:
+            if any(e.kind == 'heel_strike' for e in loop.step().events):
+                section.append(loop.snapshot())
+                break
     out = (cmp, None, (x[-1] - x[0]) / (t[-1] - t[0]), float(np.mean(np.diff(x))))
     return out + (float(np.ptp(step_speeds)), loop.walker.t) if detail else out
 

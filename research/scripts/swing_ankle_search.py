@@ -37,6 +37,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+import cross_entropy  # noqa: E402
 import swing_ankle_probe as probe  # noqa: E402
 
 KNOBS = {   # name: (low, high, start)
@@ -96,9 +97,7 @@ def judge(x, drive):
     cmp, fell, speed, length, spread, reached = out
     if cmp is None:
         return 3.0 + (1.0 - reached / SECONDS), dict(fell=fell, t=reached)
-    h = (2.0 * max(0.0, 0.6 - cmp['ankle']['pearson_r'])
-         + max(0.0, cmp['ankle']['rom_model_deg'] / cmp['ankle']['rom_human_deg'] - 1.3)
-         + max(0.0, 0.8 - cmp['knee']['pearson_r']) + max(0.0, 0.9 - cmp['hip']['pearson_r']))
+    h = probe.human_cost(cmp)
     cost = min(1.0, spread / 0.05) * (spread > 0.01) + h + LENGTH_WEIGHT * max(
         0.0, LENGTH_GOAL - length)
     return cost, dict(speed=speed, length=length, spread=spread,
@@ -112,14 +111,7 @@ def _job(args):
 
 
 def evaluate(pool, xs):
-    jobs = [(list(map(float, x)), d) for x in xs for d in DRIVES]
-    res = pool.map(_job, jobs)
-    costs, walks = [], []
-    for i in range(len(xs)):
-        chunk = res[i * len(DRIVES):(i + 1) * len(DRIVES)]
-        costs.append(float(np.mean([c for c, _ in chunk])))
-        walks.append([w for _, w in chunk])
-    return costs, walks
+    return cross_entropy.evaluate_over(pool, _job, xs, DRIVES)
 
 
 HEADER = """CPG parameters of the push-off gaits, written by research/scripts/swing_ankle_search.py
@@ -155,33 +147,12 @@ def main(argv):
         write(result, Path(argv[3]) if argv[2:3] == ['--out'] else probe.CONFIG / 'cpg.yaml')
         return
     seed, generations, out = int(argv[0]), int(argv[1]), Path(argv[2])
-    rng = np.random.default_rng(seed)
-    lo = np.array([v[0] for v in KNOBS.values()])
-    hi = np.array([v[1] for v in KNOBS.values()])
-    mean = np.array([v[2] for v in KNOBS.values()])
-    spread = 0.25 * (hi - lo)
     log = {'knobs': list(KNOBS), 'fixed': list(FIXED), 'drives': DRIVES,
-           'seconds': SECONDS, 'generations': []}
-    best = None
+           'seconds': SECONDS}
     with Pool(2) as pool:
-        for g in range(generations):
-            xs = [mean] + [np.clip(mean + spread * rng.standard_normal(len(mean)), lo, hi)
-                           for _ in range(POPULATION - 1)]
-            costs, walks = evaluate(pool, xs)
-            order = np.argsort(costs)
-            elite = np.array([xs[i] for i in order[:ELITE]])
-            if best is None or costs[order[0]] < best[0]:
-                best = (costs[order[0]], xs[order[0]], walks[order[0]])
-            log['generations'].append({
-                'mean': mean.tolist(), 'mean_cost': costs[0], 'mean_walks': walks[0],
-                'best': xs[order[0]].tolist(), 'best_cost': costs[order[0]]})
-            print(f'generation {g}: mean cost {costs[0]:.3f}, best {costs[order[0]]:.3f} '
-                  f'({" ".join(f"{v:.3f}" for v in xs[order[0]])})', flush=True)
-            mean = elite.mean(axis=0)
-            spread = np.maximum(elite.std(axis=0), 0.03 * (hi - lo))
-            log['best'] = {'cost': best[0], 'x': best[1].tolist(),
-                           'settings': settings(best[1]), 'walks': best[2]}
-            out.write_text(json.dumps(log, indent=1))
+        cross_entropy.search([v[0] for v in KNOBS.values()], [v[1] for v in KNOBS.values()],
+                             [v[2] for v in KNOBS.values()], lambda xs: evaluate(pool, xs),
+                             settings, seed, generations, out, log, POPULATION, ELITE)
 
 
 if __name__ == '__main__':

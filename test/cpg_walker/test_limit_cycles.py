@@ -1,0 +1,59 @@
+"""The gaits as limit cycles: a kick's decay as a multiplier, and the disturbances survived.
+
+cpg_walker.loop.step_map.kick_decay against the step map's Jacobian on a smooth gait, and
+cpg_walker/experiments/limit_cycles.py on the push-off set's gaits.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from cpg_walker.experiments import limit_cycles
+from cpg_walker.loop.closed_loop import rebased, run
+from cpg_walker.loop.step_map import jacobian, kick_decay, StepMapError
+
+
+@pytest.fixture(scope='module')
+def slow_flat_foot_gait():
+    """The flat-foot set's 0.46 m/s gait, settled, at the section after a heel strike."""
+    args = limit_cycles._loop_args('')
+    result = run(60.0, record_every=0, keep_snapshots=True, drive=(0.48, 0.90), **args)
+    assert not result.fell
+    return rebased(result.snapshots[-1], args['walker_params']), args
+
+
+@pytest.mark.slow
+def test_a_kick_dies_away_at_the_rate_of_the_largest_multiplier_of_the_jacobian(
+        slow_flat_foot_gait):
+    base, args = slow_flat_foot_gait
+    decay = kick_decay(base, **args)
+    largest = float(np.abs(jacobian(base, h=1e-6, **args)['multipliers'][0]))
+    assert decay['fell'] == '' and len(decay['differences']) == 20
+    # Two independent measures of one number: finite differences of the map at its fixed
+    # point, and a walk's recovery from a kick of 1e-4.
+    assert 0.2 < largest < 0.9
+    assert decay['estimate'] == pytest.approx(largest, abs=0.15)
+    # The differences shrink by orders of magnitude over the 20 steps.
+    assert decay['differences'][-1] < 1e-3 * decay['differences'][0]
+
+
+def test_kick_decay_rejects_a_kick_or_a_step_count_out_of_range():
+    with pytest.raises(StepMapError, match='kick must be'):
+        kick_decay(None, kick=0.0)
+    with pytest.raises(StepMapError, match='steps >= 4'):
+        kick_decay(None, steps=3)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize('drive', [(0.45, 0.85), (0.51, 1.0625)])
+def test_the_push_off_gaits_survive_the_kicks_pushes_and_step_down_of_a_stable_gait(drive):
+    r = limit_cycles.measure('pushoff', *drive, duration=60.0, kick_s=20.0)
+    assert not r['fell'], r['reason']
+    assert all(r['survived'].values()), r['survived']
+    assert set(r['survived']) == {'rates x0.95', 'rates x1.05', 'push -5 N s',
+                                  'push +5 N s', 'step-down 1 cm'}
+    # The step-down lay in the walk's way: its heels went on striking beyond the edge.
+    assert r['step_down_strikes_past_edge'] >= 10
+    assert 0.8 < r['speed'] < 1.15 and math.isfinite(r['multiplier_estimate'])
+    assert r['froude_speed'] == pytest.approx(r['speed'] / math.sqrt(9.81 * 0.8))
