@@ -27,6 +27,7 @@ of the others, so every sum, hence every result, is the dense kernel's.
 import math
 
 from numba import njit
+from walker_sim import kernel_cache  # noqa: F401 (numba's cache keyed by all kernel sources)
 import numpy as np
 
 

@@ -6,6 +6,7 @@ b held; `work` is a (6, n + m) scratch array so the step allocates nothing.
 """
 
 from numba import njit
+from walker_sim import kernel_cache  # noqa: F401 (numba's cache keyed by all kernel sources)
 import numpy as np
 
 

@@ -4,6 +4,7 @@ and the ground's height.  See walker_sim.kernels for the notation."""
 
 import numpy as np
 from numba import njit
+from walker_sim import kernel_cache  # noqa: F401 (numba's cache keyed by all kernel sources)
 
 # Indices into the parameter array built by WalkerParams.as_array().
 P_MB, P_LB, P_CB, P_MT, P_LT, P_MS, P_LS, P_MF, P_DH, P_DT, P_G, P_SLOPE = range(12)

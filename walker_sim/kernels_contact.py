@@ -4,6 +4,7 @@ linear algebra they use.  See walker_sim.kernels for the notation."""
 
 import numpy as np
 from numba import njit
+from walker_sim import kernel_cache  # noqa: F401 (numba's cache keyed by all kernel sources)
 
 from walker_sim.kernels_body import (
     P_SLOPE, P_MU, M_SLIDE1, XH, YH, TH1, TH2, THB, TH2S, NQ, PT_HEEL1, PT_TOE1, HEEL, TOE,

@@ -3,6 +3,7 @@ first guard crossing (Illinois root finding).  See walker_sim.kernels for the no
 
 import numpy as np
 from numba import njit
+from walker_sim import kernel_cache  # noqa: F401 (numba's cache keyed by all kernel sources)
 
 from walker_sim.kernels_body import (
     P_SLOPE, P_MU, M_SLIDE1, XH, YH, TH2, THB, TH2S, PT_HEEL1, PT_TOE1, PT_HEEL2, PT_TOE2, AIR,

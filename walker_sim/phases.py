@@ -29,6 +29,7 @@ from typing import Optional
 
 import numpy as np
 from numba import njit
+from walker_sim import kernel_cache  # noqa: F401 (numba's cache keyed by all kernel sources)
 
 from walker_sim import events
 from walker_sim import kernels as kn

@@ -23,6 +23,7 @@ import math
 
 import numpy as np
 from numba import njit
+from walker_sim import kernel_cache  # noqa: F401 (numba's cache keyed by all kernel sources)
 
 from cpg_controller import fast_kernels as fk
 from cpg_walker.loop.kernels import clamped_commands, topic_values
