@@ -1,15 +1,18 @@
 # CPG parameters of the push-off gaits, written by research/scripts/swing_ankle_search.py
-# --write research/data/pushoff/swing_ankle_search_stride.json:
+# --write research/data/pushoff/contraction_search_wide.json:
 # the push-off set of research/notes/orbits.md, pieces 7 and 8 (the paper's twelve units
 # and feedback with the built-in defaults' programs, the hip washout off, the push-off burst
 # armed at the swing knee's lock), with its swing ankle held near neutral
 # against the shank from its toe-off angle (level_gain 0, offset_swing, swing_match_*), more
-# knee flexion and hip amplitude (piece 12). Every key, with its unit, allowed range, and the
-# built-in value where it differs. Use with config/pushoff/walker.yaml (Coulomb friction 0.8)
-# and config/pushoff/supervisor.yaml (`cpg-walker run --configs pushoff`). u_s sets the speed,
-# through cadence at a nearly constant step length; the gait map over (u_e, u_s) is
-# data/experiments/gait_map_pushoff. The set before, with the swing foot held level, is
-# test/data/pushoff_level_foot_cpg.yaml.
+# knee flexion and hip amplitude (piece 12: --write swing_ankle_search_stride.json), then its
+# stance and trailing ankle, hip stiffness and push-off offset re-tuned so that its gaits are
+# contracting limit cycles (piece 13: --write contraction_search_wide.json on top). Every key,
+# with its unit, allowed range, and the built-in value where it differs. Use with
+# config/pushoff/walker.yaml (Coulomb friction 0.8) and config/pushoff/supervisor.yaml
+# (`cpg-walker run --configs pushoff`). u_s sets the speed, through cadence at a nearly
+# constant step length; the gait map over (u_e, u_s) is data/experiments/gait_map_pushoff.
+# The set of piece 12 is test/data/pushoff_piece12_cpg.yaml, the one before it, with the
+# swing foot held level, test/data/pushoff_level_foot_cpg.yaml.
 hip:
   tau_rise: 0.12622873941799223           # s, [0.005, 2.0], built-in 0.14935
   tau_adapt: 0.3786862182539767           # s, [0.01, 10.0], built-in 0.44805
@@ -19,9 +22,9 @@ hip:
   tonic_weight: 1.0                       # -, [0.01, 10.0], c_hip, SP
   output_gain: 1.3572208934547412         # rad, [0.0, 5.0], built-in 0.8945
   offset: 0.0                             # rad, [-0.6, 0.6], symmetric gait
-  rate_to_equilibrium: 0.01516127910292199  # s, [0.0, 0.5], built-in 0.0203612
+  rate_to_equilibrium: 0.025493820544935143  # s, [0.0, 0.5], built-in 0.0203612
   rate_to_neuron: 0.0                     # s/rad, [0.0, 5.0], derivative feedback on neurons
-  stiffness: 172.2522564343088            # N m/rad, [0.0, 1000.0], built-in 195.83
+  stiffness: 177.76409500793034           # N m/rad, [0.0, 1000.0], built-in 195.83
   reset_strength: 1.0                     # -, [0.0, 1.0], Taga-style phase reset, 1 = full
   reset_phase: 0.2196939268624915         # rad, [-3.141592653589793, 3.141592653589793], built-in 0.242882
   swing_flexion: 0.02693582505340424      # rad, [0.0, 1.0], built-in 0.0
@@ -60,13 +63,13 @@ ankle:
   tonic_weight: 1.0                       # -, [0.0, 10.0], SP
   hip_coupling: 1.0                       # -, [-5.0, 5.0], hip -> ankle (f->f, e->e), SP
   output_gain: 0.0                        # rad, [0.0, 2.0], SP 0.3; 0 reproduces SI
-  offset_stance: 0.02797698007613638      # rad, [-0.5, 0.5], built-in 0.0212156
+  offset_stance: 0.03391379419170638      # rad, [-0.5, 0.5], built-in 0.0212156
   offset_trailing: -0.13062879141313696   # rad, [-0.5, 0.5], built-in -0.0613977
   offset_swing: 0.11284370333416606       # rad, [-0.5, 0.7], built-in 0.0
   drive_gain_stance: 0.0                  # rad, [-1.0, 1.0], d offset_stance / d u_e; 0: SI (speed_envelope.md)
   drive_gain_trailing: 0.0                # rad, [-1.0, 1.0], d offset_trailing / d u_e; 0: SI
-  stiffness_stance: 226.45781360956846    # N m/rad, [0.0, 2000.0], built-in 244.585
-  stiffness_trailing: 220.0359374092119   # N m/rad, [0.0, 2000.0], built-in 143.2335
+  stiffness_stance: 206.51810231536416    # N m/rad, [0.0, 2000.0], built-in 244.585
+  stiffness_trailing: 226.172167977233    # N m/rad, [0.0, 2000.0], built-in 143.2335
   stiffness_swing: 148.08740626420888     # N m/rad, [0.0, 500.0], built-in 23.3515
   level_gain: 0.0                         # -, [0.0, 1.0], built-in 1.0
   level_angle: 0.15490481194836347        # rad, [-0.5, 0.7], built-in 0.1550566
@@ -77,7 +80,7 @@ ankle:
   touchdown_match_tau: 0.034              # s, [0.001, 1.0], SI smoothstep, 0.1135 s
   swing_match_gain: 0.5863912618227762    # -, [0.0, 1.0], built-in 0.0
   swing_match_tau: 0.08971562832817226    # s, [0.001, 1.0], built-in 0.1
-  push_off_offset: -0.07305751089334052   # rad, [-1.0, 0.0], built-in 0.0
+  push_off_offset: -0.0471090036899056    # rad, [-1.0, 0.0], built-in 0.0
   push_off_stiffness: 11.464753841177332  # N m/rad, [0.0, 1000.0], built-in 0.0
   push_off_height: 0.13601672460340544    # m, [0.0, 0.3], built-in 0.02
   push_off_knee_angle: 0.006387911069883989  # rad, [0.0, 0.5], built-in 0.01

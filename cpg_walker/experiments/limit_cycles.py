@@ -46,14 +46,14 @@ PUSHES_NS = (-5.0, 5.0)            # N s at the upper body, forward positive
 PUSH_AFTER_S = 0.2                 # s after the base's heel strike
 STEP_DOWN_M, STEP_EDGE_M = 0.01, 0.10
 WINDOW = 10                        # steps of the steady means
-#: (configuration, u_e, u_s, the paper's speed it stands for, m/s). The drives are the
-#: robust points of each configuration's gait map nearest the paper's speeds
-#: (data/experiments/gait_map_pushoff/, docs/experiments.md §2 and §7); 1.15 m/s is beyond
-#: the push-off set's fastest gait, and its row is that gait.
+#: (configuration, u_e, u_s, the paper's speed it stands for, m/s). The drives are robust
+#: points of each configuration's gait map near the paper's speeds
+#: (data/experiments/gait_map/ and gait_map_pushoff/, docs/experiments.md §2 and §7); the
+#: push-off set's slowest steady gait is 0.87 m/s, and its row for 0.83 m/s is that gait.
 GAITS = (('', 0.48, 0.90, 0.46),
-         ('pushoff', 0.45, 0.85, 0.83),
-         ('pushoff', 0.48, 0.975, 1.0),
-         ('pushoff', 0.51, 1.0625, 1.15))
+         ('pushoff', 0.48, 0.875, 0.83),
+         ('pushoff', 0.50, 0.9875, 1.0),
+         ('pushoff', 0.54, 1.1375, 1.15))
 
 
 def _loop_args(name: str, sim=None) -> dict:

@@ -17,7 +17,7 @@ Cost per drive (the mean over the drives is minimised):
 - LENGTH_WEIGHT per metre by which the mean step falls short of LENGTH_GOAL;
 - the issue's human-likeness goals as hinges (swing_ankle_probe.human_cost).
 
-    python research/scripts/contraction_search.py SEED GENERATIONS OUT.json [--wide]
+    python research/scripts/contraction_search.py SEED GENERATIONS OUT.json [--wide | --span]
         [--from EARLIER.json]
     python research/scripts/swing_ankle_search.py --write OUT.json [--out PATH]
 
@@ -52,6 +52,10 @@ SECONDS, DECAY_STEPS = 20.0, 12
 #: round's best walks 30 s at u_s 1.1-1.3 but scuffs there within 60 s).
 WIDE_DRIVES = [(0.46, 0.8)] + DRIVES + [(0.49, 1.2)]
 WIDE_SECONDS, WIDE_DECAY_STEPS = 30.0, 16
+#: --span: the third round, from the slowest drives (where the second round's best limps)
+#: to u_e 0.55-0.56, where it walks 1.15 m/s.
+SPAN_DRIVES = [(0.45, 0.82), (0.46, 0.86), (0.47, 0.9), (0.46, 0.95), (0.48, 1.0),
+               (0.5, 1.1), (0.55, 1.2), (0.56, 1.28)]
 DECAY_GOAL, DECAY_WEIGHT = 0.8, 3.0
 LENGTH_GOAL, LENGTH_WEIGHT = 0.70, 5.0
 POPULATION, ELITE = 12, 4
@@ -100,6 +104,9 @@ def main(argv):
     if '--wide' in argv:
         argv.remove('--wide')
         DRIVES, SECONDS, DECAY_STEPS = WIDE_DRIVES, WIDE_SECONDS, WIDE_DECAY_STEPS
+    if '--span' in argv:
+        argv.remove('--span')
+        DRIVES, SECONDS, DECAY_STEPS = SPAN_DRIVES, WIDE_SECONDS, WIDE_DECAY_STEPS
     start = [v[2] for v in KNOBS.values()]
     if '--from' in argv:   # --from EARLIER.json: start at an earlier search's best
         i = argv.index('--from')

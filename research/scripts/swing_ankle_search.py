@@ -120,12 +120,15 @@ the push-off set of research/notes/orbits.md, pieces 7 and 8 (the paper's twelve
 and feedback with the built-in defaults' programs, the hip washout off, the push-off burst
 armed at the swing knee's lock), with its swing ankle held near neutral
 against the shank from its toe-off angle (level_gain 0, offset_swing, swing_match_*), more
-knee flexion and hip amplitude (piece 12). Every key, with its unit, allowed range, and the
-built-in value where it differs. Use with config/pushoff/walker.yaml (Coulomb friction 0.8)
-and config/pushoff/supervisor.yaml (`cpg-walker run --configs pushoff`). u_s sets the speed,
-through cadence at a nearly constant step length; the gait map over (u_e, u_s) is
-data/experiments/gait_map_pushoff. The set before, with the swing foot held level, is
-test/data/pushoff_level_foot_cpg.yaml."""
+knee flexion and hip amplitude (piece 12: --write swing_ankle_search_stride.json), then its
+stance and trailing ankle, hip stiffness and push-off offset re-tuned so that its gaits are
+contracting limit cycles (piece 13: --write contraction_search_wide.json on top). Every key,
+with its unit, allowed range, and the built-in value where it differs. Use with
+config/pushoff/walker.yaml (Coulomb friction 0.8) and config/pushoff/supervisor.yaml
+(`cpg-walker run --configs pushoff`). u_s sets the speed, through cadence at a nearly
+constant step length; the gait map over (u_e, u_s) is data/experiments/gait_map_pushoff.
+The set of piece 12 is test/data/pushoff_piece12_cpg.yaml, the one before it, with the
+swing foot held level, test/data/pushoff_level_foot_cpg.yaml."""
 
 
 def write(result: Path, out: Path) -> None:

@@ -14,19 +14,20 @@ from cpg_walker.loop.closed_loop import rebased, run
 from cpg_walker.loop.step_map import jacobian, kick_decay, StepMapError
 
 
-@pytest.fixture(scope='module')
-def slow_flat_foot_gait():
-    """The flat-foot set's 0.46 m/s gait, settled, at the section after a heel strike."""
-    args = limit_cycles._loop_args('')
-    result = run(60.0, record_every=0, keep_snapshots=True, drive=(0.48, 0.90), **args)
+def _settled(name, drive):
+    """A configuration's gait at a fixed drive, settled 60 s, at the section after a heel
+    strike, and the loop's arguments."""
+    args = limit_cycles._loop_args(name)
+    result = run(60.0, record_every=0, keep_snapshots=True, drive=drive, **args)
     assert not result.fell
     return rebased(result.snapshots[-1], args['walker_params']), args
 
 
 @pytest.mark.slow
-def test_a_kick_dies_away_at_the_rate_of_the_largest_multiplier_of_the_jacobian(
-        slow_flat_foot_gait):
-    base, args = slow_flat_foot_gait
+@pytest.mark.parametrize('name, drive', [('', (0.48, 0.90)), ('pushoff', (0.50, 0.9875))])
+def test_a_kick_dies_away_at_the_rate_of_the_largest_multiplier_of_the_jacobian(name, drive):
+    # The flat-foot set's 0.46 m/s gait, and a push-off gait at 1.0 m/s whose feet slide.
+    base, args = _settled(name, drive)
     decay = kick_decay(base, **args)
     largest = float(np.abs(jacobian(base, h=1e-6, **args)['multipliers'][0]))
     assert decay['fell'] == '' and len(decay['differences']) == 20
@@ -46,7 +47,7 @@ def test_kick_decay_rejects_a_kick_or_a_step_count_out_of_range():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize('drive', [(0.45, 0.85), (0.51, 1.0625)])
+@pytest.mark.parametrize('drive', [(0.48, 0.875), (0.54, 1.1375)])
 def test_the_push_off_gaits_survive_the_kicks_pushes_and_step_down_of_a_stable_gait(drive):
     r = limit_cycles.measure('pushoff', *drive, duration=60.0, kick_s=20.0)
     assert not r['fell'], r['reason']
@@ -55,5 +56,7 @@ def test_the_push_off_gaits_survive_the_kicks_pushes_and_step_down_of_a_stable_g
                                   'push +5 N s', 'step-down 1 cm'}
     # The step-down lay in the walk's way: its heels went on striking beyond the edge.
     assert r['step_down_strikes_past_edge'] >= 10
-    assert 0.8 < r['speed'] < 1.15 and math.isfinite(r['multiplier_estimate'])
+    assert 0.85 < r['speed'] < 1.2
+    # A contracting limit cycle, as the issue asks: largest multiplier below 0.9.
+    assert r['multiplier_estimate'] < 0.9
     assert r['froude_speed'] == pytest.approx(r['speed'] / math.sqrt(9.81 * 0.8))
