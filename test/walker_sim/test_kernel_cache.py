@@ -5,7 +5,6 @@ from pathlib import Path
 import shutil
 import subprocess
 import sys
-import textwrap
 
 from walker_sim import kernel_cache
 
