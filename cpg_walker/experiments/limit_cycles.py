@@ -15,9 +15,10 @@ the configuration's cpg.yaml and walker.yaml):
      ground (the foot swinging over it);
    survived: no fall.
 3. The largest step-to-step multiplier's size, from how a kick of every rate by 1e-4
-   dies away over 20 steps (cpg_walker.loop.step_map.kick_decay). The step map's
-   Jacobian by central differences (step_map.jacobian, used by three_gaits.py) needs a
-   smooth map, which a gait whose feet slide does not have at its step.
+   dies away over 20 steps (cpg_walker.loop.step_map.kick_decay). It asks nothing of the
+   step map's smoothness; where the map is smooth it agrees with the largest multiplier of
+   the map's Jacobian by central differences (step_map.jacobian, used by three_gaits.py;
+   test/cpg_walker/test_limit_cycles.py).
 4. The 120 s walk again with two RK4 steps per control period: the change of the speed.
 
     python -m cpg_walker.experiments.limit_cycles [--configs pushoff ...] [--duration 120]
@@ -37,7 +38,6 @@ import time
 
 import numpy as np
 
-
 from cpg_walker.experiments.settings import CONFIGURATIONS, OUT
 
 LEG_LENGTH_M, G = 0.8, 9.81
@@ -56,10 +56,11 @@ GAITS = (('', 0.48, 0.90, 0.46),
          ('pushoff', 0.54, 1.1375, 1.15))
 
 
-def _loop_args(name: str, sim=None) -> dict:
+def _loop_args(name: str) -> dict:
+    """ClosedLoop's parameter arguments of a configuration ('' = config/)."""
     config = CONFIGURATIONS[name]
-    walker, own_sim = config.walker_params()
-    return dict(cpg_params=config.cpg_params(), walker_params=walker, sim=sim or own_sim)
+    walker, sim = config.walker_params()
+    return dict(cpg_params=config.cpg_params(), walker_params=walker, sim=sim)
 
 
 def _pushed(base, impulse: float, loop_args: dict):

@@ -212,10 +212,9 @@ def kick_decay(base: LoopState, kick: float = DECAY_KICK, steps: int = DECAY_STE
     difference of state). A stable period-one gait has d_n ~ |lambda_max|^n; the estimate
     is exp of the least-squares slope of log d_n over `steps` steps (d_n below
     DECAY_FLOOR clipped there). Unlike jacobian() it asks nothing of the map's
-    smoothness: a gait whose feet slide or whose strike crosses a sampling instant has a
-    map with kinks and jumps there, where differences of 1e-6 mean nothing, and a kicked
-    walk that does not settle back (a chaotic or quasi-periodic gait, or a neighbouring
-    cycle) shows as an estimate near or above 1.
+    smoothness (a contact event that comes or goes with the kick, a strike that crosses a
+    sampling instant), and a kicked walk that does not settle back (a cycle that is not
+    contracting, or a neighbouring one) shows as an estimate near or above 1.
 
     Args:
         base: a section state (a LoopState just after a heel strike).
