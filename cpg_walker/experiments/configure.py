@@ -246,7 +246,8 @@ def configure(args):
         scenarios, trans = analogue_scenarios(region)
     gains = tuple(float(g) for g in args.gains.split(','))
     washout = (args.washout > 0, args.washout, 0.0)
-    source = Path(args.map).resolve().relative_to(ROOT)
+    source = Path(args.map).resolve()   # named in the YAML: relative to the checkout if in it
+    source = source.relative_to(ROOT) if source.is_relative_to(ROOT) else source
     rates = tuple(float(r) for r in args.max_change.split(','))
     if initial:
         medium = tuple(float(v) for v in initial.split(','))

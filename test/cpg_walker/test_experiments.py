@@ -224,3 +224,23 @@ def test_a_map_walked_with_the_integration_check_gives_its_robust_points(tmp_pat
     _, _, grid = read_map(checked)
     assert grid['stable'].tolist() == [[1.0, 0.0], [0.0, 1.0]]
     assert np.isnan(grid['speed'][0, 1]) and grid['speed'][1, 1] == 0.95
+
+
+def test_configure_takes_a_map_outside_the_checkout_and_names_it_in_the_supervisor_file(
+        tmp_path, capsys):
+    import argparse
+    import shutil
+    from cpg_walker.experiments.configure import configure
+    from cpg_walker.experiments.settings import ROOT
+    from gait_supervisor.config import load_supervisor_params
+    shutil.copytree(ROOT / 'data/experiments/gait_map_pushoff', tmp_path / 'map')
+    out = tmp_path / 'supervisor.yaml'
+    configure(argparse.Namespace(map=str(tmp_path / 'map'), gains='0.1,0,0.8,0.2',
+                                 washout=0.0, max_change='0.01,0.01', supervisor_out=str(out),
+                                 cpg_label='config/pushoff/cpg.yaml', initial='0.95,1.30'))
+    text = out.read_text()
+    assert str(tmp_path / 'map') in text
+    # The file it wrote is the shipped one but for the map's name.
+    shipped = (ROOT / 'config/pushoff/supervisor.yaml').read_text()
+    assert text.replace(str(tmp_path / 'map'), 'data/experiments/gait_map_pushoff') == shipped
+    load_supervisor_params(out)
