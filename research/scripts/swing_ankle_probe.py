@@ -41,7 +41,7 @@ def overridden(cpg, settings):
 
 
 def human_cost(cmp) -> float:
-    """The issue's human-likeness goals as hinges: 2 max(0, 0.6 - r_ankle)
+    """The human-likeness goals as hinges: 2 max(0, 0.6 - r_ankle)
     + max(0, ROM_ankle / ROM_human - 1.3) + max(0, 0.8 - r_knee) + max(0, 0.9 - r_hip)."""
     return (2.0 * max(0.0, 0.6 - cmp['ankle']['pearson_r'])
             + max(0.0, cmp['ankle']['rom_model_deg'] / cmp['ankle']['rom_human_deg'] - 1.3)

@@ -13,7 +13,7 @@ Cost per drive (the mean over the drives is minimised):
   at most 1;
 - with --length W: W per metre by which the mean step falls short of LENGTH_GOAL;
 - human likeness of a walk: 2 max(0, 0.6 - r_ankle) + max(0, ROM_ankle / ROM_human - 1.3)
-  + max(0, 0.8 - r_knee) + max(0, 0.9 - r_hip) (the issue's goals as hinges).
+  + max(0, 0.8 - r_knee) + max(0, 0.9 - r_hip) (the human-likeness goals as hinges).
 
     python research/scripts/swing_ankle_search.py SEED GENERATIONS OUT.json [--from EARLIER.json]
         [--stance] [--match] [--stride] [--length W]

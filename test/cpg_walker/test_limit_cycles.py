@@ -57,6 +57,6 @@ def test_the_push_off_gaits_survive_the_kicks_pushes_and_step_down_of_a_stable_g
     # The step-down lay in the walk's way: its heels went on striking beyond the edge.
     assert r['step_down_strikes_past_edge'] >= 10
     assert 0.85 < r['speed'] < 1.2
-    # A contracting limit cycle, as the issue asks: largest multiplier below 0.9.
+    # A contracting limit cycle: largest multiplier below 0.9.
     assert r['multiplier_estimate'] < 0.9
     assert r['froude_speed'] == pytest.approx(r['speed'] / math.sqrt(9.81 * 0.8))
