@@ -15,10 +15,10 @@ Cost per drive (the mean over the drives is minimised):
 - unsteady (the speed's spread over the last ten steps above 0.01 m/s): that spread /
   0.05, at most 1;
 - LENGTH_WEIGHT per metre by which the mean step falls short of LENGTH_GOAL;
-- the issue's human-likeness goals as hinges (swing_ankle_probe.human_cost).
+- the human-likeness goals as hinges (swing_ankle_probe.human_cost).
 
-    python research/scripts/contraction_search.py SEED GENERATIONS OUT.json [--wide | --span]
-        [--from EARLIER.json]
+    python research/scripts/contraction_search.py SEED GENERATIONS OUT.json
+        [--wide | --span | --slow] [--from EARLIER.json]
     python research/scripts/swing_ankle_search.py --write OUT.json [--out PATH]
 
 (the second writes config/pushoff/cpg.yaml from OUT.json's best settings.) Two worker
@@ -58,6 +58,17 @@ SPAN_DRIVES = [(0.45, 0.82), (0.46, 0.86), (0.47, 0.9), (0.46, 0.95), (0.48, 1.0
                (0.5, 1.1), (0.55, 1.2), (0.56, 1.28)]
 DECAY_GOAL, DECAY_WEIGHT = 0.8, 3.0
 LENGTH_GOAL, LENGTH_WEIGHT = 0.70, 5.0
+#: --slow: the fourth round, for the slow end (the second round's best limps below u_s
+#: 0.875): slow drives, four more knobs, and SLOW_CAP_WEIGHT per m/s by which the walk at
+#: the slowest drive is faster than SLOW_CAP (0.83 m/s must be reachable).
+SLOW_DRIVES = [(0.46, 0.8), (0.45, 0.83), (0.47, 0.86), (0.46, 0.9), (0.48, 1.0), (0.52, 1.15)]
+SLOW_KNOBS = {
+    'hip.output_gain': (1.2, 1.5, 1.3572208934547412),
+    'hip.reset_phase': (0.1, 0.35, 0.2196939268624915),
+    'knee.flexion_drive': (0.6, 0.85, 0.7290843972217275),
+    'ankle.offset_trailing': (-0.2, -0.06, -0.13062879141313696),
+}
+SLOW_CAP, SLOW_CAP_WEIGHT = 0.84, 0.0
 POPULATION, ELITE = 12, 4
 
 
@@ -85,6 +96,8 @@ def judge(x, drive):
     decay_cost = 1.0 if not np.isfinite(decay) else max(0.0, decay - DECAY_GOAL)
     cost = (DECAY_WEIGHT * decay_cost + min(1.0, spread / 0.05) * (spread > 0.01)
             + LENGTH_WEIGHT * max(0.0, LENGTH_GOAL - length) + probe.human_cost(cmp))
+    if drive == min(DRIVES, key=lambda d: d[1]):
+        cost += SLOW_CAP_WEIGHT * max(0.0, speed - SLOW_CAP)
     return cost, dict(speed=speed, length=length, spread=spread, decay=decay,
                       **{f'{j}_r': c['pearson_r'] for j, c in cmp.items()},
                       **{f'{j}_rom': c['rom_model_deg'] for j, c in cmp.items()})
@@ -100,13 +113,18 @@ def evaluate(pool, xs):
 
 
 def main(argv):
-    global DRIVES, SECONDS, DECAY_STEPS
+    global DRIVES, SECONDS, DECAY_STEPS, SLOW_CAP_WEIGHT
     if '--wide' in argv:
         argv.remove('--wide')
         DRIVES, SECONDS, DECAY_STEPS = WIDE_DRIVES, WIDE_SECONDS, WIDE_DECAY_STEPS
     if '--span' in argv:
         argv.remove('--span')
         DRIVES, SECONDS, DECAY_STEPS = SPAN_DRIVES, WIDE_SECONDS, WIDE_DECAY_STEPS
+    if '--slow' in argv:
+        argv.remove('--slow')
+        DRIVES, SECONDS, DECAY_STEPS = SLOW_DRIVES, WIDE_SECONDS, WIDE_DECAY_STEPS
+        KNOBS.update(SLOW_KNOBS)
+        SLOW_CAP_WEIGHT = 20.0
     start = [v[2] for v in KNOBS.values()]
     if '--from' in argv:   # --from EARLIER.json: start at an earlier search's best
         i = argv.index('--from')
