@@ -84,11 +84,11 @@ def _survives(start, duration: float, loop_args: dict) -> bool:
 def measure(name: str, u_e: float, u_s: float, duration: float = 120.0,
             kick_s: float = 30.0) -> dict:
     """One gait of GAITS walked, disturbed and checked (the module's doc)."""
-    from cpg_walker.loop.closed_loop import rebased, run, steady_metrics
-    from cpg_walker.loop.step_map import kick_decay, rates_scaled
+    from cpg_walker.loop.closed_loop import run, steady_metrics
+    from cpg_walker.loop.step_map import kick_decay, rates_scaled, settled
     wall = time.perf_counter()
     args = _loop_args(name)
-    result = run(duration, record_every=0, keep_snapshots=True, drive=(u_e, u_s), **args)
+    result, base = settled(duration, (u_e, u_s), **args)
     out = {'configuration': name or 'default', 'u_e': u_e, 'u_s': u_s,
            'duration_s': duration, 'walked_s': float(result.final.walker.t),
            'fell': result.fell, 'reason': result.reason, 'steps': len(result.step_period)}
@@ -99,7 +99,6 @@ def measure(name: str, u_e: float, u_s: float, duration: float = 120.0,
                                        'speed_change', 'period_change')})
     out['froude_speed'] = steady['speed'] / math.sqrt(G * LEG_LENGTH_M)
     params = args['walker_params']
-    base = rebased(result.snapshots[-1], params)
 
     decay = kick_decay(base, **args)
     out.update(multiplier_estimate=decay['estimate'], kick_differences=decay['differences'])

@@ -24,14 +24,14 @@ import math
 import numpy as np
 
 from cpg_controller.errors import CpgError
-from cpg_walker.loop.closed_loop import ClosedLoop, LoopState, run, stamp_ns
+from cpg_walker.loop.closed_loop import ClosedLoop, LoopState, rebased, run, stamp_ns
 from walker_sim.dynamics import Model
 from walker_sim.errors import WalkerError
 from walker_sim.initial_states import _anchors
 from walker_sim.params import WalkerParams
 
 __all__ = ['SECTION_NAMES', 'StepMapError', 'jacobian', 'kick_decay', 'mirror', 'next_section',
-           'rates_scaled', 'section_vector', 'with_section']
+           'rates_scaled', 'section_vector', 'settled', 'with_section']
 
 _Q_NAMES = ('y_hip', 'theta_stance', 'theta_swing', 'theta_body', 'theta_swing_shank',
             'theta_stance_foot', 'theta_swing_foot')
@@ -186,6 +186,16 @@ def jacobian(base: LoopState, h=1e-6, shrink: int = 0, **loop_args) -> dict:
             'residual': float(np.max(np.abs(image0 - z0))), 'shifted_columns': shifted,
             'steps': used,
             'step_time': t0 - base.walker.t}
+
+
+def settled(duration: float, drive, **loop_args):
+    """Walk `duration` s at a fixed drive from the loop's start; (RunResult, the section
+    state after its last heel strike moved to t = 0 and heel 1 at 0 (rebased), or None when
+    it fell or struck no heel)."""
+    result = run(duration, record_every=0, keep_snapshots=True, drive=drive, **loop_args)
+    if result.fell or not result.snapshots:
+        return result, None
+    return result, rebased(result.snapshots[-1], loop_args.get('walker_params'))
 
 
 def rates_scaled(base: LoopState, factor: float,

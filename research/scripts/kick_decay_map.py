@@ -24,21 +24,21 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 def point(job):
     from cpg_controller.params import load_cpg_params
-    from cpg_walker.loop.closed_loop import rebased, run, steady_metrics
-    from cpg_walker.loop.step_map import kick_decay
+    from cpg_walker.loop.closed_loop import steady_metrics
+    from cpg_walker.loop.step_map import kick_decay, settled
     from walker_sim.params import load_walker_config
     cpg_path, walker_path, overrides, settle, (u_e, u_s) = job
     walker, sim = load_walker_config(walker_path)
     args = dict(cpg_params=load_cpg_params(cpg_path).with_values(**overrides),
                 walker_params=walker, sim=sim)
     out = {'u_e': u_e, 'u_s': u_s}
-    walk = run(settle, record_every=0, keep_snapshots=True, drive=(u_e, u_s), **args)
-    if walk.fell or len(walk.step_period) < 11:
+    walk, base = settled(settle, (u_e, u_s), **args)
+    if base is None or len(walk.step_period) < 11:
         return dict(out, fell=walk.reason or 'too few steps')
     m = steady_metrics(walk, 10)
     out.update(fell='', speed=m['speed'], step_length=m['step_length'],
                step_frequency=m['step_frequency'], speed_change=m['speed_change'])
-    decay = kick_decay(rebased(walk.snapshots[-1], walker), **args)
+    decay = kick_decay(base, **args)
     return dict(out, estimate=decay['estimate'], decay_fell=decay['fell'],
                 differences=decay['differences'])
 

@@ -10,17 +10,16 @@ import numpy as np
 import pytest
 
 from cpg_walker.experiments import limit_cycles
-from cpg_walker.loop.closed_loop import rebased, run
-from cpg_walker.loop.step_map import jacobian, kick_decay, StepMapError
+from cpg_walker.loop.step_map import jacobian, kick_decay, settled, StepMapError
 
 
 def _settled(name, drive):
     """A configuration's gait at a fixed drive, settled 60 s, at the section after a heel
     strike, and the loop's arguments."""
     args = limit_cycles._loop_args(name)
-    result = run(60.0, record_every=0, keep_snapshots=True, drive=drive, **args)
-    assert not result.fell
-    return rebased(result.snapshots[-1], args['walker_params']), args
+    result, base = settled(60.0, drive, **args)
+    assert base is not None, result.reason
+    return base, args
 
 
 @pytest.mark.slow
